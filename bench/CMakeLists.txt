@@ -1,0 +1,8 @@
+find_package(benchmark REQUIRED)
+file(GLOB SWARMFORM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(src ${SWARMFORM_BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE swarmform_lib benchmark::benchmark benchmark::benchmark_main)
+  target_compile_definitions(${name} PRIVATE SWARMFORM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endforeach()

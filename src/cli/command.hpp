@@ -1,0 +1,14 @@
+#pragma once
+// Each subcommand lives in its own file and registers itself on the top-level app.
+// Exit codes: 0 success, 1 a check failed, 2 bad input (InputError or a bad option).
+#include <CLI/CLI.hpp>
+
+namespace swarmform::cli {
+
+struct CommandContext {
+  int exit_code = 0;
+};
+
+void register_rules_command(CLI::App& app, CommandContext& context);
+
+}  // namespace swarmform::cli

@@ -1,0 +1,37 @@
+// swarmform: the command-line tool. Parsing and dispatch only; the work is in the library.
+#include <cstdio>
+#include <exception>
+
+#include <fmt/format.h>
+
+#include "cli/command.hpp"
+#include "core/error.hpp"
+
+int main(int argc, char** argv) {
+  using namespace swarmform;
+  CLI::App app{"swarmform: provable emergent pattern formation by swarms of minimal robots"};
+  app.set_version_flag("--version", std::string("swarmform ") + SWARMFORM_VERSION);
+  app.require_subcommand(1);
+  cli::CommandContext context;
+  cli::register_rules_command(app, context);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  } catch (const InputError& e) {
+    fmt::print(stderr, "swarmform: error: {}\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "swarmform: internal error (please report): {}\n", e.what());
+    return 3;
+  }
+  return context.exit_code;
+}

@@ -1,0 +1,102 @@
+#include "report/rules_summary.hpp"
+
+#include <bit>
+
+#include <fmt/format.h>
+
+#include "core/local_state.hpp"
+#include "report/json_common.hpp"
+
+namespace swarmform {
+
+RuleCounts count_rules(const RuleSet& rules) {
+  RuleCounts c;
+  const Layout& L = rules.layout();
+  c.states = L.state_count();
+  for (State s = 1; s <= L.full_mask(); ++s) {
+    const auto mask = rules.actions_of(s);
+    const bool simplicial = is_simplicial(L, s);
+    c.simplicial += simplicial;
+    if (rules.is_desired(s)) {
+      ++c.desired;
+    } else if (mask) {
+      ++c.active;
+      c.active_simplicial += simplicial;
+      c.state_action_pairs += static_cast<std::uint64_t>(std::popcount(mask));
+    } else {
+      ++c.blocked;
+    }
+  }
+  return c;
+}
+
+std::string rules_summary_text(const RuleSet& rules, const Pattern* pattern, const RulesSummaryOptions& options) {
+  const Layout& L = rules.layout();
+  std::string out;
+  out += fmt::format("layout     {} ({} links)\n", L.name(), L.size());
+  out += fmt::format("actions    {} ({} moves)\n", rules.actions().name(), rules.actions().size());
+  out += fmt::format("behaviour  {}\n", rules.imported() ? std::string("imported rule table")
+                                                           : rules.behaviour().describe(L));
+  if (pattern) out += fmt::format("\npattern ({} robots)\n{}", pattern->size(), pattern->ascii());
+  out += fmt::format("\ndesired states S_des ({})\n", rules.desired().size());
+  out += rules.desired().empty() ? std::string("  (none)\n\n") : pictures_side_by_side(L, rules.desired());
+  const auto c = count_rules(rules);
+  out += "state classes\n";
+  out += fmt::format("  states in S                {:>10}\n", c.states);
+  out += fmt::format("  desired                    {:>10}\n", c.desired);
+  out += fmt::format("  blocked                    {:>10}\n", c.blocked);
+  out += fmt::format("  active                     {:>10}\n", c.active);
+  out += fmt::format("  simplicial                 {:>10}\n", c.simplicial);
+  out += fmt::format("  active and simplicial      {:>10}\n", c.active_simplicial);
+  out += fmt::format("  state-action pairs         {:>10}\n", c.state_action_pairs);
+  out += fmt::format("\nstate-action table ({} states with an action)\n", c.active);
+  out += fmt::format("  {:>8}  {:>3}  {}\n", "id", "nbr", "actions");
+  std::size_t rows = 0;
+  for (State s = 1; s <= L.full_mask(); ++s) {
+    const auto mask = rules.actions_of(s);
+    if (!mask) continue;
+    if (rows++ == options.table_limit) {
+      out += fmt::format("  ... {} more rows (raise --table-limit to see them)\n", c.active - options.table_limit);
+      break;
+    }
+    std::string acts;
+    for (ActionMask m = mask; m; m &= m - 1) acts += fmt::format(" {}", rules.actions().label(std::countr_zero(m)));
+    out += fmt::format("  {:>8}  {:>3} {}\n", s, std::popcount(s), acts);
+  }
+  return out;
+}
+
+nlohmann::json rules_summary_json(const RuleSet& rules, const Pattern* pattern, const RulesSummaryOptions& options) {
+  using nlohmann::json;
+  const Layout& L = rules.layout();
+  json j = rules_config_json(rules);
+  j["imported"] = rules.imported();
+  if (pattern) j["pattern"] = pattern_json(*pattern);
+  const auto c = count_rules(rules);
+  j["counts"] = {{"states", c.states},       {"desired", c.desired},
+                 {"blocked", c.blocked},     {"active", c.active},
+                 {"simplicial", c.simplicial}, {"active_simplicial", c.active_simplicial},
+                 {"state_action_pairs", c.state_action_pairs}};
+  json table = json::array();
+  json blocked = json::array();
+  std::size_t rows = 0;
+  bool truncated = false;
+  for (State s = 1; s <= L.full_mask(); ++s) {
+    const auto mask = rules.actions_of(s);
+    if (!mask) {
+      if (!rules.is_desired(s) && blocked.size() < options.table_limit) blocked.push_back(s);
+      continue;
+    }
+    if (rows++ >= options.table_limit) {
+      truncated = true;
+      continue;
+    }
+    table.push_back({{"id", s}, {"actions", action_list_json(rules.actions(), mask)}});
+  }
+  j["blocked"] = blocked;
+  j["state_actions"] = table;
+  j["table_truncated"] = truncated || c.blocked > blocked.size();
+  return j;
+}
+
+}  // namespace swarmform

@@ -1,0 +1,43 @@
+#pragma once
+// A behaviour is a rule set applied on top of Q_safe (SPEC 4). Each rule is a field, so a
+// user can combine them; the presets baseline and alt1..alt4 are just fixed combinations.
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/layout.hpp"
+
+namespace swarmform {
+
+struct Behaviour {
+  // The preset this behaviour started from ("baseline", "alt1", ...), "imported" for a
+  // rule table read from a file.
+  std::string preset = "baseline";
+  // The robot that moved at step k may not move at step k+1 unless it is the only active one.
+  bool no_repeat = false;
+  // Non-desired states with more than this many neighbours are blocked.
+  std::optional<int> max_neighbours;
+  // Keep an action only if, after the move, every robot of the local group has a N/E/S/W
+  // neighbour inside the group.
+  bool require_cardinal = false;
+  // States that keep their actions despite require_cardinal. Unset: the layout's default
+  // (the state with neighbours N, E and W: id 162 for moore).
+  std::optional<std::vector<State>> exempt;
+
+  static Behaviour from_preset(std::string_view name);  // throws InputError
+  static const std::vector<std::string>& preset_names();
+
+  // A one-line description: the preset and every rule in force.
+  std::string describe(const Layout& layout) const;
+  // The preset name, plus "+" and each rule that differs from the preset.
+  std::string label() const;
+  bool operator==(const Behaviour&) const = default;
+};
+
+// The exemption list in force for a layout.
+std::vector<State> exempt_states(const Behaviour& behaviour, const Layout& layout);
+// The state with neighbours N, E and W when the layout senses them (empty list otherwise).
+std::vector<State> default_exempt_states(const Layout& layout);
+
+}  // namespace swarmform

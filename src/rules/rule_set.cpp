@@ -1,0 +1,131 @@
+#include "rules/rule_set.hpp"
+
+#include <algorithm>
+#include <bit>
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+
+namespace swarmform {
+
+const char* to_string(StateClass c) {
+  switch (c) {
+    case StateClass::desired: return "desired";
+    case StateClass::blocked: return "blocked";
+    case StateClass::active: return "active";
+  }
+  return "?";
+}
+
+namespace {
+
+std::vector<State> sorted_unique(std::vector<State> v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+  return v;
+}
+
+void check_ids(const Layout& layout, const std::vector<State>& ids, const char* what) {
+  for (auto s : ids)
+    if (s > layout.full_mask())
+      throw InputError(fmt::format("{}: state id {} does not exist in layout {} (ids go up to {})", what, s,
+                                   layout.name(), layout.full_mask()));
+}
+
+}  // namespace
+
+RuleSet::RuleSet(Layout layout, ActionSpace actions, std::vector<State> desired, Behaviour behaviour)
+    : RuleSet(std::make_shared<const SafetyModel>(std::move(layout), std::move(actions)), std::move(desired),
+              std::move(behaviour)) {}
+
+RuleSet::RuleSet(std::shared_ptr<const SafetyModel> safety, std::vector<State> desired, Behaviour behaviour)
+    : safety_(std::move(safety)), desired_(sorted_unique(std::move(desired))), behaviour_(std::move(behaviour)) {
+  const Layout& L = safety_->layout();
+  check_ids(L, desired_, "desired states");
+  if (behaviour_.max_neighbours && *behaviour_.max_neighbours < 0)
+    throw InputError(fmt::format("max-neighbours: {} is negative", *behaviour_.max_neighbours));
+  exempt_ = sorted_unique(exempt_states(behaviour_, L));
+  check_ids(L, exempt_, "exempt");
+  if (L.size() <= kMaxTabulatedLinks) {
+    table_.assign(static_cast<std::size_t>(L.full_mask()) + 1, 0);
+    for (State s = 1; s <= L.full_mask(); ++s) table_[s] = compute_actions(s);
+  }
+}
+
+RuleSet RuleSet::from_table(Layout layout, ActionSpace actions, std::vector<State> desired,
+                            const std::vector<std::pair<State, ActionMask>>& table) {
+  Behaviour b;
+  b.preset = "imported";
+  RuleSet rules(std::make_shared<const SafetyModel>(std::move(layout), std::move(actions)), {}, b);
+  rules.desired_ = sorted_unique(std::move(desired));
+  check_ids(rules.layout(), rules.desired_, "desired states");
+  rules.imported_ = true;
+  for (auto [s, mask] : table) {
+    check_ids(rules.layout(), {s}, "rule table");
+    if (mask & ~rules.actions().all())
+      throw InputError(fmt::format("rule table: state {} has an action outside 0..{}", s, rules.actions().size() - 1));
+    if (rules.is_desired(s) && mask)
+      throw InputError(fmt::format("rule table: state {} is desired but has actions", s));
+    rules.imported_table_[s] |= mask;
+  }
+  if (rules.tabulated()) {
+    std::fill(rules.table_.begin(), rules.table_.end(), 0);
+    for (auto [s, mask] : rules.imported_table_) rules.table_[s] = mask;
+  }
+  return rules;
+}
+
+bool RuleSet::is_desired(State s) const { return std::binary_search(desired_.begin(), desired_.end(), s); }
+
+ActionMask RuleSet::compute_actions(State s) const {
+  if (imported_) {
+    auto it = imported_table_.find(s);
+    return it == imported_table_.end() ? 0 : it->second;
+  }
+  if (s == 0 || is_desired(s)) return 0;
+  return behaviour_filter(s, safety_->safe_actions(s));
+}
+
+ActionMask RuleSet::behaviour_filter(State s, ActionMask safe) const {
+  if (!safe) return 0;
+  const Layout& L = layout();
+  if (behaviour_.max_neighbours && std::popcount(s) > *behaviour_.max_neighbours) return 0;
+  if (behaviour_.require_cardinal && !std::binary_search(exempt_.begin(), exempt_.end(), s)) {
+    ActionMask kept = 0;
+    for (ActionMask rest = safe; rest; rest &= rest - 1) {
+      const int a = std::countr_zero(rest);
+      const State group = s | L.bit(safety_->target_link(a));
+      bool ok = true;
+      for (State m = group; m && ok; m &= m - 1) {
+        const int link = L.size() - 1 - std::countr_zero(m);
+        ok = (L.cardinal_adjacency(link) & group) != 0;
+      }
+      if (ok) kept |= ActionMask{1} << a;
+    }
+    return kept;
+  }
+  return safe;
+}
+
+std::vector<State> RuleSet::states_of_class(StateClass c) const {
+  if (!tabulated())
+    throw InputError(fmt::format("layout {} has too many states to list ({} links; the limit is {})",
+                                 layout().name(), layout().size(), kMaxTabulatedLinks));
+  std::vector<State> out;
+  for (State s = 1; s <= layout().full_mask(); ++s)
+    if (state_class(s) == c) out.push_back(s);
+  return out;
+}
+
+std::vector<State> RuleSet::static_states() const {
+  if (!tabulated())
+    throw InputError(fmt::format("layout {} has too many states to list ({} links; the limit is {})",
+                                 layout().name(), layout().size(), kMaxTabulatedLinks));
+  std::vector<State> out;
+  for (State s = 1; s <= layout().full_mask(); ++s)
+    if (!table_[s]) out.push_back(s);
+  return out;
+}
+
+}  // namespace swarmform

@@ -1,0 +1,19 @@
+#pragma once
+// The authors' simulator (swarmulator) rule-table format: one line per state that has at
+// least one action, "id a1 a2 ...", ids as SPEC 1, actions numbered in link order (0 = N).
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "rules/rule_set.hpp"
+
+namespace swarmform {
+
+std::string write_swarmulator_table(const RuleSet& rules);
+// Strict parse; errors name source, line and column. Blank lines and lines starting with
+// '#' are skipped.
+std::vector<std::pair<State, ActionMask>> parse_swarmulator_table(std::string_view text, const std::string& source,
+                                                                  const Layout& layout, const ActionSpace& actions);
+
+}  // namespace swarmform

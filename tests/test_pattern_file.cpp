@@ -1,0 +1,77 @@
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+#include "core/pattern_file.hpp"
+
+using namespace swarmform;
+
+namespace {
+
+std::string error_of(const std::string& text, const Layout& layout = Layout::moore()) {
+  try {
+    parse_pattern_text(text, "p.txt", layout);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+}  // namespace
+
+TEST(PatternFile, ParsesRobotsCommentsAndSpaces) {
+  const auto p = parse_pattern_text("; a comment\n X.\r\nox\n", "p.txt", Layout::moore());
+  EXPECT_EQ(p.pattern.size(), 3u);
+  EXPECT_EQ(p.pattern.ascii(), ".#\n##\n");
+  // Positions map back to the file: the first robot in row-major order is line 2, column 2.
+  EXPECT_EQ(p.positions[0].line, 2);
+  EXPECT_EQ(p.positions[0].column, 2);
+}
+
+TEST(PatternFile, EqualUpToTranslation) {
+  const auto a = parse_pattern_text("..#\n.##\n", "a", Layout::moore());
+  const auto b = parse_pattern_text(".#\n##\n\n\n", "b", Layout::moore());
+  EXPECT_EQ(a.pattern, b.pattern);
+  const auto c = parse_pattern_text("##\n#.\n", "c", Layout::moore());
+  EXPECT_FALSE(a.pattern == c.pattern);
+}
+
+TEST(PatternFile, ErrorsNameFileLineAndColumn) {
+  EXPECT_EQ(error_of(""), "p.txt: empty pattern file");
+  EXPECT_EQ(error_of("; only a comment\n...\n"), "p.txt: no robots in the pattern");
+  EXPECT_EQ(error_of("##\n#z\n"),
+            "p.txt:2:2: 'z' is not allowed (a robot is '#', 'X', 'x' or 'o'; empty is '.' or ' '; comment lines "
+            "start with ';')");
+  EXPECT_NE(error_of("#\t#\n").find("p.txt:1:2: a tab is not allowed"), std::string::npos);
+  EXPECT_EQ(error_of("..\n.#\n"), "p.txt:2:2: the pattern has a single robot; it needs at least 2");
+  EXPECT_EQ(error_of("#.#\n"),
+            "p.txt:1:3: the pattern is not connected under layout moore: this robot cannot be reached from the robot "
+            "at line 1, column 1");
+}
+
+TEST(PatternFile, ConnectivityDependsOnLayout) {
+  EXPECT_EQ(error_of("#.\n.#\n"), "no error");
+  EXPECT_NE(error_of("#.\n.#\n", Layout::von_neumann()).find("not connected under layout vonneumann"),
+            std::string::npos);
+  EXPECT_EQ(error_of("#.#\n", Layout::moore(2)), "no error");
+}
+
+TEST(PatternFile, SizeLimits) {
+  std::string row(1025, '#');
+  EXPECT_NE(error_of(row + "\n").find("p.txt:1:1025: line is 1025 columns wide; the limit is 1024 columns"),
+            std::string::npos);
+  std::string many;
+  for (int i = 0; i < 33; ++i) many += std::string(32, '#') + "\n";  // 1056 robots
+  EXPECT_NE(error_of(many).find("more than 1024 robots; the limit is 1024 robots"), std::string::npos);
+  std::string tall;
+  for (int i = 0; i < 1025; ++i) tall += "#\n";
+  EXPECT_EQ(error_of(tall), "p.txt: 1025 rows; the limit is 1024 rows");
+}
+
+TEST(PatternFile, MissingFile) {
+  try {
+    load_pattern_file("/nonexistent/x.txt", Layout::moore());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "/nonexistent/x.txt: pattern file not found");
+  }
+}
