@@ -39,7 +39,10 @@ std::vector<State> exempt_states(const Behaviour& behaviour, const Layout& layou
 static std::string join_states(const std::vector<State>& s) {
   if (s.empty()) return "none";
   std::string out;
-  for (auto x : s) out += (out.empty() ? "" : ",") + std::to_string(x);
+  for (auto x : s) {
+    if (!out.empty()) out += ',';
+    out += std::to_string(x);
+  }
   return out;
 }
 

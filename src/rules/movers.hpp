@@ -1,0 +1,21 @@
+#pragma once
+// The behaviour's choice of who may move in one step (SPEC 4 and 8), shared by the grid
+// simulator and the global analysis so the no-repeat rule has one definition.
+#include <vector>
+
+#include "rules/behaviour.hpp"
+
+namespace swarmform {
+
+// The robots that may move: every active robot, except the last mover when the behaviour
+// has no_repeat and some other robot is active. `last_mover` is -1 before the first step.
+inline std::vector<int> eligible_movers(const std::vector<int>& active, int last_mover, const Behaviour& behaviour) {
+  if (!behaviour.no_repeat || last_mover < 0 || active.size() <= 1) return active;
+  std::vector<int> result;
+  result.reserve(active.size());
+  for (int r : active)
+    if (r != last_mover) result.push_back(r);
+  return result.empty() ? active : result;
+}
+
+}  // namespace swarmform

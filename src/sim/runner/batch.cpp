@@ -1,0 +1,299 @@
+#include "sim/runner/batch.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <fstream>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+#include "sim/runner/progress.hpp"
+#include "sim/runner/seeds.hpp"
+
+namespace swarmform {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+std::string utc_now() {
+  const auto t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+std::string host_name() {
+  char buf[256] = {0};
+  if (::gethostname(buf, sizeof buf - 1) != 0) return "unknown";
+  return buf;
+}
+
+std::vector<std::string> header(const BatchSpec& spec) {
+  std::vector<std::string> h{"trial", "seed", "outcome", spec.measure_name, "wall_s"};
+  h.insert(h.end(), spec.columns.begin(), spec.columns.end());
+  return h;
+}
+
+std::string row_line(const BatchRow& r) {
+  std::vector<std::string> cells{std::to_string(r.index), std::to_string(r.seed), r.result.outcome,
+                                 fmt::format("{}", r.result.measure), fmt::format("{:.6f}", r.wall_seconds)};
+  cells.insert(cells.end(), r.result.fields.begin(), r.result.fields.end());
+  return csv_line(cells);
+}
+
+void write_json_atomic(const fs::path& path, const json& j) {
+  const fs::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << j.dump(2) << '\n';
+  }
+  fs::rename(tmp, path);
+}
+
+}  // namespace
+
+std::string csv_line(const std::vector<std::string>& cells) {
+  std::string out;
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    if (i) out += ',';
+    const auto& c = cells[i];
+    if (c.find_first_of(",\"\n") == std::string::npos) {
+      out += c;
+    } else {
+      out += '"';
+      for (char ch : c) out += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+      out += '"';
+    }
+  }
+  return out;
+}
+
+std::vector<std::string> parse_csv_line(const std::string& line) {
+  std::vector<std::string> cells(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        cells.back() += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        cells.back() += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      cells.emplace_back();
+    } else {
+      cells.back() += c;
+    }
+  }
+  return cells;
+}
+
+json read_manifest(const fs::path& dir) {
+  const auto path = dir / "manifest.json";
+  std::ifstream in(path);
+  if (!in) throw InputError(fmt::format("{}: no manifest.json: not a swarmform run directory", dir.string()));
+  try {
+    return json::parse(in);
+  } catch (const json::exception& e) {
+    throw InputError(fmt::format("{}: malformed manifest ({})", path.string(), e.what()));
+  }
+}
+
+std::vector<BatchRow> read_trials_csv(const fs::path& file, const std::vector<std::string>& columns,
+                                      const std::string& measure_name) {
+  std::vector<BatchRow> rows;
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return rows;
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::size_t start = 0;
+  bool first = true;
+  const std::size_t expected = 5 + columns.size();
+  while (start < text.size()) {
+    const auto end = text.find('\n', start);
+    if (end == std::string::npos) break;  // a row cut short by an interruption: dropped
+    const std::string line = text.substr(start, end - start);
+    start = end + 1;
+    if (first) {
+      first = false;
+      auto h = parse_csv_line(line);
+      if (h.size() != expected || h[3] != measure_name)
+        throw InputError(fmt::format("{}: header does not match this simulator's columns", file.string()));
+      continue;
+    }
+    auto cells = parse_csv_line(line);
+    if (cells.size() != expected) continue;
+    BatchRow r;
+    try {
+      r.index = std::stoull(cells[0]);
+      r.seed = std::stoull(cells[1]);
+      r.result.outcome = cells[2];
+      r.result.measure = std::stod(cells[3]);
+      r.wall_seconds = std::stod(cells[4]);
+    } catch (const std::exception&) {
+      continue;
+    }
+    r.result.fields.assign(cells.begin() + 5, cells.end());
+    rows.push_back(std::move(r));
+  }
+  return rows;
+}
+
+json BatchSummary::to_json() const {
+  json o = json::object();
+  for (auto& [k, v] : outcomes) o[k] = v;
+  return {{"trials", trials}, {"outcomes", o}, {"formed", swarmform::to_json(formed)}, {"all", swarmform::to_json(all)}};
+}
+
+BatchSummary run_batch(const BatchSpec& spec) {
+  if (!spec.run_trial) throw std::logic_error("run_batch: no trial function");
+  if (spec.threads < 1) throw InputError(fmt::format("--threads: {} is not at least 1", spec.threads));
+  std::error_code ec;
+  fs::create_directories(spec.out_dir, ec);
+  if (ec) throw InputError(fmt::format("{}: cannot create output directory ({})", spec.out_dir.string(), ec.message()));
+  const fs::path csv = spec.out_dir / "trials.csv";
+  const fs::path manifest_path = spec.out_dir / "manifest.json";
+
+  json manifest;
+  std::vector<BatchRow> done;
+  if (spec.resume) {
+    manifest = read_manifest(spec.out_dir);
+    if (manifest.value("command", "") != spec.command || manifest.value("master_seed", 0ULL) != spec.master_seed ||
+        manifest.value("trials", std::size_t{0}) != spec.trials || manifest["configuration"] != spec.configuration)
+      throw InputError(fmt::format("{}: the batch in this directory has another configuration", spec.out_dir.string()));
+    done = read_trials_csv(csv, spec.columns, spec.measure_name);
+  } else if (fs::exists(manifest_path) || fs::exists(csv)) {
+    throw InputError(fmt::format("{}: already holds a batch (use --resume {} to finish it, or another --out)",
+                                 spec.out_dir.string(), spec.out_dir.string()));
+  }
+
+  // Keep complete rows only, one per trial index in range; rewrite the file with them.
+  std::set<std::size_t> have;
+  std::vector<BatchRow> kept;
+  for (auto& r : done)
+    if (r.index < spec.trials && r.seed == trial_seed(spec.master_seed, r.index) && have.insert(r.index).second)
+      kept.push_back(std::move(r));
+  {
+    std::ofstream out(csv, std::ios::binary | std::ios::trunc);
+    out << csv_line(header(spec)) << '\n';
+    for (auto& r : kept) out << row_line(r) << '\n';
+  }
+
+  if (!spec.resume) {
+    manifest = {{"tool", "swarmform"},
+                {"version", SWARMFORM_VERSION},
+                {"command", spec.command},
+                {"configuration", spec.configuration},
+                {"master_seed", spec.master_seed},
+                {"trials", spec.trials},
+                {"seed_rule", "trial i runs with splitmix64-based trial_seed(master_seed, i)"},
+                {"host", host_name()},
+                {"start_time", utc_now()},
+                {"end_time", nullptr}};
+  }
+  manifest["threads"] = spec.threads;
+  manifest["command_line"] = spec.command_line;
+  if (spec.resume) manifest["resumed_at"].push_back(utc_now());
+  write_json_atomic(manifest_path, manifest);
+
+  std::vector<std::size_t> pending;
+  for (std::size_t i = 0; i < spec.trials; ++i)
+    if (!have.count(i)) pending.push_back(i);
+
+  std::FILE* out = std::fopen(csv.c_str(), "ab");
+  if (!out) throw InputError(fmt::format("{}: cannot append ({})", csv.string(), std::strerror(errno)));
+  std::mutex mutex;
+  std::atomic<std::size_t> next{0};
+  std::vector<BatchRow> fresh;
+  std::exception_ptr failure;
+  Progress progress(spec.command + " trials", spec.trials, spec.quiet);
+  progress.advance(kept.size());
+  auto worker = [&] {
+    while (true) {
+      const std::size_t k = next.fetch_add(1);
+      if (k >= pending.size()) return;
+      {
+        std::lock_guard lock(mutex);
+        if (failure) return;
+      }
+      BatchRow row;
+      row.index = pending[k];
+      row.seed = trial_seed(spec.master_seed, row.index);
+      const auto t0 = std::chrono::steady_clock::now();
+      try {
+        row.result = spec.run_trial(row.index, row.seed);
+      } catch (...) {
+        std::lock_guard lock(mutex);
+        if (!failure) failure = std::current_exception();
+        return;
+      }
+      row.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::lock_guard lock(mutex);
+      const std::string line = row_line(row) + '\n';
+      std::fwrite(line.data(), 1, line.size(), out);
+      std::fflush(out);
+      fresh.push_back(std::move(row));
+      progress.advance(1, fmt::format("last: trial {} {}", fresh.back().index, fresh.back().result.outcome));
+    }
+  };
+  std::vector<std::thread> pool;
+  const int n_threads = std::max(1, std::min<int>(spec.threads, static_cast<int>(std::max<std::size_t>(1, pending.size()))));
+  for (int t = 0; t < n_threads; ++t) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  std::fclose(out);
+  progress.finish();
+  if (failure) std::rethrow_exception(failure);
+
+  BatchSummary summary;
+  summary.run_now = fresh.size();
+  summary.rows = std::move(kept);
+  for (auto& r : fresh) summary.rows.push_back(std::move(r));
+  std::sort(summary.rows.begin(), summary.rows.end(), [](auto& a, auto& b) { return a.index < b.index; });
+  summary.trials = summary.rows.size();
+  std::vector<double> formed, all;
+  for (auto& r : summary.rows) {
+    ++summary.outcomes[r.result.outcome];
+    all.push_back(r.result.measure);
+    if (r.result.outcome == spec.success_outcome) formed.push_back(r.result.measure);
+  }
+  summary.formed = describe(formed);
+  summary.all = describe(all);
+
+  // The finished batch, in trial order.
+  {
+    const fs::path tmp = csv.string() + ".tmp";
+    std::ofstream o(tmp, std::ios::binary);
+    o << csv_line(header(spec)) << '\n';
+    for (auto& r : summary.rows) o << row_line(r) << '\n';
+    o.close();
+    fs::rename(tmp, csv);
+  }
+  json s = summary.to_json();
+  s["measure"] = spec.measure_name;
+  s["success_outcome"] = spec.success_outcome;
+  s["master_seed"] = spec.master_seed;
+  write_json_atomic(spec.out_dir / "summary.json", s);
+  manifest["end_time"] = utc_now();
+  write_json_atomic(manifest_path, manifest);
+  return summary;
+}
+
+}  // namespace swarmform

@@ -1,0 +1,78 @@
+#pragma once
+// The shared Monte Carlo batch runner of `swarmform grid` and `swarmform sim`.
+//
+// A run directory holds:
+//   manifest.json  tool version, the simulator's full resolved configuration, master seed,
+//                  trials, threads, host, start and end time, command line
+//   trials.csv     one row per trial, appended (and flushed) as each trial finishes; when the
+//                  batch completes it is rewritten in trial order, so a finished batch gives
+//                  the same file for any --threads (wall times aside)
+//   summary.json   outcome counts and the distribution of the measure (steps or seconds)
+// Trial i always runs with trial_seed(master_seed, i); `resume` reads trials.csv, keeps
+// every complete row and runs only the missing trials.
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/runner/statistics.hpp"
+
+namespace swarmform {
+
+struct TrialResult {
+  std::string outcome;              // e.g. "formed", "stuck", "capped"
+  double measure = 0;               // steps, or simulated seconds
+  std::vector<std::string> fields;  // the simulator's own columns (BatchSpec::columns), CSV-safe
+};
+
+struct BatchSpec {
+  std::filesystem::path out_dir;
+  std::string command;               // "grid" or "sim": recorded in the manifest
+  nlohmann::json configuration;      // the resolved configuration: enough to redo the batch
+  std::uint64_t master_seed = 1;
+  std::size_t trials = 100;
+  int threads = 1;
+  std::string measure_name = "steps";       // column name of TrialResult::measure
+  std::vector<std::string> columns;          // extra columns, after trial,seed,outcome,<measure>,wall_s
+  std::string success_outcome = "formed";    // the outcome whose measure is summarised as "formed"
+  bool resume = false;
+  bool quiet = false;                        // no progress output
+  std::vector<std::string> command_line;
+  // Runs one trial. Called from several threads at once; must depend only on its arguments.
+  std::function<TrialResult(std::size_t index, std::uint64_t seed)> run_trial;
+};
+
+struct BatchRow {
+  std::size_t index = 0;
+  std::uint64_t seed = 0;
+  TrialResult result;
+  double wall_seconds = 0;
+};
+
+struct BatchSummary {
+  std::size_t trials = 0;
+  std::size_t run_now = 0;  // trials this call ran (the rest came from a resumed file)
+  std::map<std::string, std::size_t> outcomes;
+  Distribution formed;  // the measure over trials with the success outcome
+  Distribution all;     // the measure over every trial
+  std::vector<BatchRow> rows;  // in trial order
+  nlohmann::json to_json() const;
+};
+
+// Runs (or resumes) a batch. Throws InputError for a bad directory or a manifest mismatch.
+BatchSummary run_batch(const BatchSpec& spec);
+
+// Reads the manifest of a run directory (InputError when missing or malformed).
+nlohmann::json read_manifest(const std::filesystem::path& dir);
+// Reads trials.csv: complete rows only, any order. Missing file: no rows.
+std::vector<BatchRow> read_trials_csv(const std::filesystem::path& file, const std::vector<std::string>& columns,
+                                      const std::string& measure_name);
+// Joins cells into a CSV line (quoting where needed).
+std::string csv_line(const std::vector<std::string>& cells);
+std::vector<std::string> parse_csv_line(const std::string& line);
+
+}  // namespace swarmform
