@@ -10,5 +10,7 @@ struct CommandContext {
 };
 
 void register_rules_command(CLI::App& app, CommandContext& context);
+void register_report_command(CLI::App& app, CommandContext& context);
+void register_view_command(CLI::App& app, CommandContext& context);
 
 }  // namespace swarmform::cli

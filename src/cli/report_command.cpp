@@ -1,0 +1,83 @@
+// swarmform report: one self-contained HTML page about a pattern (rules, proof, uniqueness)
+// or about a `grid` / `sim` run directory.
+#include <fstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "cli/command.hpp"
+#include "cli/rule_options.hpp"
+#include "core/error.hpp"
+#include "report/report_builder.hpp"
+#include "report/report_page.hpp"
+#include "report/run_directory.hpp"
+
+namespace swarmform::cli {
+
+namespace {
+
+struct ReportArgs {
+  std::string target;
+  std::string out = "report.html";
+  RuleOptions rules;
+  std::string proof_json, unique_json;
+};
+
+nlohmann::json read_json_file(const std::string& path, const std::string& what) {
+  const std::string text = read_text_file(path, what);
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(fmt::format("{}: not a JSON document ({})", path, e.what()));
+  }
+}
+
+void write_page(const std::string& path, const std::string& html) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) throw InputError(fmt::format("--out {}: cannot write", path));
+  out << html;
+  out.close();
+  if (!out) throw InputError(fmt::format("--out {}: write failed", path));
+}
+
+void run_report(const ReportArgs& args, CommandContext& context) {
+  ReportInput input;
+  if (is_run_directory(args.target)) {
+    input = run_report_input(args.target);
+  } else {
+    std::error_code ec;
+    if (std::filesystem::is_directory(args.target, ec))
+      throw InputError(fmt::format("{}: a directory without manifest.json is not a swarmform run directory", args.target));
+    const Layout layout = args.rules.build_layout();
+    const PatternFile pattern = load_pattern(args.target, layout);
+    PatternReportOptions options;
+    options.pattern_file = pattern.source;
+    input = pattern_report_input(args.rules.build_rules(pattern.pattern), pattern.pattern, options);
+  }
+  // Documents given on the command line replace what this build computes.
+  if (!args.proof_json.empty()) input.proof.data = read_json_file(args.proof_json, "proof JSON");
+  if (!args.unique_json.empty()) input.unique.data = read_json_file(args.unique_json, "uniqueness JSON");
+  write_page(args.out, report_html(input));
+  fmt::print("{}\n", args.out);
+  context.exit_code = 0;
+}
+
+}  // namespace
+
+void register_report_command(CLI::App& app, CommandContext& context) {
+  auto args = std::make_shared<ReportArgs>();
+  auto* cmd = app.add_subcommand(
+      "report", "Write one self-contained HTML report of a pattern (rules, proof, uniqueness) or of a grid/sim run directory");
+  cmd->add_option("target", args->target,
+                  "A pattern file (or bundled pattern name such as triangle9), or a run directory of swarmform grid/sim")
+      ->required();
+  cmd->add_option("--out,-o", args->out, "The HTML file to write")->capture_default_str();
+  args->rules.add_to(*cmd);
+  cmd->add_option("--proof-json", args->proof_json,
+                  "Show this proof document (swarmform prove --format json) instead of computing one");
+  cmd->add_option("--unique-json", args->unique_json,
+                  "Show this uniqueness document (swarmform unique --format json) instead of computing one");
+  cmd->callback([args, &context] { run_report(*args, context); });
+}
+
+}  // namespace swarmform::cli

@@ -1,0 +1,45 @@
+// swarmform view: a self-contained HTML animation of a grid or continuous trace.
+#include <fstream>
+
+#include <fmt/format.h>
+
+#include "cli/command.hpp"
+#include "core/error.hpp"
+#include "report/trace_classes.hpp"
+#include "report/trace_file.hpp"
+#include "report/view_page.hpp"
+
+namespace swarmform::cli {
+
+namespace {
+
+struct ViewArgs {
+  std::string trace;
+  std::string out = "view.html";
+};
+
+void run_view(const ViewArgs& args, CommandContext& context) {
+  const Trace trace = read_trace(args.trace);
+  const RuleSet rules = rules_for_trace(trace);
+  const std::string html = view_html(trace, classify_trace(trace, rules));
+  std::ofstream out(args.out, std::ios::binary | std::ios::trunc);
+  if (!out) throw InputError(fmt::format("--out {}: cannot write", args.out));
+  out << html;
+  out.close();
+  if (!out) throw InputError(fmt::format("--out {}: write failed", args.out));
+  fmt::print("{}\n", args.out);
+  context.exit_code = 0;
+}
+
+}  // namespace
+
+void register_view_command(CLI::App& app, CommandContext& context) {
+  auto args = std::make_shared<ViewArgs>();
+  auto* cmd = app.add_subcommand("view", "Write a self-contained HTML animation of a grid or continuous trace (JSONL)");
+  cmd->add_option("trace", args->trace, "A trace file written by swarmform grid --trace or swarmform sim --trace")
+      ->required();
+  cmd->add_option("--out,-o", args->out, "The HTML file to write")->capture_default_str();
+  cmd->callback([args, &context] { run_view(*args, context); });
+}
+
+}  // namespace swarmform::cli

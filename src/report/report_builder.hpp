@@ -1,0 +1,21 @@
+#pragma once
+// Builds the ReportInput of a pattern (rules summary, proof, uniqueness) or of a run
+// directory from the producers compiled into this build.
+#include <filesystem>
+#include <string>
+
+#include "core/pattern.hpp"
+#include "report/report_input.hpp"
+#include "rules/rule_set.hpp"
+
+namespace swarmform {
+
+struct PatternReportOptions {
+  std::string pattern_file;      // shown on the page
+  std::size_t table_limit = 2000;  // rows of the state-action table kept
+};
+
+ReportInput pattern_report_input(const RuleSet& rules, const Pattern& pattern, const PatternReportOptions& options);
+ReportInput run_report_input(const std::filesystem::path& dir);
+
+}  // namespace swarmform

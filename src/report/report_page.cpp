@@ -1,0 +1,61 @@
+#include "report/report_page.hpp"
+
+#include <fmt/format.h>
+
+#include "report/html_page.hpp"
+#include "report/report_sections.hpp"
+
+namespace swarmform {
+
+using nlohmann::json;
+
+namespace {
+
+json part_json(const ReportPart& p) {
+  if (p.available()) return p.data;
+  return {{"unavailable", p.unavailable}};
+}
+
+// A tiny hook for tests and readers: window.report lists the sections and the data.
+constexpr const char* kReportScript = R"js(
+(function () {
+  var data = JSON.parse(document.getElementById('swarmform-data').textContent);
+  var sections = Array.prototype.map.call(document.querySelectorAll('section[id]'), function (s) { return s.id; });
+  window.report = { data: data, sections: sections };
+  document.body.setAttribute('data-ready', '1');
+})();
+)js";
+
+}  // namespace
+
+std::string report_html(const ReportInput& input) {
+  std::string body;
+  body += "<h1>" + html_escape(input.title) + "</h1>\n";
+  if (!input.source.empty()) body += "<p class=\"muted\">" + html_escape(input.source) + "</p>\n";
+  const std::string sections[] = {pattern_section(input), rules_section(input), proof_section(input),
+                                  uniqueness_section(input)};
+  const bool pattern_report = input.run.is_null() || input.rules.available();
+  if (pattern_report)
+    for (const auto& s : sections) body += s;
+  body += run_section(input);
+
+  json data = {{"kind", "report"}, {"title", input.title}, {"source", input.source}};
+  if (pattern_report) {
+    data["rules"] = part_json(input.rules);
+    data["proof"] = part_json(input.proof);
+    data["unique"] = part_json(input.unique);
+  }
+  if (!input.run.is_null()) {
+    json run = input.run;
+    // The figures are on the page already; the data block lists their files only.
+    json files = json::array();
+    for (const auto& f : run.value("figures", json::array())) files.push_back(f["file"]);
+    run["figures"] = files;
+    data["run"] = run;
+  }
+  body += "<footer class=\"muted\"><p>Written by swarmform " SWARMFORM_VERSION
+          " from the data embedded in this page (script#swarmform-data).</p></footer>\n";
+  return render_html_page({input.title, body, data, kReportScript, ""});
+}
+
+}  // namespace swarmform

@@ -1,0 +1,29 @@
+#pragma once
+// The sections of a report page, each drawn from the JSON parts of a ReportInput.
+// Every section returns "" when its part does not apply (e.g. no run directory) and a plain
+// "not available" note when its producer is missing.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/layout.hpp"
+
+#include "report/report_input.hpp"
+
+namespace swarmform {
+
+std::string pattern_section(const ReportInput& input);     // the pattern and S_des drawn
+std::string rules_section(const ReportInput& input);       // counts, behaviour, blocked states, table
+std::string proof_section(const ReportInput& input);       // the proof table with each witness drawn
+std::string uniqueness_section(const ReportInput& input);  // the outcome and counter-examples drawn
+std::string run_section(const ReportInput& input);         // a grid/sim run directory
+
+// Shared by the sections: the sensor layout the parts were made with (rules, else proof or
+// uniqueness "layout" field); nullopt when none names one.
+std::optional<Layout> report_layout(const ReportInput& input);
+// The plain note a section shows when its producer is missing.
+std::string unavailable_note(const ReportPart& part, const std::string& what);
+// A table of the primitive fields of a JSON object (nested objects flattened as a.b).
+std::string fields_table(const nlohmann::json& object, const std::vector<std::string>& skip = {});
+
+}  // namespace swarmform

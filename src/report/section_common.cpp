@@ -1,0 +1,62 @@
+#include <algorithm>
+
+#include "core/error.hpp"
+#include "report/html_page.hpp"
+#include "report/json_figures.hpp"
+#include "report/json_read.hpp"
+#include "report/report_sections.hpp"
+
+namespace swarmform {
+
+using nlohmann::json;
+
+std::optional<Layout> report_layout(const ReportInput& input) {
+  for (const ReportPart* part : {&input.rules, &input.proof, &input.unique}) {
+    if (!part->available() || !part->data.is_object() || !part->data.contains("layout")) continue;
+    try {
+      return layout_from_json(part->data["layout"], "report");
+    } catch (const InputError&) {
+    }
+  }
+  return std::nullopt;
+}
+
+std::string unavailable_note(const ReportPart& part, const std::string& what) {
+  return "<p class=\"unavailable\" data-unavailable=\"" + html_escape(what) + "\">" +
+         html_escape(part.unavailable.empty() ? what + " not available" : part.unavailable) + "</p>\n";
+}
+
+namespace {
+
+void flatten(const std::string& prefix, const json& j, std::vector<std::pair<std::string, std::string>>& out) {
+  if (j.is_object()) {
+    for (auto& [k, v] : j.items()) flatten(prefix.empty() ? k : prefix + "." + k, v, out);
+  } else if (j.is_array() && std::all_of(j.begin(), j.end(), [](const json& v) { return v.is_primitive(); })) {
+    std::string s;
+    for (std::size_t i = 0; i < j.size(); ++i) {
+      if (i) s += ' ';
+      s += json_scalar_text(j[i]);
+    }
+    out.emplace_back(prefix, s.size() > 400 ? s.substr(0, 400) + " …" : s);
+  } else if (j.is_array()) {
+    const std::string s = j.dump();
+    out.emplace_back(prefix, s.size() > 400 ? s.substr(0, 400) + " …" : s);
+  } else {
+    out.emplace_back(prefix, json_scalar_text(j));
+  }
+}
+
+}  // namespace
+
+std::string fields_table(const json& object, const std::vector<std::string>& skip) {
+  std::vector<std::pair<std::string, std::string>> rows;
+  if (object.is_object())
+    for (auto& [k, v] : object.items())
+      if (std::find(skip.begin(), skip.end(), k) == skip.end()) flatten(k, v, rows);
+  if (rows.empty()) return {};
+  std::string out = "<table class=\"fields\">\n";
+  for (auto& [k, v] : rows) out += "<tr><th>" + html_escape(k) + "</th><td>" + html_escape(v) + "</td></tr>\n";
+  return out + "</table>\n";
+}
+
+}  // namespace swarmform

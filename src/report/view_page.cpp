@@ -1,0 +1,108 @@
+#include "report/view_page.hpp"
+
+#include <algorithm>
+#include <climits>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "report/html_page.hpp"
+#include "report/view_script.hpp"
+
+namespace swarmform {
+
+using nlohmann::json;
+
+namespace {
+
+double round3(double v) { return std::round(v * 1000.0) / 1000.0; }
+
+}  // namespace
+
+json view_data(const Trace& t, const TraceClasses& classes) {
+  json d;
+  d["kind"] = t.kind;
+  d["source"] = t.source;
+  d["robots"] = t.robots;
+  d["frameCount"] = t.frame_count();
+  d["outcome"] = t.outcome;
+  d["end"] = t.end;
+  d["rules"] = classes.rules_label;
+  d["classes"] = classes.per_frame;
+  d["trial"] = t.header.value("trial", json(nullptr));
+  d["seed"] = t.header.value("seed", json(nullptr));
+  d["pattern"] = t.header.value("pattern", json::array());
+  double minx = 1e300, maxx = -1e300, miny = 1e300, maxy = -1e300;
+  auto extend = [&](double x, double y) {
+    minx = std::min(minx, x);
+    maxx = std::max(maxx, x);
+    miny = std::min(miny, y);
+    maxy = std::max(maxy, y);
+  };
+  if (t.kind == "grid") {
+    json start = json::array();
+    for (auto c : t.start) {
+      start.push_back({c.x, c.y});
+      extend(c.x, c.y);
+    }
+    // Each move as robot, from x, from y, to x, to y (flat, to keep long traces small).
+    json moves = json::array();
+    for (const auto& m : t.moves) {
+      for (int v : {static_cast<int>(m.robot), m.from.x, m.from.y, m.to.x, m.to.y}) moves.push_back(v);
+      extend(m.to.x, m.to.y);
+    }
+    d["grid"] = {{"start", start}, {"moves", moves}};
+  } else {
+    json times = json::array(), pos = json::array(), acting = json::array();
+    for (const auto& f : t.frames) {
+      times.push_back(round3(f.t));
+      json flat = json::array();
+      for (auto p : f.pos) {
+        flat.push_back(round3(p[0]));
+        flat.push_back(round3(p[1]));
+        extend(p[0], p[1]);
+      }
+      pos.push_back(flat);
+      std::string a(t.robots, '0');
+      for (std::size_t i = 0; i < f.acting.size(); ++i) a[i] = f.acting[i] ? '1' : '0';
+      acting.push_back(a);
+    }
+    d["continuous"] = {{"t", times}, {"pos", pos}, {"acting", acting},
+                       {"frameInterval", t.header.value("frame_interval_s", json(nullptr))}};
+  }
+  d["bounds"] = {minx, miny, maxx, maxy};
+  return d;
+}
+
+std::string view_html(const Trace& t, const TraceClasses& classes) {
+  const std::string title = fmt::format("swarmform view: {} trace{}", t.kind,
+                                        t.header.contains("trial") ? fmt::format(" (trial {})", t.header["trial"].dump()) : "");
+  std::string body;
+  body += "<h1>" + html_escape(title) + "</h1>\n";
+  body += fmt::format("<p class=\"muted\"><code>{}</code> · {} robots · {} frames · rules: {}</p>\n", html_escape(t.source),
+                      t.robots, t.frame_count(), html_escape(classes.rules_label));
+  body += R"html(<div id="controls">
+<button id="play" type="button">Play</button>
+<button id="step-back" type="button" title="previous frame">&#9664; step</button>
+<button id="step-forward" type="button" title="next frame">step &#9654;</button>
+<label>speed <select id="speed"></select></label>
+<input id="scrub" type="range" min="0" value="0" step="1" aria-label="frame">
+<span id="frame-label"></span>
+</div>
+<div id="stage"></div>
+<div id="legend"></div>
+<p id="outcome"></p>
+)html";
+  const std::string css = R"css(
+#controls { display: flex; flex-wrap: wrap; gap: 0.5em; align-items: center; margin: 0.5em 0; }
+#scrub { flex: 1 1 300px; }
+#frame-label { font-variant-numeric: tabular-nums; min-width: 14em; }
+#stage svg { border: 1px solid #ccc; background: #fff; max-width: 100%; height: auto; }
+#legend span { margin-right: 1.2em; }
+#legend i { display: inline-block; width: 0.9em; height: 0.9em; border-radius: 50%; margin-right: 0.3em; vertical-align: -0.1em; }
+#outcome { font-weight: 600; }
+)css";
+  return render_html_page({title, body, view_data(t, classes), view_script(), css});
+}
+
+}  // namespace swarmform

@@ -1,0 +1,17 @@
+#pragma once
+// The trace viewer page: a self-contained HTML animation of a grid or continuous trace with
+// play / pause, step, scrub, speed, robots coloured by state class, the step or time, and the
+// end outcome. Test hooks: window.viewer = {frameCount, frame(), goTo(i), currentPositions(),
+// currentClasses(), play(), pause(), isPlaying()}, and data-* attributes on <body>.
+#include <string>
+
+#include "report/trace_classes.hpp"
+#include "report/trace_file.hpp"
+
+namespace swarmform {
+
+// The page data: what the viewer script draws (also embedded in the page as JSON).
+nlohmann::json view_data(const Trace& trace, const TraceClasses& classes);
+std::string view_html(const Trace& trace, const TraceClasses& classes);
+
+}  // namespace swarmform

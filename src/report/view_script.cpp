@@ -1,0 +1,211 @@
+#include "report/view_script.hpp"
+
+namespace swarmform {
+
+namespace {
+
+// Reads script#swarmform-data (see view_data) and animates it with an inline SVG.
+constexpr const char* kViewScript = R"js(
+(function () {
+  'use strict';
+  var D = JSON.parse(document.getElementById('swarmform-data').textContent);
+  var N = D.robots, F = D.frameCount, grid = D.kind === 'grid';
+  var COLORS = { d: '#2e9d4a', b: '#d4a017', a: '#d0432b', n: '#8a8a8a' };
+  var NAMES = { d: 'desired', b: 'blocked', a: 'active', n: 'no neighbour' };
+  var SVGNS = 'http://www.w3.org/2000/svg';
+  var SPEEDS = [1, 2, 5, 10, 25, 50, 100, 250, 1000];
+
+  function el(name, attrs, parent) {
+    var e = document.createElementNS(SVGNS, name);
+    for (var k in attrs) e.setAttribute(k, attrs[k]);
+    if (parent) parent.appendChild(e);
+    return e;
+  }
+  function niceStep(range, target) {
+    if (range <= 0) return 1;
+    var raw = range / target, mag = Math.pow(10, Math.floor(Math.log10(raw)));
+    var steps = [1, 2, 5, 10];
+    for (var i = 0; i < steps.length; i++) if (raw <= steps[i] * mag) return steps[i] * mag;
+    return 10 * mag;
+  }
+  function fmt(v) { return Math.abs(v - Math.round(v)) < 1e-9 ? String(Math.round(v)) : v.toFixed(2); }
+
+  // Geometry: North up; grid cells are unit squares centred on integer coordinates.
+  var b = D.bounds, pad = grid ? 1 : 0.8;
+  var x0 = b[0] - pad, x1 = b[2] + pad, y0 = b[1] - pad, y1 = b[3] + pad;
+  var scale = Math.max(4, Math.min(grid ? 48 : 90, 720 / Math.max(x1 - x0, y1 - y0)));
+  var left = 56, top = 12, right = 12, bottom = 46;
+  var W = left + (x1 - x0) * scale + right, H = top + (y1 - y0) * scale + bottom;
+  function sx(x) { return left + (x - x0) * scale; }
+  function sy(y) { return top + (y1 - y) * scale; }
+
+  var svg = el('svg', { width: W, height: H, viewBox: '0 0 ' + W + ' ' + H, id: 'scene',
+                        'font-family': 'sans-serif', 'font-size': 11 });
+  el('rect', { x: left, y: top, width: (x1 - x0) * scale, height: (y1 - y0) * scale, fill: '#fbfbfb', stroke: '#999' }, svg);
+  var gridLines = el('g', { stroke: '#e3e3e3' }, svg);
+  if (grid) {
+    for (var gx = Math.ceil(x0 - 0.5) + 0.5; gx < x1; gx += 1)
+      el('line', { x1: sx(gx), y1: sy(y0), x2: sx(gx), y2: sy(y1) }, gridLines);
+    for (var gy = Math.ceil(y0 - 0.5) + 0.5; gy < y1; gy += 1)
+      el('line', { x1: sx(x0), y1: sy(gy), x2: sx(x1), y2: sy(gy) }, gridLines);
+  }
+  // Axes with tick labels and titles.
+  var axes = el('g', { fill: '#444' }, svg);
+  var stepX = grid ? Math.max(1, Math.round(niceStep(x1 - x0, 10))) : niceStep(x1 - x0, 8);
+  var stepY = grid ? Math.max(1, Math.round(niceStep(y1 - y0, 10))) : niceStep(y1 - y0, 8);
+  for (var tx = Math.ceil(x0 / stepX) * stepX; tx <= x1; tx += stepX) {
+    el('line', { x1: sx(tx), y1: sy(y0), x2: sx(tx), y2: sy(y0) + 4, stroke: '#444' }, axes);
+    el('text', { x: sx(tx), y: sy(y0) + 16, 'text-anchor': 'middle' }, axes).textContent = fmt(tx);
+  }
+  for (var ty = Math.ceil(y0 / stepY) * stepY; ty <= y1; ty += stepY) {
+    el('line', { x1: sx(x0) - 4, y1: sy(ty), x2: sx(x0), y2: sy(ty), stroke: '#444' }, axes);
+    el('text', { x: sx(x0) - 7, y: sy(ty) + 4, 'text-anchor': 'end' }, axes).textContent = fmt(ty);
+  }
+  el('text', { x: (sx(x0) + sx(x1)) / 2, y: H - 8, 'text-anchor': 'middle', id: 'x-axis-title' }, axes).textContent =
+    grid ? 'x (cells, East)' : 'x (m, East)';
+  el('text', { transform: 'translate(14,' + (sy(y0) + sy(y1)) / 2 + ') rotate(-90)', 'text-anchor': 'middle',
+               id: 'y-axis-title' }, axes).textContent = grid ? 'y (cells, North)' : 'y (m, North)';
+
+  var robotsG = el('g', { id: 'robots' }, svg);
+  var radius = grid ? 0.38 * scale : Math.max(4, 0.18 * scale);
+  var circles = [], titles = [];
+  for (var i = 0; i < N; i++) {
+    var c = el('circle', { r: radius, 'data-robot': i, class: 'robot', stroke: '#222', 'stroke-width': 1 }, robotsG);
+    titles.push(el('title', {}, c));
+    circles.push(c);
+  }
+  document.getElementById('stage').appendChild(svg);
+
+  // Positions of the current frame: grid traces replay the moves, continuous ones index the frames.
+  var cur = 0, pos = new Array(2 * N);
+  var moves = grid ? D.grid.moves : null;
+  if (grid) for (var r = 0; r < N; r++) { pos[2 * r] = D.grid.start[r][0]; pos[2 * r + 1] = D.grid.start[r][1]; }
+
+  function setFrame(i) {
+    i = Math.max(0, Math.min(F - 1, Math.floor(Number(i) || 0)));
+    if (grid) {
+      while (cur < i) { var k = 5 * cur; pos[2 * moves[k]] = moves[k + 3]; pos[2 * moves[k] + 1] = moves[k + 4]; cur++; }
+      while (cur > i) { cur--; var m = 5 * cur; pos[2 * moves[m]] = moves[m + 1]; pos[2 * moves[m] + 1] = moves[m + 2]; }
+    } else {
+      cur = i;
+      var p = D.continuous.pos[i];
+      for (var q = 0; q < 2 * N; q++) pos[q] = p[q];
+    }
+    render();
+  }
+
+  var scrub = document.getElementById('scrub'), label = document.getElementById('frame-label');
+  var legend = document.getElementById('legend'), outcome = document.getElementById('outcome');
+  scrub.max = String(F - 1);
+
+  function render() {
+    var cls = D.classes[cur], acting = grid ? null : D.continuous.acting[cur];
+    var counts = { d: 0, b: 0, a: 0, n: 0 };
+    for (var i = 0; i < N; i++) {
+      var x = pos[2 * i], y = pos[2 * i + 1], k = cls.charAt(i);
+      counts[k]++;
+      circles[i].setAttribute('cx', sx(x));
+      circles[i].setAttribute('cy', sy(y));
+      circles[i].setAttribute('fill', COLORS[k]);
+      circles[i].setAttribute('data-class', NAMES[k]);
+      var act = acting && acting.charAt(i) === '1';
+      circles[i].setAttribute('stroke-width', act ? 3 : 1);
+      circles[i].setAttribute('stroke', act ? '#1a4fd6' : '#222');
+      titles[i].textContent = 'robot ' + i + ' at (' + fmt(x) + ', ' + fmt(y) + '): ' + NAMES[k] + (act ? ', acting' : '');
+    }
+    scrub.value = String(cur);
+    label.textContent = grid ? 'step ' + cur + ' of ' + (F - 1)
+                             : 't = ' + D.continuous.t[cur].toFixed(2) + ' s (frame ' + (cur + 1) + ' of ' + F + ')';
+    var parts = [];
+    ['d', 'b', 'a', 'n'].forEach(function (k) {
+      if (k === 'n' && counts.n === 0) return;
+      parts.push('<span data-class="' + NAMES[k] + '"><i style="background:' + COLORS[k] + '"></i>' + NAMES[k] + ': ' +
+                 counts[k] + '</span>');
+    });
+    if (!grid) parts.push('<span><i style="background:#fff;border:3px solid #1a4fd6;box-sizing:border-box"></i>acting</span>');
+    legend.innerHTML = parts.join('');
+    document.body.setAttribute('data-frame', String(cur));
+    outcome.classList.toggle('shown', cur === F - 1);
+  }
+
+  var endText = 'end: ' + (D.outcome || '?');
+  if (grid) endText += ' after ' + (D.end && D.end.steps !== undefined ? D.end.steps : F - 1) + ' steps';
+  else if (D.end && D.end.time_s !== undefined) endText += ' at t = ' + D.end.time_s + ' s';
+  outcome.textContent = endText;
+
+  // Playback: `speed` frames per second of wall time.
+  var speed = document.getElementById('speed'), playBtn = document.getElementById('play');
+  SPEEDS.forEach(function (s) {
+    var o = document.createElement('option');
+    o.value = String(s);
+    o.textContent = s + (grid ? ' steps/s' : ' frames/s');
+    speed.appendChild(o);
+  });
+  speed.value = String(grid ? (F > 2000 ? 250 : F > 300 ? 50 : 10) : 10);
+  var playing = false, last = 0, acc = 0;
+  function tick(ts) {
+    if (!playing) return;
+    acc += (ts - last) * Number(speed.value) / 1000;
+    last = ts;
+    var n = Math.floor(acc);
+    if (n > 0) { acc -= n; setFrame(Math.min(F - 1, cur + n)); }
+    if (cur >= F - 1) { pause(); return; }
+    requestAnimationFrame(tick);
+  }
+  function play() {
+    if (playing) return;
+    if (cur >= F - 1) setFrame(0);
+    playing = true; acc = 0; last = performance.now();
+    playBtn.textContent = 'Pause';
+    document.body.setAttribute('data-playing', '1');
+    requestAnimationFrame(tick);
+  }
+  function pause() {
+    playing = false;
+    playBtn.textContent = 'Play';
+    document.body.setAttribute('data-playing', '0');
+  }
+  playBtn.addEventListener('click', function () { playing ? pause() : play(); });
+  document.getElementById('step-back').addEventListener('click', function () { pause(); setFrame(cur - 1); });
+  document.getElementById('step-forward').addEventListener('click', function () { pause(); setFrame(cur + 1); });
+  scrub.addEventListener('input', function () { pause(); setFrame(scrub.value); });
+  document.addEventListener('keydown', function (e) {
+    if (e.target && e.target.tagName === 'SELECT') return;
+    if (e.key === ' ') { e.preventDefault(); playing ? pause() : play(); }
+    else if (e.key === 'ArrowRight') { pause(); setFrame(cur + 1); }
+    else if (e.key === 'ArrowLeft') { pause(); setFrame(cur - 1); }
+  });
+
+  window.viewer = {
+    kind: D.kind,
+    frameCount: F,
+    robots: N,
+    outcome: D.outcome,
+    frame: function () { return cur; },
+    goTo: function (i) { setFrame(i); return cur; },
+    currentPositions: function () {
+      var out = [];
+      for (var i = 0; i < N; i++) out.push([pos[2 * i], pos[2 * i + 1]]);
+      return out;
+    },
+    currentClasses: function () { return D.classes[cur].split('').map(function (k) { return NAMES[k]; }); },
+    play: play,
+    pause: pause,
+    isPlaying: function () { return playing; }
+  };
+  document.body.setAttribute('data-kind', D.kind);
+  document.body.setAttribute('data-frame-count', String(F));
+  document.body.setAttribute('data-outcome', D.outcome || '');
+  setFrame(0);
+  document.body.setAttribute('data-ready', '1');
+})();
+)js";
+
+}  // namespace
+
+const std::string& view_script() {
+  static const std::string script = kViewScript;
+  return script;
+}
+
+}  // namespace swarmform
