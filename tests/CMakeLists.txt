@@ -10,3 +10,24 @@ target_compile_definitions(swarmform_tests PRIVATE
   SWARMFORM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(swarmform_tests swarmform)
 gtest_discover_tests(swarmform_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# Browser tests of the report and view pages (web/tests/*.test.mjs): node drives Debian's
+# headless chromium through playwright-core. scripts/install-deps.sh installs chromium, node
+# and web/node_modules; a missing piece makes these tests fail with the reason (no silent skip).
+find_program(SWARMFORM_NODE node)
+file(GLOB SWARMFORM_WEB_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/web/tests/*.test.mjs)
+set(SWARMFORM_WEB_TMP ${CMAKE_CURRENT_BINARY_DIR}/web-tmp)
+file(MAKE_DIRECTORY ${SWARMFORM_WEB_TMP})
+foreach(web_test ${SWARMFORM_WEB_TESTS})
+  get_filename_component(web_name ${web_test} NAME_WE)
+  if(SWARMFORM_NODE)
+    add_test(NAME web.${web_name}
+             COMMAND ${SWARMFORM_NODE} ${web_test} $<TARGET_FILE:swarmform> ${SWARMFORM_WEB_TMP}
+             WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  else()
+    add_test(NAME web.${web_name}
+             COMMAND ${CMAKE_COMMAND} -E echo "node not found: run scripts/install-deps.sh")
+    set_tests_properties(web.${web_name} PROPERTIES WILL_FAIL TRUE)
+  endif()
+  set_tests_properties(web.${web_name} PROPERTIES TIMEOUT 300 LABELS browser)
+endforeach()

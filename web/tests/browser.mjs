@@ -5,7 +5,7 @@ import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
-import { execFileSync } from 'node:child_process';
+import { execFileSync, spawnSync } from 'node:child_process';
 
 export const CHROMIUM = process.env.SWARMFORM_CHROMIUM || '/usr/bin/chromium';
 
@@ -90,4 +90,10 @@ export async function pngVariance(browser, png) {
 
 export function tempDir(base, name) {
   return mkdtempSync(join(base, name + '-'));
+}
+
+// True when this build of swarmform has the subcommand (its own --help names it in Usage).
+export function hasSubcommand(bin, name) {
+  const r = spawnSync(bin, [name, '--help'], { encoding: 'utf8' });
+  return r.status === 0 && new RegExp('Usage: \\S+ ' + name + '\\b').test(r.stdout);
 }

@@ -1,0 +1,137 @@
+// Browser tests of `swarmform view`: hand-written traces (tests/data/traces, per
+// docs/trace-format.md) and, when this build has `swarmform grid`, a trace of a real run.
+// Usage: node view.test.mjs SWARMFORM_BIN TEMP_DIR
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFileSync, readdirSync, rmSync, existsSync } from 'node:fs';
+import { join, dirname, basename } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { launch, openPage, hasSubcommand, pngVariance, runSwarmform, testArgs, tempDir } from './browser.mjs';
+
+const { bin, dir: baseDir } = testArgs();
+const here = dirname(fileURLToPath(import.meta.url));
+const traces = join(here, '..', '..', 'tests', 'data', 'traces');
+let work, chrome;
+
+before(async () => {
+  work = tempDir(baseDir, 'view');
+  chrome = await launch();
+});
+after(async () => {
+  if (chrome) await chrome.close();
+  if (work) rmSync(work, { recursive: true, force: true });
+});
+
+// What the trace file itself says, read independently of swarmform.
+function readTrace(file) {
+  const records = readFileSync(file, 'utf8').split('\n').filter((l) => l.trim()).map((l) => JSON.parse(l));
+  const header = records[0], end = records[records.length - 1];
+  if (header.kind === 'grid') {
+    const moves = records.filter((r) => r.step !== undefined);
+    return { header, end, frames: moves.length + 1, final: end.final, robots: header.start.length };
+  }
+  const frames = records.filter((r) => r.t !== undefined);
+  return { header, end, frames: frames.length, final: frames[frames.length - 1].pos, robots: header.robots };
+}
+
+const sortCells = (cells) => cells.map((c) => c.map((v) => Math.round(v * 1000) / 1000)).map((c) => c.join(',')).sort();
+
+function view(traceFile) {
+  const out = join(work, basename(traceFile, '.jsonl') + '.html');
+  runSwarmform(bin, ['view', traceFile, '--out', out]);
+  return out;
+}
+
+async function checkViewer(traceFile) {
+  const expected = readTrace(traceFile);
+  const html = view(traceFile);
+  const { page, errors, requests } = await openPage(chrome.browser, html);
+  try {
+    assert.deepEqual(errors, [], 'console errors');
+    assert.deepEqual(requests, [], 'the page fetched something');
+    const frameCount = await page.evaluate(() => window.viewer.frameCount);
+    assert.equal(frameCount, expected.frames, 'frame count equals the trace');
+    assert.equal(await page.getAttribute('body', 'data-frame-count'), String(expected.frames));
+    assert.equal(await page.evaluate(() => window.viewer.robots), expected.robots);
+    // The start frame shows the start arrangement (grid) / the first frame (continuous).
+    const first = await page.evaluate(() => window.viewer.currentPositions());
+    const start = expected.header.kind === 'grid' ? expected.header.start
+      : readFileSync(traceFile, 'utf8').split('\n').filter((l) => l.includes('"t"')).map((l) => JSON.parse(l))[0].pos;
+    assert.deepEqual(sortCells(first), sortCells(start));
+    // Scrub with the range slider to the last frame: the final arrangement.
+    await page.locator('#scrub').fill(String(expected.frames - 1));
+    assert.equal(await page.getAttribute('body', 'data-frame'), String(expected.frames - 1));
+    const last = await page.evaluate(() => window.viewer.currentPositions());
+    assert.deepEqual(sortCells(last), sortCells(expected.final), 'last frame shows the final arrangement');
+    assert.match(await page.textContent('#outcome'), new RegExp('end: ' + expected.end.end));
+    // Step buttons move one frame; goTo goes back to the start and replays correctly.
+    await page.click('#step-back');
+    assert.equal(await page.evaluate(() => window.viewer.frame()), expected.frames - 2);
+    await page.click('#step-forward');
+    assert.equal(await page.evaluate(() => window.viewer.frame()), expected.frames - 1);
+    await page.evaluate(() => window.viewer.goTo(0));
+    assert.deepEqual(sortCells(await page.evaluate(() => window.viewer.currentPositions())), sortCells(start));
+    // Play at the highest speed runs to the end and stops.
+    await page.selectOption('#speed', '1000');
+    await page.click('#play');
+    await page.waitForFunction((n) => window.viewer.frame() === n - 1 && !window.viewer.isPlaying(), expected.frames,
+                               { timeout: 20000 });
+    assert.deepEqual(sortCells(await page.evaluate(() => window.viewer.currentPositions())), sortCells(expected.final));
+    // A screenshot that is not blank: many colours and a real spread of brightness.
+    const png = await page.screenshot();
+    const stats = await pngVariance(chrome.browser, png);
+    assert.ok(stats.width > 100 && stats.height > 100, 'screenshot size');
+    assert.ok(stats.variance > 100, `screenshot luminance variance ${stats.variance} too small (blank page?)`);
+    assert.ok(stats.colours >= 8, `only ${stats.colours} colours in the screenshot`);
+    assert.deepEqual(errors, [], 'console errors after playing');
+    return { page, expected };
+  } catch (e) {
+    await page.close();
+    throw e;
+  }
+}
+
+test('grid trace: frames, scrub to the final arrangement, play, screenshot', async () => {
+  const { page } = await checkViewer(join(traces, 'grid-triangle4.jsonl'));
+  // triangle4 formed: every robot of the last frame is in a desired state.
+  assert.deepEqual(await page.evaluate(() => window.viewer.currentClasses()), ['desired', 'desired', 'desired', 'desired']);
+  // The start (a line of 4) has no desired robot: ends of a line are not desired states of the triangle.
+  await page.evaluate(() => window.viewer.goTo(0));
+  assert.ok(!(await page.evaluate(() => window.viewer.currentClasses())).includes('desired'));
+  await page.close();
+});
+
+test('continuous trace: frames, scrub to the last frame, time shown, screenshot', async () => {
+  const { page, expected } = await checkViewer(join(traces, 'continuous-triangle4.jsonl'));
+  const lastT = expected.end.time_s;
+  assert.match(await page.textContent('#frame-label'), new RegExp('t = ' + lastT.toFixed(2)));
+  assert.equal(await page.locator('circle.robot').count(), expected.robots);
+  await page.close();
+});
+
+test('a different trace gives a different page', async () => {
+  const a = readFileSync(view(join(traces, 'grid-triangle4.jsonl')), 'utf8');
+  const bFile = join(traces, 'grid-line5.jsonl');
+  const { page, expected } = await checkViewer(bFile);
+  const b = readFileSync(join(work, 'grid-line5.html'), 'utf8');
+  assert.notEqual(a, b);
+  assert.equal(expected.frames, 3);
+  assert.equal(await page.locator('circle.robot').count(), 5);
+  assert.match(await page.textContent('#frame-label'), /step 2 of 2/);
+  await page.close();
+});
+
+test('a trace of a real swarmform grid run', async (t) => {
+  if (!hasSubcommand(bin, 'grid')) {
+    t.skip('swarmform grid --trace is not in this build');
+    return;
+  }
+  const run = join(work, 'grid-run');
+  runSwarmform(bin, ['grid', 'triangle4', '--trials', '2', '--seed', '3', '--trace', '--out', run]);
+  const traceDir = join(run, 'traces');
+  assert.ok(existsSync(traceDir), 'grid --trace wrote traces/');
+  const files = readdirSync(traceDir).filter((f) => f.endsWith('.jsonl')).sort();
+  assert.ok(files.length >= 1);
+  const { page } = await checkViewer(join(traceDir, files[0]));
+  await page.close();
+});
