@@ -26,18 +26,30 @@ constexpr const char* kReportScript = R"js(
 })();
 )js";
 
+// A section whose JSON has an unexpected shape says so instead of failing the whole page.
+std::string guarded(std::string (*section)(const ReportInput&), const ReportInput& input, const char* name) {
+  try {
+    return section(input);
+  } catch (const std::exception& e) {
+    return fmt::format("<section id=\"{0}\">\n<h2>{0}</h2>\n<p class=\"unavailable\">This section could not be drawn "
+                       "from its JSON document: {1}</p>\n</section>\n",
+                       name, html_escape(e.what()));
+  }
+}
+
 }  // namespace
 
 std::string report_html(const ReportInput& input) {
   std::string body;
   body += "<h1>" + html_escape(input.title) + "</h1>\n";
   if (!input.source.empty()) body += "<p class=\"muted\">" + html_escape(input.source) + "</p>\n";
-  const std::string sections[] = {pattern_section(input), rules_section(input), proof_section(input),
-                                  uniqueness_section(input)};
+  const std::string sections[] = {guarded(pattern_section, input, "pattern"), guarded(rules_section, input, "rules"),
+                                  guarded(proof_section, input, "proof"),
+                                  guarded(uniqueness_section, input, "uniqueness")};
   const bool pattern_report = input.run.is_null() || input.rules.available();
   if (pattern_report)
     for (const auto& s : sections) body += s;
-  body += run_section(input);
+  body += guarded(run_section, input, "run");
 
   json data = {{"kind", "report"}, {"title", input.title}, {"source", input.source}};
   if (pattern_report) {

@@ -27,17 +27,16 @@ std::string rules_section(const ReportInput& input) {
   if (!input.rules.available()) return out + unavailable_note(input.rules, "rule summary") + "</section>\n";
   const json& r = input.rules.data;
   const auto layout = report_layout(input);
-  const json moves = r.contains("actions") ? r["actions"].value("moves", json::array()) : json::array();
+  const json moves = r.contains("actions") && r["actions"].is_object() ? r["actions"].value("moves", json::array()) : json::array();
 
   out += "<table id=\"rules-config\">\n";
-  if (r.contains("layout"))
-    out += fmt::format("<tr><th>sensor layout</th><td>{} ({} links)</td></tr>\n",
-                       html_escape(r["layout"].value("name", std::string("?"))),
-                       r["layout"].value("links", json::array()).size());
-  if (r.contains("actions"))
+  if (layout)
+    out += fmt::format("<tr><th>sensor layout</th><td>{} ({} links)</td></tr>\n", html_escape(layout->name()),
+                       layout->size());
+  if (r.contains("actions") && r["actions"].is_object())
     out += fmt::format("<tr><th>action space</th><td>{} ({} moves)</td></tr>\n",
                        html_escape(r["actions"].value("name", std::string("?"))), moves.size());
-  if (r.contains("behaviour"))
+  if (r.contains("behaviour") && r["behaviour"].is_object())
     out += "<tr><th>behaviour</th><td>" +
            html_escape(r.value("imported", false) ? std::string("imported rule table")
                                                   : r["behaviour"].value("description", std::string())) +

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <climits>
+#include <cmath>
 
 #include <fmt/format.h>
 
@@ -44,13 +45,13 @@ std::string cells_svg(const std::vector<Cell>& cells, const CellFigureOptions& o
     const auto c = cells[i];
     const std::string& fill = i < o.fills.size() ? o.fills[i] : o.fill;
     svg += fmt::format("<circle class=\"robot\" cx=\"{}\" cy=\"{}\" r=\"{}\" fill=\"{}\"><title>({}, {})</title></circle>\n",
-                       X(c.x) + px / 2.0, Y(c.y) + px / 2.0, px * 0.38, fill, c.x, c.y);
+                       X(c.x) + px / 2.0, Y(c.y) + px / 2.0, std::round(px * 38.0) / 100.0, fill, c.x, c.y);
   }
   for (auto c : o.marked)
     svg += fmt::format(
         "<circle class=\"marked\" cx=\"{}\" cy=\"{}\" r=\"{}\" fill=\"none\" stroke=\"#d2691e\" stroke-width=\"2.5\" "
         "stroke-dasharray=\"3 2\"><title>({}, {})</title></circle>\n",
-        X(c.x) + px / 2.0, Y(c.y) + px / 2.0, px * 0.36, c.x, c.y);
+        X(c.x) + px / 2.0, Y(c.y) + px / 2.0, std::round(px * 36.0) / 100.0, c.x, c.y);
   if (o.axes) {
     // Tick labels at every column and row when they fit, else every few.
     const int step_x = std::max(1, 16 / px + (cols > 20 ? cols / 10 : 0));
@@ -73,6 +74,8 @@ std::string cells_svg(const std::vector<Cell>& cells, const CellFigureOptions& o
 std::string state_svg(const Layout& layout, State s, const StateFigureOptions& o) {
   const int r = layout.reach(), side = 2 * r + 1, px = o.cell_px;
   const int w = side * px + 2, h = side * px + 16;
+  // Radii rounded to 0.01 px so the SVG text stays short.
+  const double r_self = std::round(px * 40.0) / 100.0, r_nb = std::round(px * 36.0) / 100.0;
   std::string svg = fmt::format(
       "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"state\" data-state=\"{}\" width=\"{}\" height=\"{}\" "
       "viewBox=\"0 0 {} {}\" font-family=\"sans-serif\" font-size=\"10\">\n",
@@ -84,7 +87,7 @@ std::string state_svg(const Layout& layout, State s, const StateFigureOptions& o
         svg += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"#fff\" stroke=\"#bbb\"/>\n", cx, cy,
                            px, px);
         svg += fmt::format("<circle class=\"self\" cx=\"{}\" cy=\"{}\" r=\"{}\" fill=\"{}\"/>\n", cx + px / 2.0,
-                           cy + px / 2.0, px * 0.4, o.robot_fill);
+                           cy + px / 2.0, r_self, o.robot_fill);
         continue;
       }
       const int k = layout.link_of({x, y});
@@ -94,7 +97,7 @@ std::string state_svg(const Layout& layout, State s, const StateFigureOptions& o
       if (s & layout.bit(k)) {
         const bool hi = (o.highlight & layout.bit(k)) != 0;
         svg += fmt::format("<circle class=\"nb\" cx=\"{}\" cy=\"{}\" r=\"{}\" fill=\"{}\"/>\n", cx + px / 2.0,
-                           cy + px / 2.0, px * 0.36, hi ? "#d2691e" : "#3b6fb6");
+                           cy + px / 2.0, r_nb, hi ? "#d2691e" : "#3b6fb6");
       }
     }
   }
