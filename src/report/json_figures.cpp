@@ -15,6 +15,11 @@ using nlohmann::json;
 
 namespace {
 
+// Long lists (e.g. every failing state of a large layout) are cut on the page; the JSON
+// data block of the page keeps them whole.
+constexpr std::size_t kMaxListedScalars = 300;
+constexpr std::size_t kMaxMatrixRows = 200;
+
 std::string lower(std::string s) {
   for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return s;
@@ -110,7 +115,9 @@ std::string json_to_html(const std::string& key, const json& value, const Figure
         for (State s : *ids) {
           if (shown++ == ctx.max_items) {
             out += fmt::format("<span class=\"muted\">… and {} more: ", ids->size() - ctx.max_items);
-            for (std::size_t i = ctx.max_items; i < ids->size(); ++i) out += fmt::format("{} ", (*ids)[i]);
+            for (std::size_t i = ctx.max_items; i < ids->size() && i < ctx.max_items + kMaxListedScalars; ++i)
+              out += fmt::format("{} ", (*ids)[i]);
+            if (ids->size() > ctx.max_items + kMaxListedScalars) out += "…";
             out += "</span>";
             break;
           }
@@ -122,21 +129,52 @@ std::string json_to_html(const std::string& key, const json& value, const Figure
       }
     }
   }
+  // A witness's character map ("drawing": rows of @ # C o . + X).
+  if ((key == "drawing" || key == "map") && value.is_string()) {
+    std::vector<std::string> rows;
+    const std::string text = value.get<std::string>();
+    for (std::size_t start = 0; start < text.size();) {
+      auto end = text.find('\n', start);
+      if (end == std::string::npos) end = text.size();
+      rows.push_back(text.substr(start, end - start));
+      start = end + 1;
+    }
+    return "<div class=\"figure\">" + char_map_svg(rows) + "</div>";
+  }
   // Matrices (e.g. the link-direction matrix D and match matrix M): a table.
   {
     const std::string k = lower(key);
     const bool matrix_key = k.find("matri") != std::string::npos || key == "D" || key == "M";
     if (matrix_key && value.is_array() && !value.empty() &&
         std::all_of(value.begin(), value.end(), [](const json& row) {
-          return row.is_array() && std::all_of(row.begin(), row.end(), [](const json& v) { return v.is_primitive(); });
+          return row.is_array() && std::all_of(row.begin(), row.end(), [](const json& v) {
+                   return v.is_primitive() || (v.is_array() && std::all_of(v.begin(), v.end(), [](const json& x) {
+                                                 return x.is_primitive();
+                                               }));
+                 });
         })) {
       std::string out = "<table class=\"matrix\">";
+      std::size_t rows = 0;
       for (const auto& row : value) {
+        if (rows++ == kMaxMatrixRows) break;
         out += "<tr>";
-        for (const auto& v : row) out += "<td class=\"num\">" + html_escape(json_scalar_text(v)) + "</td>";
+        for (const auto& v : row) {
+          std::string cell;
+          if (v.is_array())
+            for (std::size_t i = 0; i < v.size(); ++i) {
+              if (i) cell += ',';
+              cell += json_scalar_text(v[i]);
+            }
+          else
+            cell = json_scalar_text(v);
+          out += "<td class=\"num\">" + html_escape(cell) + "</td>";
+        }
         out += "</tr>";
       }
-      return out + "</table>";
+      out += "</table>";
+      if (value.size() > kMaxMatrixRows)
+        out += fmt::format("<p class=\"muted\">first {} of {} rows</p>", kMaxMatrixRows, value.size());
+      return out;
     }
   }
   // Arrangements.
@@ -164,6 +202,10 @@ std::string json_to_html(const std::string& key, const json& value, const Figure
     if (scalars) {
       std::string out;
       for (std::size_t i = 0; i < value.size(); ++i) {
+        if (i == kMaxListedScalars) {
+          out += fmt::format(" … ({} in all)", value.size());
+          break;
+        }
         if (i) out += ", ";
         out += html_escape(json_scalar_text(value[i]));
       }

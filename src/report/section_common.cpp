@@ -12,10 +12,14 @@ using nlohmann::json;
 
 std::optional<Layout> report_layout(const ReportInput& input) {
   for (const ReportPart* part : {&input.rules, &input.proof, &input.unique}) {
-    if (!part->available() || !part->data.is_object() || !part->data.contains("layout")) continue;
-    try {
-      return layout_from_json(part->data["layout"], "report");
-    } catch (const InputError&) {
+    if (!part->available() || !part->data.is_object()) continue;
+    // The layout itself, or inside the rules configuration (rules_config_json).
+    for (const json* holder : {&part->data, part->data.contains("rules") ? &part->data["rules"] : nullptr}) {
+      if (!holder || !holder->is_object() || !holder->contains("layout")) continue;
+      try {
+        return layout_from_json((*holder)["layout"], "report");
+      } catch (const InputError&) {
+      }
     }
   }
   return std::nullopt;

@@ -38,19 +38,30 @@ std::string uniqueness_section(const ReportInput& input) {
     if (v.is_array() || (v.is_object() && !v.empty())) structured.push_back(k);
   std::vector<std::string> skip_all = skip;
   skip_all.insert(skip_all.end(), structured.begin(), structured.end());
+  bool said = false;
   for (const char* k : {"outcome", "result", "verdict"})
-    if (u.contains(k) && u[k].is_string())
+    if (!said && u.contains(k) && u[k].is_string()) {
       out += fmt::format("<p id=\"unique-outcome\" class=\"{}\">{}</p>\n",
                          u[k].get<std::string>().find("unique") != std::string::npos ? "holds" : "fails",
                          html_escape(u[k].get<std::string>()));
+      said = true;
+    }
+  if (!said && u.contains("complete") && u["complete"].is_boolean() && !u["complete"].get<bool>())
+    out += "<p id=\"unique-outcome\" class=\"notneeded\">The search stopped before it finished: the counts are lower "
+           "bounds and the outcome is not known.</p>\n";
   out += "<div id=\"unique-fields\">" + fields_table(u, skip_all) + "</div>\n";
 
   bool drew_counter = false;
   for (const auto& k : structured) {
     if (!is_counter_key(k)) continue;
     const json& list = u[k];
-    out += fmt::format("<h3>{} ({})</h3>\n<div id=\"counter-examples\" data-count=\"{}\">\n", html_escape(k),
-                       list.is_array() ? list.size() : 0, list.is_array() ? list.size() : 0);
+    const std::size_t listed = list.is_array() ? list.size() : 0;
+    const auto total = u.value("counter_examples_total", static_cast<std::uint64_t>(listed));
+    const std::string heading = k == "counter_examples" ? std::string("Counter-examples") : k;
+    out += fmt::format("<h3>{}: {} arrangement{} other than the desired pattern{}</h3>\n"
+                       "<div id=\"counter-examples\" data-count=\"{}\" data-total=\"{}\">\n",
+                       html_escape(heading), total, total == 1 ? "" : "s",
+                       total > listed ? fmt::format(" ({} listed)", listed) : std::string(), listed, total);
     out += json_to_html(k, list, ctx);
     out += "</div>\n";
     drew_counter = true;

@@ -107,6 +107,47 @@ std::string state_svg(const Layout& layout, State s, const StateFigureOptions& o
   return svg;
 }
 
+std::string char_map_svg(const std::vector<std::string>& rows, int px) {
+  std::size_t cols = 0;
+  for (const auto& r : rows) cols = std::max(cols, r.size());
+  const int w = static_cast<int>(cols) * px + 2, h = static_cast<int>(rows.size()) * px + 2;
+  std::string svg = fmt::format(
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"charmap\" width=\"{}\" height=\"{}\" viewBox=\"0 0 {} {}\" "
+      "font-family=\"monospace\" font-size=\"{}\">\n",
+      w, h, w, h, px * 0.7);
+  const double r = std::round(px * 36.0) / 100.0;
+  for (std::size_t y = 0; y < rows.size(); ++y)
+    for (std::size_t x = 0; x < rows[y].size(); ++x) {
+      const char c = rows[y][x];
+      if (c == ' ') continue;
+      const double cx = 1 + static_cast<double>(x) * px, cy = 1 + static_cast<double>(y) * px;
+      const double mx = cx + px / 2.0, my = cy + px / 2.0;
+      const char* bg = c == 'X' ? "#fde0dc" : c == '+' ? "#e3f4e1" : "#eee";
+      svg += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\" stroke=\"#bbb\"/>", cx, cy, px, px, bg);
+      switch (c) {
+        case '.': break;
+        case '@': svg += fmt::format("<circle class=\"self\" cx=\"{}\" cy=\"{}\" r=\"{}\" fill=\"#222\"/>", mx, my, r); break;
+        case '#': svg += fmt::format("<circle class=\"nb\" cx=\"{}\" cy=\"{}\" r=\"{}\" fill=\"#3b6fb6\"/>", mx, my, r); break;
+        case 'C': svg += fmt::format("<circle class=\"clique\" cx=\"{}\" cy=\"{}\" r=\"{}\" fill=\"#d2691e\"/>", mx, my, r); break;
+        case 'o':
+          svg += fmt::format("<circle cx=\"{}\" cy=\"{}\" r=\"{}\" fill=\"#a9c4ea\" stroke=\"#3b6fb6\" stroke-dasharray=\"2 1\"/>",
+                             mx, my, r);
+          break;
+        case '+': svg += fmt::format("<circle cx=\"{}\" cy=\"{}\" r=\"{}\" fill=\"#2e9d4a\"/>", mx, my, r / 3); break;
+        case 'X':
+          svg += fmt::format("<path class=\"unreached\" d=\"M{} {}L{} {}M{} {}L{} {}\" stroke=\"#b3261e\" stroke-width=\"2\"/>",
+                             mx - r / 1.5, my - r / 1.5, mx + r / 1.5, my + r / 1.5, mx - r / 1.5, my + r / 1.5,
+                             mx + r / 1.5, my - r / 1.5);
+          break;
+        default:
+          svg += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>", mx, my + px * 0.25,
+                             html_escape(std::string(1, c)));
+      }
+      svg += "\n";
+    }
+  return svg + "</svg>\n";
+}
+
 std::vector<Cell> cells_from_ascii(const std::vector<std::string>& rows) {
   std::vector<Cell> cells;
   const int n = static_cast<int>(rows.size());

@@ -32,6 +32,12 @@ struct StateFigureOptions {
 // grey square per sensed empty cell, nothing where the layout does not sense.
 std::string state_svg(const Layout& layout, State s, const StateFigureOptions& options = {});
 
+// A character map of cells (a proof witness's drawing, North row first) drawn as a grid:
+// '@' the robot, '#' a neighbour, 'C' a clique robot, 'o' a robot outside the view, '.' an
+// empty cell, '+' a reached cell, 'X' an unreachable cell, ' ' nothing; any other character
+// is written in its cell.
+std::string char_map_svg(const std::vector<std::string>& rows, int cell_px = 16);
+
 // Parses ASCII rows ('#', 'X', 'x', 'o', '@' a robot; anything else empty; first row North) into
 // cells with y = 0 on the last row.
 std::vector<Cell> cells_from_ascii(const std::vector<std::string>& rows);
