@@ -7,6 +7,8 @@
 #include <fmt/format.h>
 
 #include "report/html_page.hpp"
+#include "report/json_read.hpp"
+#include "report/svg_cells.hpp"
 #include "report/view_script.hpp"
 
 namespace swarmform {
@@ -33,6 +35,21 @@ json view_data(const Trace& t, const TraceClasses& classes) {
   d["seed"] = t.header.value("seed", json(nullptr));
   d["pattern"] = t.header.value("pattern", json::array());
   double minx = 1e300, maxx = -1e300, miny = 1e300, maxy = -1e300;
+  // The largest width and height of the swarm in any one frame (the follow camera's size).
+  double extent_x = 0, extent_y = 0;
+  auto frame_extent = [&](const auto& points) {
+    double a = 1e300, b = -1e300, c = 1e300, e = -1e300;
+    for (const auto& p : points) {
+      a = std::min(a, static_cast<double>(p[0]));
+      b = std::max(b, static_cast<double>(p[0]));
+      c = std::min(c, static_cast<double>(p[1]));
+      e = std::max(e, static_cast<double>(p[1]));
+    }
+    if (!points.empty()) {
+      extent_x = std::max(extent_x, b - a);
+      extent_y = std::max(extent_y, e - c);
+    }
+  };
   auto extend = [&](double x, double y) {
     minx = std::min(minx, x);
     maxx = std::max(maxx, x);
@@ -52,6 +69,14 @@ json view_data(const Trace& t, const TraceClasses& classes) {
       extend(m.to.x, m.to.y);
     }
     d["grid"] = {{"start", start}, {"moves", moves}};
+    // Frame extents, replaying the moves (each move changes one robot).
+    std::vector<std::array<int, 2>> now;
+    for (auto c : t.start) now.push_back({c.x, c.y});
+    frame_extent(now);
+    for (const auto& m : t.moves) {
+      now[m.robot] = {m.to.x, m.to.y};
+      frame_extent(now);
+    }
   } else {
     json times = json::array(), pos = json::array(), acting = json::array();
     for (const auto& f : t.frames) {
@@ -63,6 +88,7 @@ json view_data(const Trace& t, const TraceClasses& classes) {
         extend(p[0], p[1]);
       }
       pos.push_back(flat);
+      frame_extent(f.pos);
       std::string a(t.robots, '0');
       for (std::size_t i = 0; i < f.acting.size(); ++i) a[i] = f.acting[i] ? '1' : '0';
       acting.push_back(a);
@@ -71,6 +97,7 @@ json view_data(const Trace& t, const TraceClasses& classes) {
                        {"frameInterval", t.header.value("frame_interval_s", json(nullptr))}};
   }
   d["bounds"] = {minx, miny, maxx, maxy};
+  d["extent"] = {extent_x, extent_y};
   return d;
 }
 
@@ -86,10 +113,21 @@ std::string view_html(const Trace& t, const TraceClasses& classes) {
 <button id="step-back" type="button" title="previous frame">&#9664; step</button>
 <button id="step-forward" type="button" title="next frame">step &#9654;</button>
 <label>speed <select id="speed"></select></label>
+<label title="keep the swarm in view when it wanders far"><input id="follow" type="checkbox"> follow the swarm</label>
 <input id="scrub" type="range" min="0" value="0" step="1" aria-label="frame">
 <span id="frame-label"></span>
 </div>
-<div id="stage"></div>
+<div id="panels"><div id="stage"></div>
+)html";
+  // The target pattern, drawn from the header, beside the scene.
+  if (auto cells = cells_from_json(t.header.value("pattern", nlohmann::json::array())); cells && !cells->empty()) {
+    CellFigureOptions co;
+    co.title = "target pattern";
+    co.cell_px = cells->size() > 40 ? 12 : 20;
+    co.fill = "#2e9d4a";
+    body += "<div class=\"figure\" id=\"target-pattern\">" + cells_svg(*cells, co) + "</div>\n";
+  }
+  body += R"html(</div>
 <div id="legend"></div>
 <p id="outcome"></p>
 )html";
@@ -97,6 +135,7 @@ std::string view_html(const Trace& t, const TraceClasses& classes) {
 #controls { display: flex; flex-wrap: wrap; gap: 0.5em; align-items: center; margin: 0.5em 0; }
 #scrub { flex: 1 1 300px; }
 #frame-label { font-variant-numeric: tabular-nums; min-width: 14em; }
+#panels { display: flex; flex-wrap: wrap; gap: 1em; align-items: flex-start; }
 #stage svg { border: 1px solid #ccc; background: #fff; max-width: 100%; height: auto; }
 #legend span { margin-right: 1.2em; }
 #legend i { display: inline-block; width: 0.9em; height: 0.9em; border-radius: 50%; margin-right: 0.3em; vertical-align: -0.1em; }

@@ -28,49 +28,87 @@ constexpr const char* kViewScript = R"js(
     for (var i = 0; i < steps.length; i++) if (raw <= steps[i] * mag) return steps[i] * mag;
     return 10 * mag;
   }
-  function fmt(v) { return Math.abs(v - Math.round(v)) < 1e-9 ? String(Math.round(v)) : v.toFixed(2); }
+  function fmt(v) { return Math.abs(v - Math.round(v)) < 1e-9 ? String(Math.round(v)) : String(parseFloat(v.toFixed(2))); }
 
-  // Geometry: North up; grid cells are unit squares centred on integer coordinates.
+  // Geometry: North up; grid cells are unit squares centred on integer coordinates. The
+  // camera shows every frame at once, or (follow mode, for swarms that wander far) a window
+  // the size of the swarm's largest extent that follows the swarm's bounding box.
   var b = D.bounds, pad = grid ? 1 : 0.8;
-  var x0 = b[0] - pad, x1 = b[2] + pad, y0 = b[1] - pad, y1 = b[3] + pad;
-  var scale = Math.max(4, Math.min(grid ? 48 : 90, 720 / Math.max(x1 - x0, y1 - y0)));
+  var full = [b[0] - pad, b[1] - pad, b[2] + pad, b[3] + pad];
+  var win = [D.extent[0] + 2 * pad + (grid ? 4 : 2), D.extent[1] + 2 * pad + (grid ? 4 : 2)];
+  var followUseful = (full[2] - full[0]) > 1.5 * win[0] || (full[3] - full[1]) > 1.5 * win[1];
+  var follow = followUseful;
+  var x0, x1, y0, y1, scale, W, H;
   var left = 56, top = 12, right = 12, bottom = 46;
-  var W = left + (x1 - x0) * scale + right, H = top + (y1 - y0) * scale + bottom;
   function sx(x) { return left + (x - x0) * scale; }
   function sy(y) { return top + (y1 - y) * scale; }
 
-  var svg = el('svg', { width: W, height: H, viewBox: '0 0 ' + W + ' ' + H, id: 'scene',
-                        'font-family': 'sans-serif', 'font-size': 11 });
-  el('rect', { x: left, y: top, width: (x1 - x0) * scale, height: (y1 - y0) * scale, fill: '#fbfbfb', stroke: '#999' }, svg);
+  var svg = el('svg', { id: 'scene', 'font-family': 'sans-serif', 'font-size': 11 });
+  var frame = el('rect', { fill: '#fbfbfb', stroke: '#999' }, svg);
   var gridLines = el('g', { stroke: '#e3e3e3' }, svg);
-  if (grid) {
-    for (var gx = Math.ceil(x0 - 0.5) + 0.5; gx < x1; gx += 1)
-      el('line', { x1: sx(gx), y1: sy(y0), x2: sx(gx), y2: sy(y1) }, gridLines);
-    for (var gy = Math.ceil(y0 - 0.5) + 0.5; gy < y1; gy += 1)
-      el('line', { x1: sx(x0), y1: sy(gy), x2: sx(x1), y2: sy(gy) }, gridLines);
-  }
-  // Axes with tick labels and titles.
   var axes = el('g', { fill: '#444' }, svg);
-  var stepX = grid ? Math.max(1, Math.round(niceStep(x1 - x0, 10))) : niceStep(x1 - x0, 8);
-  var stepY = grid ? Math.max(1, Math.round(niceStep(y1 - y0, 10))) : niceStep(y1 - y0, 8);
-  for (var tx = Math.ceil(x0 / stepX) * stepX; tx <= x1; tx += stepX) {
-    el('line', { x1: sx(tx), y1: sy(y0), x2: sx(tx), y2: sy(y0) + 4, stroke: '#444' }, axes);
-    el('text', { x: sx(tx), y: sy(y0) + 16, 'text-anchor': 'middle' }, axes).textContent = fmt(tx);
-  }
-  for (var ty = Math.ceil(y0 / stepY) * stepY; ty <= y1; ty += stepY) {
-    el('line', { x1: sx(x0) - 4, y1: sy(ty), x2: sx(x0), y2: sy(ty), stroke: '#444' }, axes);
-    el('text', { x: sx(x0) - 7, y: sy(ty) + 4, 'text-anchor': 'end' }, axes).textContent = fmt(ty);
-  }
-  el('text', { x: (sx(x0) + sx(x1)) / 2, y: H - 8, 'text-anchor': 'middle', id: 'x-axis-title' }, axes).textContent =
-    grid ? 'x (cells, East)' : 'x (m, East)';
-  el('text', { transform: 'translate(14,' + (sy(y0) + sy(y1)) / 2 + ') rotate(-90)', 'text-anchor': 'middle',
-               id: 'y-axis-title' }, axes).textContent = grid ? 'y (cells, North)' : 'y (m, North)';
-
   var robotsG = el('g', { id: 'robots' }, svg);
-  var radius = grid ? 0.38 * scale : Math.max(4, 0.18 * scale);
+
+  function drawBackground() {
+    while (gridLines.firstChild) gridLines.removeChild(gridLines.firstChild);
+    while (axes.firstChild) axes.removeChild(axes.firstChild);
+    if (grid) {
+      for (var gx = Math.ceil(x0 - 0.5) + 0.5; gx < x1; gx += 1)
+        el('line', { x1: sx(gx), y1: sy(y0), x2: sx(gx), y2: sy(y1) }, gridLines);
+      for (var gy = Math.ceil(y0 - 0.5) + 0.5; gy < y1; gy += 1)
+        el('line', { x1: sx(x0), y1: sy(gy), x2: sx(x1), y2: sy(gy) }, gridLines);
+    }
+    // Axes with tick labels and titles.
+    var stepX = grid ? Math.max(1, Math.round(niceStep(x1 - x0, 10))) : niceStep(x1 - x0, 8);
+    var stepY = grid ? Math.max(1, Math.round(niceStep(y1 - y0, 10))) : niceStep(y1 - y0, 8);
+    for (var tx = Math.ceil(x0 / stepX) * stepX; tx <= x1; tx += stepX) {
+      el('line', { x1: sx(tx), y1: sy(y0), x2: sx(tx), y2: sy(y0) + 4, stroke: '#444' }, axes);
+      el('text', { x: sx(tx), y: sy(y0) + 16, 'text-anchor': 'middle', class: 'xtick' }, axes).textContent = fmt(tx);
+    }
+    for (var ty = Math.ceil(y0 / stepY) * stepY; ty <= y1; ty += stepY) {
+      el('line', { x1: sx(x0) - 4, y1: sy(ty), x2: sx(x0), y2: sy(ty), stroke: '#444' }, axes);
+      el('text', { x: sx(x0) - 7, y: sy(ty) + 4, 'text-anchor': 'end', class: 'ytick' }, axes).textContent = fmt(ty);
+    }
+    el('text', { x: (sx(x0) + sx(x1)) / 2, y: H - 8, 'text-anchor': 'middle', id: 'x-axis-title' }, axes).textContent =
+      grid ? 'x (cells, East)' : 'x (m, East)';
+    el('text', { transform: 'translate(14,' + (sy(y0) + sy(y1)) / 2 + ') rotate(-90)', 'text-anchor': 'middle',
+                 id: 'y-axis-title' }, axes).textContent = grid ? 'y (cells, North)' : 'y (m, North)';
+  }
+  // Sets the camera to [cx0, cy0, cx1, cy1]; a new size also resizes the picture.
+  function setCamera(c) {
+    var resized = x0 === undefined || Math.abs((c[2] - c[0]) - (x1 - x0)) > 1e-9 || Math.abs((c[3] - c[1]) - (y1 - y0)) > 1e-9;
+    x0 = c[0]; y0 = c[1]; x1 = c[2]; y1 = c[3];
+    if (resized) {
+      scale = Math.max(4, Math.min(grid ? 48 : 90, 720 / Math.max(x1 - x0, y1 - y0)));
+      W = left + (x1 - x0) * scale + right;
+      H = top + (y1 - y0) * scale + bottom;
+      svg.setAttribute('width', W);
+      svg.setAttribute('height', H);
+      svg.setAttribute('viewBox', '0 0 ' + W + ' ' + H);
+      frame.setAttribute('x', left);
+      frame.setAttribute('y', top);
+      frame.setAttribute('width', (x1 - x0) * scale);
+      frame.setAttribute('height', (y1 - y0) * scale);
+      var radius = grid ? 0.38 * scale : Math.max(4, 0.18 * scale);
+      for (var i = 0; i < circles.length; i++) circles[i].setAttribute('r', radius);
+    }
+    drawBackground();
+  }
+  // The follow camera: centred on the swarm's bounding box (whole cells for grid traces).
+  function followCamera() {
+    var mx = Infinity, Mx = -Infinity, my = Infinity, My = -Infinity;
+    for (var i = 0; i < N; i++) {
+      mx = Math.min(mx, pos[2 * i]); Mx = Math.max(Mx, pos[2 * i]);
+      my = Math.min(my, pos[2 * i + 1]); My = Math.max(My, pos[2 * i + 1]);
+    }
+    var cx = (mx + Mx) / 2, cy = (my + My) / 2;
+    if (grid) { cx = Math.round(cx); cy = Math.round(cy); }
+    return [cx - win[0] / 2, cy - win[1] / 2, cx + win[0] / 2, cy + win[1] / 2];
+  }
+
   var circles = [], titles = [];
   for (var i = 0; i < N; i++) {
-    var c = el('circle', { r: radius, 'data-robot': i, class: 'robot', stroke: '#222', 'stroke-width': 1 }, robotsG);
+    var c = el('circle', { 'data-robot': i, class: 'robot', stroke: '#222', 'stroke-width': 1 }, robotsG);
     titles.push(el('title', {}, c));
     circles.push(c);
   }
@@ -99,6 +137,12 @@ constexpr const char* kViewScript = R"js(
   scrub.max = String(F - 1);
 
   function render() {
+    if (follow) {
+      var cam = followCamera();
+      if (cam[0] !== x0 || cam[1] !== y0 || cam[2] !== x1 || cam[3] !== y1) setCamera(cam);
+    } else if (x0 !== full[0] || y0 !== full[1] || x1 !== full[2] || y1 !== full[3]) {
+      setCamera(full);
+    }
     var cls = D.classes[cur], acting = grid ? null : D.continuous.acting[cur];
     var counts = { d: 0, b: 0, a: 0, n: 0 };
     for (var i = 0; i < N; i++) {
@@ -134,6 +178,10 @@ constexpr const char* kViewScript = R"js(
   outcome.textContent = endText;
 
   // Playback: `speed` frames per second of wall time.
+  var followBox = document.getElementById('follow');
+  followBox.checked = follow;
+  followBox.disabled = !followUseful;
+  followBox.addEventListener('change', function () { follow = followBox.checked; render(); });
   var speed = document.getElementById('speed'), playBtn = document.getElementById('play');
   SPEEDS.forEach(function (s) {
     var o = document.createElement('option');
@@ -191,7 +239,8 @@ constexpr const char* kViewScript = R"js(
     currentClasses: function () { return D.classes[cur].split('').map(function (k) { return NAMES[k]; }); },
     play: play,
     pause: pause,
-    isPlaying: function () { return playing; }
+    isPlaying: function () { return playing; },
+    following: function () { return follow; }
   };
   document.body.setAttribute('data-kind', D.kind);
   document.body.setAttribute('data-frame-count', String(F));

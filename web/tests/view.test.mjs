@@ -3,7 +3,7 @@
 // Usage: node view.test.mjs SWARMFORM_BIN TEMP_DIR
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { readFileSync, readdirSync, rmSync, existsSync } from 'node:fs';
+import { readFileSync, readdirSync, rmSync, existsSync, writeFileSync } from 'node:fs';
 import { join, dirname, basename } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { launch, openPage, hasSubcommand, pngVariance, runSwarmform, testArgs, tempDir } from './browser.mjs';
@@ -105,7 +105,7 @@ test('continuous trace: frames, scrub to the last frame, time shown, screenshot'
   const { page, expected } = await checkViewer(join(traces, 'continuous-triangle4.jsonl'));
   const lastT = expected.end.time_s;
   assert.match(await page.textContent('#frame-label'), new RegExp('t = ' + lastT.toFixed(2)));
-  assert.equal(await page.locator('circle.robot').count(), expected.robots);
+  assert.equal(await page.locator('#scene circle.robot').count(), expected.robots);
   await page.close();
 });
 
@@ -116,7 +116,7 @@ test('a different trace gives a different page', async () => {
   const b = readFileSync(join(work, 'grid-line5.html'), 'utf8');
   assert.notEqual(a, b);
   assert.equal(expected.frames, 3);
-  assert.equal(await page.locator('circle.robot').count(), 5);
+  assert.equal(await page.locator('#scene circle.robot').count(), 5);
   assert.match(await page.textContent('#frame-label'), /step 2 of 2/);
   await page.close();
 });
@@ -133,5 +133,49 @@ test('a trace of a real swarmform grid run', async (t) => {
   const files = readdirSync(traceDir).filter((f) => f.endsWith('.jsonl')).sort();
   assert.ok(files.length >= 1);
   const { page } = await checkViewer(join(traceDir, files[0]));
+  await page.close();
+});
+
+test('follow camera keeps a wandering swarm in view', async () => {
+  // Two robots leapfrogging East for 40 cells: the swarm is 2 cells wide, its path 40.
+  const lines = [JSON.stringify({ kind: 'grid', version: 1, trial: 0, seed: 0, pattern: [[0, 0], [1, 0]], layout: 'moore',
+                                  behaviour: 'baseline', start: [[0, 0], [1, 0]] })];
+  const pos = [[0, 0], [1, 0]];
+  let step = 0, west = 0;
+  for (let k = 0; k < 40; k++) {
+    const [x] = pos[west];
+    lines.push(JSON.stringify({ step: ++step, robot: west, from: [x, 0], to: [x + 1, 1], action: 1 }));
+    lines.push(JSON.stringify({ step: ++step, robot: west, from: [x + 1, 1], to: [x + 2, 0], action: 3 }));
+    pos[west] = [x + 2, 0];
+    west = 1 - west;
+  }
+  lines.push(JSON.stringify({ end: 'formed', steps: step, final: pos }));
+  const file = join(work, 'leapfrog.jsonl');
+  writeFileSync(file, lines.join('\n') + '\n');
+  const { page, errors } = await openPage(chrome.browser, view(file));
+  assert.deepEqual(errors, []);
+  assert.equal(await page.evaluate(() => window.viewer.following()), true);
+  for (let f = 0; f < step + 1; f += 7) {
+    await page.evaluate((i) => window.viewer.goTo(i), f);
+    const inside = await page.evaluate(() => {
+      const r = document.querySelector('#scene > rect').getBBox();
+      return Array.from(document.querySelectorAll('#scene circle.robot')).every((c) => {
+        const x = Number(c.getAttribute('cx')), y = Number(c.getAttribute('cy'));
+        return x > r.x && x < r.x + r.width && y > r.y && y < r.y + r.height;
+      });
+    });
+    assert.ok(inside, `a robot is outside the picture at frame ${f}`);
+  }
+  // Following shows a window around the swarm: at the last frame x = 0 is out of the picture,
+  // and the robots are drawn larger than when the whole path (x = 0 .. 41) is shown.
+  await page.evaluate((i) => window.viewer.goTo(i), step);
+  const ticks = async () => page.$$eval('#scene text.xtick', (t) => t.map((e) => e.textContent));
+  const radius = async () => Number(await page.getAttribute('#scene circle.robot', 'r'));
+  assert.ok(!(await ticks()).includes('0'), 'x = 0 is still shown while following');
+  const rFollow = await radius();
+  await page.uncheck('#follow');
+  assert.equal(await page.evaluate(() => window.viewer.following()), false);
+  assert.ok((await ticks()).includes('0'));
+  assert.ok(rFollow > 1.5 * (await radius()), 'the follow window is not smaller than the whole path');
   await page.close();
 });
