@@ -25,7 +25,8 @@ json behaviour_json(const Behaviour& b, const Layout& layout) {
           {"no_repeat", b.no_repeat},
           {"max_neighbours", b.max_neighbours ? json(*b.max_neighbours) : json(nullptr)},
           {"require_cardinal", b.require_cardinal},
-          {"exempt", exempt_states(b, layout)},
+          // The exemption list only means something while require-cardinal is on.
+          {"exempt", b.require_cardinal ? json(exempt_states(b, layout)) : json(nullptr)},
           {"description", b.describe(layout)}};
 }
 
