@@ -69,6 +69,12 @@ json read_run_directory(const fs::path& dir) {
   std::sort(others.begin(), others.end());
   for (const auto& n : others) figures.push_back({{"file", n}, {"svg", inline_svg(read_file(dir / n))}});
   run["figures"] = figures;
+  std::size_t traces = 0;
+  std::error_code ec;
+  if (fs::is_directory(dir / "traces", ec))
+    for (const auto& e : fs::directory_iterator(dir / "traces"))
+      if (e.path().extension() == ".jsonl") ++traces;
+  run["traces"] = traces;
   return run;
 }
 

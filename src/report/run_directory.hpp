@@ -9,7 +9,7 @@ namespace swarmform {
 
 // {"dir", "manifest", "summary" (null when missing: an unfinished batch),
 //  "trials": {"header": [...], "rows": [[...], ...]},
-//  "figures": [{"file": "steps.svg", "svg": "<svg ...>"}, ...]}
+//  "figures": [{"file": "steps.svg", "svg": "<svg ...>"}, ...], "traces": number of traces/*.jsonl}
 // Throws InputError when the directory has no readable manifest.json.
 nlohmann::json read_run_directory(const std::filesystem::path& dir);
 // True when `path` is a directory holding a manifest.json.

@@ -143,7 +143,13 @@ std::string run_section(const ReportInput& input) {
   if (t["rows"].size() > kTrialRowsShown)
     out += fmt::format("<p class=\"muted\">First {} of {} trials shown; trials.csv holds them all.</p>\n",
                        kTrialRowsShown, t["rows"].size());
-  out += "</details>\n</section>\n";
+  out += "</details>\n";
+  if (run.value("traces", 0) > 0)
+    out += fmt::format("<p>{} trial trace{} in <code>traces/</code>: animate one with "
+                       "<code>swarmform view {}/traces/trial-0.jsonl</code>.</p>\n",
+                       run["traces"].get<std::size_t>(), run["traces"].get<std::size_t>() == 1 ? "" : "s",
+                       html_escape(run.value("dir", std::string("DIR"))));
+  out += "</section>\n";
   return out;
 }
 
