@@ -62,12 +62,15 @@ std::string rules_section(const ReportInput& input) {
 
   const json blocked = r.value("blocked", json::array());
   if (!blocked.empty()) {
-    out += fmt::format("<h3>Blocked states ({}{})</h3>\n<div class=\"figures\" id=\"blocked-states\">\n",
-                       blocked.size(), r.value("table_truncated", false) ? ", list truncated" : "");
+    const std::uint64_t total =
+        r.contains("counts") ? r["counts"].value("blocked", std::uint64_t{blocked.size()}) : std::uint64_t{blocked.size()};
+    out += fmt::format("<h3>Blocked states ({}{})</h3>\n<div class=\"figures\" id=\"blocked-states\">\n", total,
+                       total > blocked.size() ? fmt::format("; the first {} are listed in the data", blocked.size())
+                                              : std::string());
     std::size_t shown = 0;
     for (const auto& id : blocked) {
       if (shown++ == 96) {
-        out += fmt::format("<div class=\"muted\">… and {} more</div>\n", blocked.size() - 96);
+        out += fmt::format("<div class=\"muted\">… and {} more</div>\n", total - 96);
         break;
       }
       if (layout) {
@@ -83,9 +86,10 @@ std::string rules_section(const ReportInput& input) {
 
   const json table = r.value("state_actions", json::array());
   out += fmt::format(
-      "<details id=\"state-action-table\"><summary>State-action table: {} states with at least one action</summary>\n"
+      "<details id=\"state-action-table\"><summary>State-action table: {} states with at least one action{}</summary>\n"
       "<table>\n<tr><th class=\"num\">id</th><th>state</th><th>actions</th></tr>\n",
-      table.size());
+      r.contains("counts") ? r["counts"].value("active", std::uint64_t{table.size()}) : std::uint64_t{table.size()},
+      r.value("table_truncated", false) ? fmt::format(" (the first {} listed)", table.size()) : std::string());
   std::size_t drawn = 0;
   for (const auto& row : table) {
     const State s = row.at("id").get<State>();
