@@ -244,6 +244,14 @@ TEST(ReportPage, RunDirectoryOfAFakeBatch) {
   EXPECT_EQ(count_of(html.substr(t, html.find("</table>", t) - t), "<tr>"), 13u);
   // The pattern of the configuration is drawn.
   EXPECT_NE(html.find("data-robots=\"4\""), std::string::npos);
+  // A pattern report with the run added: both on one page, the run's tables once.
+  const auto r = run_cli("report triangle4 --run " + dir.string() + " --out " + (dir / "both.html").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto both = slurp(dir / "both.html");
+  EXPECT_NE(both.find("id=\"desired-states\""), std::string::npos);
+  EXPECT_EQ(count_of(both, "<table id=\"outcomes\">"), 1u);
+  EXPECT_NE(both.find("MARKER-HISTOGRAM"), std::string::npos);
+  EXPECT_EQ(run_cli("report triangle4 --run /nonexistent --out " + (dir / "x.html").string()).exit_code, 2);
   // Without steps.svg the report draws a histogram from trials.csv itself.
   std::filesystem::remove(dir / "steps.svg");
   const auto html2 = report_html(run_report_input(dir));

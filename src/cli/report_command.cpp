@@ -21,6 +21,7 @@ struct ReportArgs {
   std::string out = "report.html";
   RuleOptions rules;
   std::string proof_json, unique_json;
+  std::vector<std::string> runs;
 };
 
 nlohmann::json read_json_file(const std::string& path, const std::string& what) {
@@ -54,6 +55,10 @@ void run_report(const ReportArgs& args, CommandContext& context) {
     options.pattern_file = pattern.source;
     input = pattern_report_input(args.rules.build_rules(pattern.pattern), pattern.pattern, options);
   }
+  for (const auto& dir : args.runs) {
+    if (!is_run_directory(dir)) throw InputError(fmt::format("--run {}: not a run directory (no manifest.json)", dir));
+    input.runs.push_back(read_run_directory(dir));
+  }
   // Documents given on the command line replace what this build computes.
   if (!args.proof_json.empty()) input.proof.data = read_json_file(args.proof_json, "proof JSON");
   if (!args.unique_json.empty()) input.unique.data = read_json_file(args.unique_json, "uniqueness JSON");
@@ -77,6 +82,8 @@ void register_report_command(CLI::App& app, CommandContext& context) {
                   "Show this proof document (swarmform prove --format json) instead of computing one");
   cmd->add_option("--unique-json", args->unique_json,
                   "Show this uniqueness document (swarmform unique --format json) instead of computing one");
+  cmd->add_option("--run", args->runs,
+                  "Add a grid/sim run directory of this pattern to a pattern report (repeat for several)");
   cmd->callback([args, &context] { run_report(*args, context); });
 }
 

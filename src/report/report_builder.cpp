@@ -23,8 +23,8 @@ ReportInput pattern_report_input(const RuleSet& rules, const Pattern& pattern, c
 
 ReportInput run_report_input(const std::filesystem::path& dir) {
   ReportInput in;
-  in.run = read_run_directory(dir);
-  const auto& m = in.run["manifest"];
+  in.runs.push_back(read_run_directory(dir));
+  const auto& m = in.runs.back()["manifest"];
   in.title = fmt::format("swarmform report: {} run", m.value("command", std::string("?")));
   in.source = dir.string();
   return in;

@@ -3,6 +3,7 @@
 // uniqueness search, run directory). The section renderers draw whatever these hold; a part
 // whose producer is missing carries the reason instead, and the page says so.
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -20,7 +21,9 @@ struct ReportInput {
   ReportPart rules;    // rules_summary_json
   ReportPart proof;    // `swarmform prove --format json`
   ReportPart unique;   // `swarmform unique --format json`
-  nlohmann::json run;  // read_run_directory(); null for a pattern report
+  // Run directories (read_run_directory): one for a run report; a pattern report may add the
+  // runs of its pattern (e.g. the main job's grid batch).
+  std::vector<nlohmann::json> runs;
 };
 
 }  // namespace swarmform

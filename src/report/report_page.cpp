@@ -46,7 +46,7 @@ std::string report_html(const ReportInput& input) {
   const std::string sections[] = {guarded(pattern_section, input, "pattern"), guarded(rules_section, input, "rules"),
                                   guarded(proof_section, input, "proof"),
                                   guarded(uniqueness_section, input, "uniqueness")};
-  const bool pattern_report = input.run.is_null() || input.rules.available();
+  const bool pattern_report = input.runs.empty() || input.rules.available();
   if (pattern_report)
     for (const auto& s : sections) body += s;
   body += guarded(run_section, input, "run");
@@ -57,13 +57,15 @@ std::string report_html(const ReportInput& input) {
     data["proof"] = part_json(input.proof);
     data["unique"] = part_json(input.unique);
   }
-  if (!input.run.is_null()) {
-    json run = input.run;
-    // The figures are on the page already; the data block lists their files only.
-    json files = json::array();
-    for (const auto& f : run.value("figures", json::array())) files.push_back(f["file"]);
-    run["figures"] = files;
-    data["run"] = run;
+  if (!input.runs.empty()) {
+    data["runs"] = json::array();
+    for (json run : input.runs) {
+      // The figures are on the page already; the data block lists their files only.
+      json files = json::array();
+      for (const auto& f : run.value("figures", json::array())) files.push_back(f["file"]);
+      run["figures"] = files;
+      data["runs"].push_back(run);
+    }
   }
   body += "<footer class=\"muted\"><p>Written by swarmform " SWARMFORM_VERSION
           " from the data embedded in this page (script#swarmform-data).</p></footer>\n";

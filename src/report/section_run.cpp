@@ -24,19 +24,19 @@ std::string stat_cell(const json& d, const char* key) {
   return "<td class=\"num\">" + html_escape(json_scalar_text(d[key])) + "</td>";
 }
 
-std::string summary_tables(const json& s) {
+std::string summary_tables(const json& s, const std::string& sfx) {
   std::string out;
   const std::string measure = s.value("measure", std::string("measure"));
   const auto trials = s.value("trials", std::size_t{0});
-  out += fmt::format("<h3>Outcomes</h3>\n<table id=\"outcomes\">\n<tr><th>outcome</th><th class=\"num\">trials</th>"
-                     "<th class=\"num\">share</th></tr>\n");
+  out += fmt::format("<h3>Outcomes</h3>\n<table id=\"outcomes{}\">\n<tr><th>outcome</th><th class=\"num\">trials</th>"
+                     "<th class=\"num\">share</th></tr>\n", sfx);
   if (s.contains("outcomes"))
     for (auto& [k, v] : s["outcomes"].items())
       out += fmt::format("<tr data-outcome=\"{0}\"><td>{0}</td><td class=\"num\">{1}</td><td class=\"num\">{2:.1f}%</td></tr>\n",
                          html_escape(k), v.get<std::size_t>(),
                          trials ? 100.0 * v.get<double>() / static_cast<double>(trials) : 0.0);
   out += fmt::format("<tr><th>all</th><th class=\"num\">{}</th><th></th></tr>\n</table>\n", trials);
-  out += fmt::format("<h3>Distribution of {}</h3>\n<table id=\"distribution\">\n<tr><th>trials</th>", html_escape(measure));
+  out += fmt::format("<h3>Distribution of {}</h3>\n<table id=\"distribution{}\">\n<tr><th>trials</th>", html_escape(measure), sfx);
   const char* cols[] = {"count", "mean", "std_dev", "std_error", "min", "q1", "median", "q3", "p95", "max"};
   const char* labels[] = {"n", "mean", "std dev", "std error", "min", "Q1", "median", "Q3", "p95", "max"};
   for (auto l : labels) out += fmt::format("<th class=\"num\">{}</th>", l);
@@ -72,18 +72,17 @@ std::vector<double> measure_values(const json& trials, const std::string& measur
   return v;
 }
 
-}  // namespace
-
-std::string run_section(const ReportInput& input) {
-  if (input.run.is_null()) return {};
-  const json& run = input.run;
+// One run directory; `n` (0, 1, ...) suffixes the element ids after the first run.
+std::string run_block(const json& run, std::size_t n) {
+  const std::string sfx = n == 0 ? std::string() : fmt::format("-{}", n + 1);
   const json& m = run["manifest"];
-  std::string out = "<section id=\"run\">\n<h2>Run</h2>\n";
+  std::string out = fmt::format("<section id=\"run{}\" class=\"run\">\n<h2>Run: swarmform {}</h2>\n", sfx,
+                                html_escape(m.value("command", std::string("?"))));
   out += fmt::format("<p>Run directory <code>{}</code>: <code>swarmform {}</code>, {} trials, master seed {}.</p>\n",
                      html_escape(run.value("dir", std::string())), html_escape(m.value("command", std::string("?"))),
                      m.value("trials", 0), m.contains("master_seed") ? m["master_seed"].dump() : "?");
   out += "<h3>Configuration</h3>\n";
-  out += "<div id=\"manifest\">" + fields_table(m, {"configuration"}) + "</div>\n";
+  out += "<div id=\"manifest" + sfx + "\">" + fields_table(m, {"configuration"}) + "</div>\n";
   if (m.contains("configuration")) {
     const json& c = m["configuration"];
     // The pattern, when the configuration carries it as cells or ASCII rows.
@@ -93,16 +92,16 @@ std::string run_section(const ReportInput& input) {
         co.title = "desired pattern";
         out += "<div class=\"figure\">" + cells_svg(*cells, co) + "</div>\n";
       }
-    out += "<div id=\"configuration\">" + fields_table(c) + "</div>\n";
+    out += "<div id=\"configuration" + sfx + "\">" + fields_table(c) + "</div>\n";
   }
 
   out += "<h3>Summary</h3>\n";
   if (run["summary"].is_null())
     out += "<p class=\"unavailable\">No summary.json: the batch has not finished (resume it with --resume).</p>\n";
   else
-    out += summary_tables(run["summary"]);
+    out += summary_tables(run["summary"], sfx);
 
-  out += "<h3>Figures</h3>\n<div class=\"figures\" id=\"run-figures\">\n";
+  out += "<h3>Figures</h3>\n<div class=\"figures\" id=\"run-figures" + sfx + "\">\n";
   const json figures = run.value("figures", json::array());
   for (const auto& f : figures)
     out += "<div class=\"figure\" data-file=\"" + html_escape(f["file"].get<std::string>()) + "\">" +
@@ -124,13 +123,13 @@ std::string run_section(const ReportInput& input) {
   out += "</div>\n";
 
   const json& t = run["trials"];
-  out += fmt::format("<h3>Trials ({})</h3>\n<details id=\"trials\" {}><summary>trial table</summary>\n<table>\n<tr>",
-                     t["rows"].size(), t["rows"].size() <= 200 ? "open" : "");
+  out += fmt::format("<h3>Trials ({})</h3>\n<details id=\"trials{}\" {}><summary>trial table</summary>\n<table>\n<tr>",
+                     t["rows"].size(), sfx, t["rows"].size() <= 200 ? "open" : "");
   for (const auto& h : t["header"]) out += "<th>" + html_escape(h.get<std::string>()) + "</th>";
   out += "</tr>\n";
-  std::size_t n = 0;
+  std::size_t shown = 0;
   for (const auto& row : t["rows"]) {
-    if (n++ == kTrialRowsShown) break;
+    if (shown++ == kTrialRowsShown) break;
     out += "<tr>";
     for (const auto& c : row) {
       std::string cell = c.get<std::string>();
@@ -150,6 +149,14 @@ std::string run_section(const ReportInput& input) {
                        run["traces"].get<std::size_t>(), run["traces"].get<std::size_t>() == 1 ? "" : "s",
                        html_escape(run.value("dir", std::string("DIR"))));
   out += "</section>\n";
+  return out;
+}
+
+}  // namespace
+
+std::string run_section(const ReportInput& input) {
+  std::string out;
+  for (std::size_t n = 0; n < input.runs.size(); ++n) out += run_block(input.runs[n], n);
   return out;
 }
 
