@@ -1,0 +1,439 @@
+#include "unique/arrangement_search.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <bit>
+#include <chrono>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+#include "sim/runner/progress.hpp"
+
+namespace swarmform {
+
+namespace {
+
+// What the search knows about a grid cell.
+constexpr std::uint8_t kUnknown = 0, kOccupied = 1, kEmpty = 2;
+// Layouts up to this many links get a table from (known-occupied, known-empty) links to
+// the static states that agree with them: 4^|L| index entries.
+constexpr int kMaxTableLinks = 10;
+// Work is split into at least this many subtrees (independent of --threads, so that the
+// order of the arrangements is the same for any thread count).
+constexpr std::size_t kTargetTasks = 256;
+// A static set this small is also kept as a sorted list for the generic candidate scan.
+constexpr std::uint64_t kMaxListedStates = std::uint64_t{1} << 20;
+
+// One decision of the search: the robot on `cell` takes local state `state`, and the
+// reverse-only cells (cells that see it but that it does not see) are occupied as `reverse`.
+struct Decision {
+  int cell = 0;
+  State state = 0;
+  State reverse = 0;
+};
+
+// Everything the searchers share, read-only.
+struct SearchPlan {
+  int links = 0;
+  State full = 0;
+  int reverse_links = 0;          // offsets -l with l in L and -l not in L
+  std::vector<int> delta;         // grid index delta per layout link, then per reverse offset
+  std::size_t robots = 0;
+  int width = 0, height = 0, x_min = 0, y_min = 0;
+  int origin = 0;
+  std::vector<std::uint8_t> initial;
+  const StaticSet* statics = nullptr;
+  bool table = false;
+  std::vector<std::uint32_t> table_start;  // index (O << L) | E, size 4^L + 1
+  std::vector<State> table_states;         // each range sorted by (popcount, id)
+  bool has_list = false;
+  std::vector<State> list;
+  std::vector<int> desired_cells;          // grid indices of the desired pattern, or empty
+
+  Cell cell_of(int index) const { return {index % width + x_min, index / width + y_min}; }
+  int index_of(Cell c) const { return (c.y - y_min) * width + (c.x - x_min); }
+};
+
+std::uint64_t binomial_sum(int n, int r) {
+  // sum_{k=0..r} C(n,k), saturating.
+  std::uint64_t total = 0, c = 1;
+  for (int k = 0; k <= r && k <= n; ++k) {
+    total += c;
+    if (total > (std::uint64_t{1} << 62)) return total;
+    c = c * static_cast<std::uint64_t>(n - k) / static_cast<std::uint64_t>(k + 1);
+  }
+  return total;
+}
+
+SearchPlan make_plan(const Layout& layout, const StaticSet& statics, std::size_t robots, const Pattern* desired) {
+  SearchPlan p;
+  p.links = layout.size();
+  p.full = layout.full_mask();
+  p.robots = robots;
+  p.statics = &statics;
+  std::vector<Offset> look = layout.offsets();
+  for (auto o : layout.offsets())
+    if (!layout.contains(-o)) look.push_back(-o);
+  p.reverse_links = static_cast<int>(look.size()) - p.links;
+
+  // The first robot is the row-major first cell (northernmost, then westernmost) at the
+  // origin; every robot is within (N-1)*reach of it, and at or after it in row-major order.
+  const int reach = layout.reach();
+  const int span = static_cast<int>(robots - 1) * reach;
+  p.x_min = -span - reach;
+  p.y_min = -span - reach;
+  p.width = 2 * (span + reach) + 1;
+  p.height = span + 2 * reach + 1;
+  for (auto o : look) p.delta.push_back(o.y * p.width + o.x);
+  p.initial.assign(static_cast<std::size_t>(p.width) * static_cast<std::size_t>(p.height), kEmpty);
+  for (int y = -span; y <= 0; ++y)
+    for (int x = -span; x <= span; ++x)
+      if (y < 0 || x >= 0) p.initial[static_cast<std::size_t>(p.index_of({x, y}))] = kUnknown;
+  p.origin = p.index_of({0, 0});
+  p.initial[static_cast<std::size_t>(p.origin)] = kOccupied;
+
+  std::vector<State> by_size = statics.list();
+  if (p.links <= kMaxTableLinks) {
+    std::stable_sort(by_size.begin(), by_size.end(),
+                     [](State a, State b) { return std::popcount(a) < std::popcount(b); });
+    const std::size_t index_count = std::size_t{1} << (2 * p.links);
+    std::vector<std::uint32_t> count(index_count + 1, 0);
+    auto for_each_index = [&](State s, auto&& f) {
+      const State outside = p.full & ~s;
+      for (State o = s;; o = (o - 1) & s) {
+        for (State e = outside;; e = (e - 1) & outside) {
+          f(static_cast<std::size_t>((o << p.links) | e));
+          if (e == 0) break;
+        }
+        if (o == 0) break;
+      }
+    };
+    for (State s : by_size) for_each_index(s, [&](std::size_t i) { ++count[i + 1]; });
+    for (std::size_t i = 0; i < index_count; ++i) count[i + 1] += count[i];
+    p.table_start = count;
+    p.table_states.resize(count[index_count]);
+    for (State s : by_size) for_each_index(s, [&](std::size_t i) { p.table_states[count[i]++] = s; });
+    p.table = true;
+  } else if (statics.size() <= kMaxListedStates) {
+    p.list = std::move(by_size);
+    p.has_list = true;
+  }
+
+  if (desired && desired->size() == robots) {
+    const Cell first = desired->cells().front();
+    for (auto c : desired->cells()) p.desired_cells.push_back(p.index_of(c - first));
+  }
+  return p;
+}
+
+struct TaskResult {
+  std::uint64_t count = 0;
+  std::uint64_t nodes = 0;
+  bool desired_found = false;
+  std::vector<Pattern> kept;
+};
+
+class Searcher {
+ public:
+  explicit Searcher(const SearchPlan& plan) : p_(plan), buffers_(plan.robots + 2) { reset(); }
+
+  // Every decision path of length `depth` (or shorter, ending in a complete arrangement).
+  std::vector<std::vector<Decision>> collect(std::size_t depth) {
+    reset();
+    std::vector<std::vector<Decision>> tasks;
+    tasks_ = &tasks;
+    collect_depth_ = depth;
+    dfs();
+    tasks_ = nullptr;
+    return tasks;
+  }
+
+  void run(const std::vector<Decision>& prefix, std::size_t max_kept, TaskResult& out) {
+    reset();
+    for (const Decision& d : prefix) {
+      const auto it = std::find(frontier_.begin(), frontier_.end(), d.cell);
+      remove_frontier(static_cast<std::size_t>(it - frontier_.begin()));
+      apply(d);
+    }
+    out_ = &out;
+    max_kept_ = max_kept;
+    dfs();
+    out_ = nullptr;
+  }
+
+ private:
+  void reset() {
+    grid_ = p_.initial;
+    trail_.clear();
+    frontier_.assign(1, p_.origin);
+    placed_.assign(1, p_.origin);
+    path_.clear();
+  }
+
+  void masks(int cell, State& occupied, State& empty) const {
+    occupied = empty = 0;
+    const std::uint8_t* g = grid_.data() + cell;
+    for (int k = 0; k < p_.links; ++k) {
+      const std::uint8_t st = g[p_.delta[static_cast<std::size_t>(k)]];
+      const State bit = State{1} << (p_.links - 1 - k);
+      if (st == kOccupied) occupied |= bit;
+      else if (st == kEmpty) empty |= bit;
+    }
+  }
+
+  bool exists_candidate(State occupied, State empty, std::size_t remaining) const {
+    const State free = p_.full & ~(occupied | empty);
+    for (State sub = free;; sub = (sub - 1) & free) {
+      if (static_cast<std::size_t>(std::popcount(sub)) <= remaining && p_.statics->contains(occupied | sub))
+        return true;
+      if (sub == 0) return false;
+    }
+  }
+
+  void generic_candidates(State occupied, State empty, std::size_t remaining, std::vector<State>& out) const {
+    out.clear();
+    const State free = p_.full & ~(occupied | empty);
+    const int f = std::popcount(free);
+    const int r = static_cast<int>(std::min<std::size_t>(remaining, static_cast<std::size_t>(f)));
+    if (p_.has_list && p_.list.size() < binomial_sum(f, r)) {
+      for (State s : p_.list)
+        if ((s & occupied) == occupied && !(s & empty) &&
+            static_cast<std::size_t>(std::popcount(s & ~occupied)) <= remaining)
+          out.push_back(s);
+      return;
+    }
+    State position[64];
+    int n = 0;
+    for (State m = free; m; m &= m - 1) position[n++] = m & (~m + 1);
+    for (int k = 0; k <= r; ++k) {
+      // Every k-subset of the free links (Gosper's hack over n positions).
+      if (k == 0) {
+        if (p_.statics->contains(occupied)) out.push_back(occupied);
+        continue;
+      }
+      const std::uint64_t limit = std::uint64_t{1} << n;
+      for (std::uint64_t comb = (std::uint64_t{1} << k) - 1; comb < limit;) {
+        State s = occupied;
+        for (std::uint64_t c = comb; c; c &= c - 1) s |= position[std::countr_zero(c)];
+        if (p_.statics->contains(s)) out.push_back(s);
+        const std::uint64_t low = comb & (~comb + 1);
+        const std::uint64_t ripple = comb + low;
+        comb = ripple | (((comb ^ ripple) >> 2) / low);
+      }
+    }
+  }
+
+  void remove_frontier(std::size_t pos) {
+    frontier_[pos] = frontier_.back();
+    frontier_.pop_back();
+  }
+  void restore_frontier(std::size_t pos, int cell) {
+    if (pos == frontier_.size()) {
+      frontier_.push_back(cell);
+    } else {
+      frontier_.push_back(frontier_[pos]);
+      frontier_[pos] = cell;
+    }
+  }
+
+  void set_cell(int index, bool occupied) {
+    std::uint8_t& st = grid_[static_cast<std::size_t>(index)];
+    if (st != kUnknown) return;  // already known, and the decision agrees with it
+    st = occupied ? kOccupied : kEmpty;
+    trail_.push_back(index);
+    if (occupied) {
+      frontier_.push_back(index);
+      placed_.push_back(index);
+    }
+  }
+
+  void apply(const Decision& d) {
+    for (int k = 0; k < p_.links; ++k)
+      set_cell(d.cell + p_.delta[static_cast<std::size_t>(k)], (d.state >> (p_.links - 1 - k)) & 1);
+    for (int i = 0; i < p_.reverse_links; ++i)
+      set_cell(d.cell + p_.delta[static_cast<std::size_t>(p_.links + i)], (d.reverse >> i) & 1);
+  }
+
+  void undo(std::size_t trail_mark, std::size_t frontier_mark, std::size_t placed_mark) {
+    while (trail_.size() > trail_mark) {
+      grid_[static_cast<std::size_t>(trail_.back())] = kUnknown;
+      trail_.pop_back();
+    }
+    frontier_.resize(frontier_mark);
+    placed_.resize(placed_mark);
+  }
+
+  void leaf() {
+    TaskResult& out = *out_;
+    ++out.count;
+    if (!p_.desired_cells.empty() &&
+        std::all_of(p_.desired_cells.begin(), p_.desired_cells.end(),
+                    [&](int i) { return grid_[static_cast<std::size_t>(i)] == kOccupied; }))
+      out.desired_found = true;
+    if (out.kept.size() < max_kept_) {
+      std::vector<Cell> cells;
+      cells.reserve(placed_.size());
+      for (int i : placed_) cells.push_back(p_.cell_of(i));
+      out.kept.emplace_back(std::move(cells));
+    }
+  }
+
+  // Tries the decision (cell, s) with every consistent occupancy of the reverse-only cells.
+  void branch(int cell, State s, std::size_t new_cells, std::size_t remaining) {
+    State rev_occupied = 0, rev_unknown = 0;
+    for (int i = 0; i < p_.reverse_links; ++i) {
+      const std::uint8_t st = grid_[static_cast<std::size_t>(cell + p_.delta[static_cast<std::size_t>(p_.links + i)])];
+      if (st == kOccupied) rev_occupied |= State{1} << i;
+      else if (st == kUnknown) rev_unknown |= State{1} << i;
+    }
+    for (State sub = rev_unknown;; sub = (sub - 1) & rev_unknown) {
+      if (new_cells + static_cast<std::size_t>(std::popcount(sub)) <= remaining) {
+        const Decision d{cell, s, rev_occupied | sub};
+        const std::size_t tm = trail_.size(), fm = frontier_.size(), pm = placed_.size();
+        apply(d);
+        path_.push_back(d);
+        dfs();
+        path_.pop_back();
+        undo(tm, fm, pm);
+      }
+      if (sub == 0) break;
+    }
+  }
+
+  void dfs() {
+    if (frontier_.empty()) {
+      if (placed_.size() == p_.robots) {
+        if (tasks_) tasks_->push_back(path_);
+        else leaf();
+      }
+      return;
+    }
+    if (tasks_ && path_.size() == collect_depth_) {
+      tasks_->push_back(path_);
+      return;
+    }
+    if (out_) ++out_->nodes;
+    const std::size_t remaining = p_.robots - placed_.size();
+
+    // Decide the most constrained robot first; a robot with no consistent static state
+    // ends this branch at once.
+    std::size_t best = 0;
+    State best_o = 0, best_e = 0;
+    std::uint64_t best_score = ~std::uint64_t{0};
+    for (std::size_t i = 0; i < frontier_.size(); ++i) {
+      State o, e;
+      masks(frontier_[i], o, e);
+      std::uint64_t score;
+      if (p_.table) {
+        const std::size_t idx = static_cast<std::size_t>((o << p_.links) | e);
+        const std::uint32_t b = p_.table_start[idx], en = p_.table_start[idx + 1];
+        if (b == en || static_cast<std::size_t>(std::popcount(p_.table_states[b]) - std::popcount(o)) > remaining)
+          return;
+        score = en - b;
+      } else {
+        score = static_cast<std::uint64_t>(std::popcount(p_.full & ~(o | e)));
+        if (score <= 6 && !exists_candidate(o, e, remaining)) return;
+      }
+      if (score < best_score) {
+        best_score = score;
+        best = i;
+        best_o = o;
+        best_e = e;
+        if (score <= 1) break;
+      }
+    }
+    const int cell = frontier_[best];
+    remove_frontier(best);
+    const int occupied_count = std::popcount(best_o);
+    if (p_.table) {
+      const std::size_t idx = static_cast<std::size_t>((best_o << p_.links) | best_e);
+      const std::uint32_t b = p_.table_start[idx], en = p_.table_start[idx + 1];
+      for (std::uint32_t j = b; j < en; ++j) {
+        const State s = p_.table_states[j];
+        const std::size_t new_cells = static_cast<std::size_t>(std::popcount(s) - occupied_count);
+        if (new_cells > remaining) break;  // ranges are sorted by size
+        branch(cell, s, new_cells, remaining);
+      }
+    } else {
+      std::vector<State>& candidates = buffers_[path_.size()];
+      generic_candidates(best_o, best_e, remaining, candidates);
+      for (State s : candidates)
+        branch(cell, s, static_cast<std::size_t>(std::popcount(s) - occupied_count), remaining);
+    }
+    restore_frontier(best, cell);
+  }
+
+  const SearchPlan& p_;
+  std::vector<std::uint8_t> grid_;
+  std::vector<int> trail_, frontier_, placed_;
+  std::vector<Decision> path_;
+  std::vector<std::vector<State>> buffers_;
+  std::vector<std::vector<Decision>>* tasks_ = nullptr;
+  std::size_t collect_depth_ = 0;
+  TaskResult* out_ = nullptr;
+  std::size_t max_kept_ = 0;
+};
+
+}  // namespace
+
+ArrangementSearchResult search_arrangements(const Layout& layout, const StaticSet& statics, std::size_t robots,
+                                            const Pattern* desired, const ArrangementSearchOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  if (robots < 2)
+    throw InputError(fmt::format("unique: the number of robots must be at least 2 (got {})", robots));
+  if (robots > 1024) throw InputError(fmt::format("unique: at most 1024 robots (got {})", robots));
+  if (statics.links() != layout.size())
+    throw InputError(fmt::format("unique: the static set is for {} links but layout {} has {}", statics.links(),
+                                 layout.name(), layout.size()));
+  const SearchPlan plan = make_plan(layout, statics, robots, desired);
+
+  // Split the tree into subtrees: the shallowest depth that gives kTargetTasks of them.
+  std::vector<std::vector<Decision>> tasks;
+  {
+    Searcher splitter(plan);
+    for (std::size_t depth = 1; depth <= robots; ++depth) {
+      tasks = splitter.collect(depth);
+      if (tasks.size() >= kTargetTasks) break;
+    }
+  }
+
+  std::vector<TaskResult> results(tasks.size());
+  Progress progress("unique", tasks.size(), !options.progress);
+  std::atomic<std::size_t> next{0};
+  std::atomic<std::uint64_t> found{0};
+  auto worker = [&] {
+    Searcher searcher(plan);
+    for (std::size_t t; (t = next.fetch_add(1)) < tasks.size();) {
+      searcher.run(tasks[t], options.max_kept, results[t]);
+      const auto total = found.fetch_add(results[t].count) + results[t].count;
+      progress.advance(1, fmt::format("{} arrangements", total));
+    }
+  };
+  const int threads = std::max(1, std::min<int>(options.threads, static_cast<int>(std::max<std::size_t>(1, tasks.size()))));
+  if (threads == 1) {
+    worker();
+  } else {
+    std::vector<std::thread> pool;
+    for (int i = 0; i < threads; ++i) pool.emplace_back(worker);
+    for (auto& th : pool) th.join();
+  }
+  progress.finish();
+
+  ArrangementSearchResult result;
+  result.tasks = tasks.size();
+  for (auto& r : results) {
+    result.count += r.count;
+    result.nodes += r.nodes;
+    result.desired_found = result.desired_found || r.desired_found;
+    for (auto& pattern : r.kept) {
+      if (result.arrangements.size() >= options.max_kept) break;
+      result.arrangements.push_back(std::move(pattern));
+    }
+  }
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace swarmform

@@ -1,0 +1,37 @@
+#pragma once
+// The exact search behind `swarmform unique` (SPEC 7): every connected arrangement of N
+// robots in which every robot's local state lies in a static set, each exactly once up to
+// translation. Depth-first, driven by the local states themselves (docs/unique.md).
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <vector>
+
+#include "core/layout.hpp"
+#include "core/pattern.hpp"
+#include "unique/static_set.hpp"
+
+namespace swarmform {
+
+struct ArrangementSearchOptions {
+  int threads = 1;
+  std::size_t max_kept = std::numeric_limits<std::size_t>::max();
+  bool progress = false;
+};
+
+struct ArrangementSearchResult {
+  std::uint64_t count = 0;              // every arrangement found (incl. the desired one)
+  std::vector<Pattern> arrangements;    // the first max_kept, in a fixed (thread-independent) order
+  bool desired_found = false;
+  std::uint64_t nodes = 0;              // search nodes visited (one per robot whose state was chosen)
+  std::size_t tasks = 0;                // independent subtrees the work was split into
+  double seconds = 0;
+};
+
+// `desired` may be null (nothing to compare against). Robots must be >= 2 (InputError);
+// any layout of at most StaticSet::kMaxLinks links, symmetric or not.
+ArrangementSearchResult search_arrangements(const Layout& layout, const StaticSet& statics, std::size_t robots,
+                                            const Pattern* desired, const ArrangementSearchOptions& options);
+
+}  // namespace swarmform

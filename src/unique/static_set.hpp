@@ -1,0 +1,47 @@
+#pragma once
+// A set of local states treated as static (SPEC 7's S_static), stored as a bitset keyed by
+// state id so that layouts with millions of static states (moore:2) stay cheap to query.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/layout.hpp"
+#include "core/state.hpp"
+#include "rules/rule_set.hpp"
+
+namespace swarmform {
+
+class StaticSet {
+ public:
+  // Largest layout a bitset is kept for (2^26 bits = 8 MiB).
+  static constexpr int kMaxLinks = 26;
+
+  // S_static of the rule set: every state s with actions_of(s) == 0 (desired or blocked).
+  static StaticSet from_rules(const RuleSet& rules);
+  // A user's own set; an id outside 1 .. 2^|L|-1 is an InputError naming it.
+  static StaticSet from_ids(const Layout& layout, const std::vector<State>& ids);
+  // Every state of S: the search then counts fixed polyplets.
+  static StaticSet all(const Layout& layout);
+
+  int links() const { return links_; }
+  bool contains(State s) const { return s != 0 && s <= full_ && ((bits_[s >> 6] >> (s & 63)) & 1u); }
+  std::uint64_t size() const { return size_; }
+  bool is_all() const { return size_ == full_; }
+  // The ids in ascending order (may be large: size() entries).
+  std::vector<State> list() const;
+
+ private:
+  explicit StaticSet(int links);
+  void insert(State s);
+
+  int links_ = 0;
+  State full_ = 0;
+  std::uint64_t size_ = 0;
+  std::vector<std::uint64_t> bits_;
+};
+
+// Reads state ids separated by commas, spaces or newlines; '#' or ';' starts a comment
+// that runs to the end of the line. `source` names the text in errors.
+std::vector<State> parse_state_id_list(const std::string& text, const std::string& source);
+
+}  // namespace swarmform

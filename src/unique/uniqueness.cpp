@@ -1,0 +1,61 @@
+#include "unique/uniqueness.hpp"
+
+#include "core/error.hpp"
+#include "unique/arrangement_search.hpp"
+
+namespace swarmform {
+
+const char* to_string(UniqueOutcome o) {
+  switch (o) {
+    case UniqueOutcome::no_pattern: return "no pattern possible";
+    case UniqueOutcome::only_undesired: return "only undesired patterns";
+    case UniqueOutcome::desired_with_others: return "desired pattern possible (with others)";
+    case UniqueOutcome::desired_unique: return "desired pattern possible and unique";
+  }
+  return "?";
+}
+
+const char* outcome_id(UniqueOutcome o) {
+  switch (o) {
+    case UniqueOutcome::no_pattern: return "no_pattern";
+    case UniqueOutcome::only_undesired: return "only_undesired";
+    case UniqueOutcome::desired_with_others: return "desired_with_others";
+    case UniqueOutcome::desired_unique: return "desired_unique";
+  }
+  return "?";
+}
+
+UniqueOutcome classify_outcome(std::uint64_t count, bool desired_found) {
+  if (count == 0) return UniqueOutcome::no_pattern;
+  if (!desired_found) return UniqueOutcome::only_undesired;
+  return count == 1 ? UniqueOutcome::desired_unique : UniqueOutcome::desired_with_others;
+}
+
+UniqueSearchResult check_uniqueness(const Layout& layout, const StaticSet& statics, const Pattern* desired,
+                                    const UniqueSearchOptions& options) {
+  std::size_t robots = options.robots;
+  if (robots == 0) {
+    if (!desired) throw InputError("unique: give the number of robots (-n N) when there is no desired pattern");
+    robots = desired->size();
+  }
+  ArrangementSearchOptions search;
+  search.threads = options.threads;
+  search.max_kept = options.max_kept;
+  search.progress = options.progress;
+  auto found = search_arrangements(layout, statics, robots, desired, search);
+  UniqueSearchResult result;
+  result.count = found.count;
+  result.arrangements = std::move(found.arrangements);
+  result.desired_found = found.desired_found;
+  result.outcome = classify_outcome(result.count, result.desired_found);
+  result.seconds = found.seconds;
+  result.nodes = found.nodes;
+  return result;
+}
+
+UniqueSearchResult check_uniqueness(const RuleSet& rules, const Pattern& desired, const UniqueSearchOptions& options) {
+  const StaticSet statics = StaticSet::from_rules(rules);
+  return check_uniqueness(rules.layout(), statics, &desired, options);
+}
+
+}  // namespace swarmform

@@ -1,0 +1,47 @@
+#pragma once
+// Is the desired pattern the only arrangement in which every robot is static? (SPEC 7,
+// the paper's section 5.) The four outcomes and the entry points of `swarmform unique`.
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "core/pattern.hpp"
+#include "rules/rule_set.hpp"
+#include "unique/static_set.hpp"
+
+namespace swarmform {
+
+enum class UniqueOutcome { no_pattern, only_undesired, desired_with_others, desired_unique };
+// The paper's wording: "no pattern possible", "only undesired patterns",
+// "desired pattern possible (with others)", "desired pattern possible and unique".
+const char* to_string(UniqueOutcome);
+// A short identifier for JSON: "no_pattern", "only_undesired", ...
+const char* outcome_id(UniqueOutcome);
+
+struct UniqueSearchOptions {
+  std::size_t robots = 0;  // N (0: the desired pattern's size)
+  int threads = 1;
+  std::size_t max_kept = std::numeric_limits<std::size_t>::max();  // arrangements stored; count is always exact
+  bool progress = false;   // progress on stderr
+};
+
+struct UniqueSearchResult {
+  std::uint64_t count = 0;            // every arrangement found (incl. the desired one)
+  std::vector<Pattern> arrangements;  // up to max_kept, deterministic order
+  bool desired_found = false;
+  UniqueOutcome outcome = UniqueOutcome::no_pattern;
+  double seconds = 0;
+  std::uint64_t nodes = 0;  // search nodes (robots whose state was chosen)
+};
+
+UniqueOutcome classify_outcome(std::uint64_t count, bool desired_found);
+
+// S_static of the rule set (actions_of(s) == 0), N robots, compared against `desired`.
+UniqueSearchResult check_uniqueness(const RuleSet& rules, const Pattern& desired, const UniqueSearchOptions& options);
+// The same search on an explicit static set. `desired` may be null: nothing is compared and
+// the outcome is no_pattern or only_undesired (options.robots must then be set).
+UniqueSearchResult check_uniqueness(const Layout& layout, const StaticSet& statics, const Pattern* desired,
+                                    const UniqueSearchOptions& options);
+
+}  // namespace swarmform
