@@ -145,10 +145,14 @@ class Searcher {
     std::vector<std::vector<Decision>> tasks;
     tasks_ = &tasks;
     collect_depth_ = depth;
+    nodes_ = 0;
     dfs();
     tasks_ = nullptr;
     return tasks;
   }
+
+  // Nodes expanded by the last collect() or run().
+  std::uint64_t nodes() const { return nodes_; }
 
   void run(const std::vector<Decision>& prefix, std::size_t max_kept, TaskResult& out) {
     reset();
@@ -159,7 +163,9 @@ class Searcher {
     }
     out_ = &out;
     max_kept_ = max_kept;
+    nodes_ = 0;
     dfs();
+    out.nodes += nodes_;
     out_ = nullptr;
   }
 
@@ -314,7 +320,7 @@ class Searcher {
       tasks_->push_back(path_);
       return;
     }
-    if (out_) ++out_->nodes;
+    ++nodes_;
     const std::size_t remaining = p_.robots - placed_.size();
 
     // Decide the most constrained robot first; a robot with no consistent static state
@@ -374,6 +380,7 @@ class Searcher {
   std::size_t collect_depth_ = 0;
   TaskResult* out_ = nullptr;
   std::size_t max_kept_ = 0;
+  std::uint64_t nodes_ = 0;
 };
 
 }  // namespace
@@ -390,11 +397,14 @@ ArrangementSearchResult search_arrangements(const Layout& layout, const StaticSe
   const SearchPlan plan = make_plan(layout, statics, robots, desired);
 
   // Split the tree into subtrees: the shallowest depth that gives kTargetTasks of them.
+  // The nodes above that depth are counted once, from the last split.
   std::vector<std::vector<Decision>> tasks;
+  std::uint64_t split_nodes = 0;
   {
     Searcher splitter(plan);
     for (std::size_t depth = 1; depth <= robots; ++depth) {
       tasks = splitter.collect(depth);
+      split_nodes = splitter.nodes();
       if (tasks.size() >= kTargetTasks) break;
     }
   }
@@ -423,6 +433,7 @@ ArrangementSearchResult search_arrangements(const Layout& layout, const StaticSe
 
   ArrangementSearchResult result;
   result.tasks = tasks.size();
+  result.nodes = split_nodes;
   for (auto& r : results) {
     result.count += r.count;
     result.nodes += r.nodes;

@@ -1,0 +1,148 @@
+// swarmform unique: every arrangement of N static robots, and whether the desired pattern
+// is the only one (SPEC 7, issue 3).
+#include <algorithm>
+#include <filesystem>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "cli/command.hpp"
+#include "cli/rule_options.hpp"
+#include "core/error.hpp"
+#include "unique/match_matrices.hpp"
+#include "unique/unique_report.hpp"
+#include "unique/uniqueness.hpp"
+
+namespace swarmform::cli {
+
+namespace {
+
+struct UniqueArgs {
+  std::string pattern;
+  RuleOptions rules;
+  long long robots = 0;
+  int threads = 1;
+  std::string static_states;
+  bool all_static = false;
+  bool matrices = false;
+  bool quiet = false;
+  std::string format = "text";
+  std::size_t show = 5;
+  std::size_t max_listed = 100000;
+};
+
+// "3,28,96", "@FILE", or the path of a file of ids.
+std::vector<State> read_static_ids(const std::string& spec) {
+  if (spec.starts_with("@")) {
+    const std::string path = spec.substr(1);
+    return parse_state_id_list(read_text_file(path, "static-state file"), path);
+  }
+  const bool id_list = !spec.empty() && std::all_of(spec.begin(), spec.end(), [](char c) {
+    return (c >= '0' && c <= '9') || c == ',' || c == ' ';
+  });
+  if (id_list) return parse_state_id_list(spec, "--static-states");
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(spec, ec)) return parse_state_id_list(read_text_file(spec, "static-state file"), spec);
+  throw InputError(fmt::format("--static-states: '{}' is neither a list of state ids (e.g. 3,28,96) nor a file", spec));
+}
+
+void run_unique(const UniqueArgs& args, CommandContext& context) {
+  if (args.all_static && !args.static_states.empty())
+    throw InputError("unique: give --static-states or --all-static, not both");
+  const bool own_set = args.all_static || !args.static_states.empty();
+  if (args.pattern.empty() && !own_set)
+    throw InputError("unique: a PATTERN is needed (or --static-states / --all-static with -n N)");
+  if (args.pattern.empty() && args.robots == 0)
+    throw InputError("unique: without a PATTERN, give the number of robots with -n N");
+  if (args.robots != 0 && args.robots < 2)
+    throw InputError(fmt::format("-n: the number of robots must be at least 2 (got {})", args.robots));
+  if (args.threads < 1) throw InputError(fmt::format("--threads: must be at least 1 (got {})", args.threads));
+
+  const Layout layout = args.rules.build_layout();
+  std::optional<PatternFile> pattern;
+  if (!args.pattern.empty()) pattern = load_pattern(args.pattern, layout);
+  std::optional<RuleSet> rules;
+  std::optional<StaticSet> statics;
+  std::string source;
+  if (args.all_static) {
+    statics.emplace(StaticSet::all(layout));
+    source = "--all-static";
+  } else if (!args.static_states.empty()) {
+    statics.emplace(StaticSet::from_ids(layout, read_static_ids(args.static_states)));
+    source = "--static-states " + args.static_states;
+  } else {
+    rules.emplace(args.rules.build_rules(pattern->pattern));
+    statics.emplace(StaticSet::from_rules(*rules));
+    source = "rules";
+  }
+
+  std::optional<MatchMatrices> matrices;
+  if (args.matrices) matrices.emplace(match_matrices(layout, *statics));
+
+  UniqueSearchOptions options;
+  options.robots = static_cast<std::size_t>(args.robots);
+  options.threads = args.threads;
+  options.progress = !args.quiet;
+  // Keep what will be shown (the desired pattern may be among the kept ones).
+  const std::size_t listed = args.format == "json" ? (args.max_listed == 0 ? std::numeric_limits<std::size_t>::max()
+                                                                            : args.max_listed)
+                                                   : args.show;
+  options.max_kept = listed == std::numeric_limits<std::size_t>::max() ? listed : listed + 1;
+  const Pattern* desired = pattern ? &pattern->pattern : nullptr;
+  const UniqueSearchResult result = check_uniqueness(layout, *statics, desired, options);
+
+  UniqueReport report;
+  report.layout = &layout;
+  report.rules = rules ? &*rules : nullptr;
+  report.desired = desired;
+  report.pattern_source = pattern ? pattern->source : "";
+  report.static_source = source;
+  report.statics = &*statics;
+  report.robots = options.robots ? options.robots : (desired ? desired->size() : 0);
+  report.threads = args.threads;
+  report.result = &result;
+  report.matrices = matrices ? &*matrices : nullptr;
+  report.show = args.show;
+  if (args.format == "json") {
+    auto j = unique_report_json(report);
+    if (j["counter_examples"].size() > listed) {
+      j["counter_examples"].erase(j["counter_examples"].begin() + static_cast<std::ptrdiff_t>(listed),
+                                  j["counter_examples"].end());
+      j["counter_examples_listed"] = listed;
+    }
+    fmt::print("{}\n", j.dump(2));
+  } else {
+    fmt::print("{}", unique_report_text(report));
+  }
+  // A check was asked for only when there is a desired pattern.
+  context.exit_code = (desired && result.outcome != UniqueOutcome::desired_unique) ? 1 : 0;
+}
+
+}  // namespace
+
+void register_unique_command(CLI::App& app, CommandContext& context) {
+  auto args = std::make_shared<UniqueArgs>();
+  auto* cmd = app.add_subcommand(
+      "unique",
+      "Find every connected arrangement of N robots whose states are all static, and say whether the desired "
+      "pattern is the only one (exit 0) or not (exit 1)");
+  add_pattern_argument(*cmd, args->pattern, false);
+  args->rules.add_to(*cmd);
+  cmd->add_option("-n,--robots", args->robots, "Number of robots N (default: the pattern's size)");
+  cmd->add_option("--threads", args->threads, "Worker threads (the counts and the order do not depend on it)")
+      ->capture_default_str();
+  cmd->add_option("--static-states", args->static_states,
+                  "Use this S_static instead of the rules': ids separated by commas, @FILE, or a file of ids");
+  cmd->add_flag("--all-static", args->all_static, "Every state is static: count the fixed polyplets of N robots");
+  cmd->add_flag("--matrices", args->matrices, "Also print the link-direction matrix D and match matrix M of S_static");
+  cmd->add_option("--format", args->format, "Output: text or json")
+      ->check(CLI::IsMember({"text", "json"}))
+      ->capture_default_str();
+  cmd->add_option("--show", args->show, "Counter-examples drawn in the text output")->capture_default_str();
+  cmd->add_option("--max-listed", args->max_listed, "Most counter-examples listed in JSON (0: no limit)")
+      ->capture_default_str();
+  cmd->add_flag("-q,--quiet", args->quiet, "No progress on stderr");
+  cmd->callback([args, &context] { run_unique(*args, context); });
+}
+
+}  // namespace swarmform::cli

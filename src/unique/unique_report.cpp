@@ -1,0 +1,144 @@
+#include "unique/unique_report.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "report/json_common.hpp"
+
+namespace swarmform {
+
+namespace {
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+std::string static_summary(const UniqueReport& r) {
+  const auto n = r.statics->size();
+  if (r.rules) {
+    std::uint64_t desired = 0;
+    for (State s : r.rules->desired())
+      if (r.statics->contains(s)) ++desired;
+    return fmt::format("{} states: {} desired + {} blocked", n, desired, n - desired);
+  }
+  if (r.statics->is_all()) return fmt::format("every state ({}): counting fixed polyplets", n);
+  return fmt::format("{} states ({})", n, r.static_source);
+}
+
+}  // namespace
+
+std::vector<const Pattern*> counter_examples(const UniqueReport& r) {
+  std::vector<const Pattern*> out;
+  for (const auto& p : r.result->arrangements)
+    if (!r.desired || !(p == *r.desired)) out.push_back(&p);
+  return out;
+}
+
+std::string patterns_side_by_side(const std::vector<const Pattern*>& patterns, const std::vector<std::string>& labels,
+                                  std::size_t width) {
+  std::string out;
+  std::size_t i = 0;
+  while (i < patterns.size()) {
+    // Take as many pictures as fit in `width` columns (at least one).
+    std::vector<std::vector<std::string>> block;
+    std::vector<std::size_t> widths;
+    std::size_t used = 0;
+    while (i < patterns.size()) {
+      auto pic = lines_of(patterns[i]->ascii());
+      pic.insert(pic.begin(), labels[i]);
+      std::size_t w = 0;
+      for (const auto& l : pic) w = std::max(w, l.size());
+      if (!block.empty() && used + w + 3 > width) break;
+      used += w + 3;
+      widths.push_back(w);
+      block.push_back(std::move(pic));
+      ++i;
+    }
+    std::size_t rows = 0;
+    for (const auto& pic : block) rows = std::max(rows, pic.size());
+    for (std::size_t row = 0; row < rows; ++row) {
+      std::string line;
+      for (std::size_t k = 0; k < block.size(); ++k) {
+        const std::string cell = row < block[k].size() ? block[k][row] : "";
+        line += cell + std::string(widths[k] - cell.size() + (k + 1 < block.size() ? 3 : 0), ' ');
+      }
+      while (!line.empty() && line.back() == ' ') line.pop_back();
+      out += line + "\n";
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+std::string unique_report_text(const UniqueReport& r) {
+  const auto& res = *r.result;
+  std::string out;
+  if (r.desired) out += fmt::format("pattern       {} ({} robots)\n", r.pattern_source, r.desired->size());
+  out += fmt::format("layout        {}\n", r.layout->name());
+  if (r.rules) out += fmt::format("behaviour     {}\n", r.rules->behaviour().label());
+  out += fmt::format("S_static      {}\n", static_summary(r));
+  out += fmt::format("robots        {}\n", r.robots);
+  out += fmt::format("arrangements  {}{}\n", res.count,
+                     r.desired ? (res.desired_found ? " (the desired pattern is one of them)" : " (none is the desired pattern)")
+                               : "");
+  out += fmt::format("outcome       {}\n", r.desired ? to_string(res.outcome) : "(no desired pattern given)");
+  out += fmt::format("search        {:.3f} s, {} nodes, {} thread{}\n", res.seconds, res.nodes, r.threads,
+                     r.threads == 1 ? "" : "s");
+  const auto others = counter_examples(r);
+  const std::uint64_t total_others = res.count - (res.desired_found ? 1 : 0);
+  if (total_others > 0) {
+    const std::size_t shown = std::min<std::size_t>(r.show, others.size());
+    out += fmt::format("\n{} {}", r.desired ? "counter-examples" : "arrangements", total_others);
+    if (shown < total_others)
+      out += fmt::format(" (the first {} drawn; --show K for more, --format json lists them)", shown);
+    out += "\n";
+    if (shown > 0) {
+      std::vector<const Pattern*> pics(others.begin(), others.begin() + static_cast<std::ptrdiff_t>(shown));
+      std::vector<std::string> labels;
+      for (std::size_t i = 0; i < shown; ++i) labels.push_back(fmt::format("#{}", i + 1));
+      out += "\n" + patterns_side_by_side(pics, labels);
+    }
+  }
+  if (r.matrices) out += "\n" + matrices_text(*r.matrices);
+  return out;
+}
+
+nlohmann::json unique_report_json(const UniqueReport& r) {
+  using nlohmann::json;
+  const auto& res = *r.result;
+  json j;
+  if (r.desired) {
+    j["pattern_file"] = r.pattern_source;
+    j["desired_pattern"] = pattern_json(*r.desired);
+  }
+  if (r.rules) j["rules"] = rules_config_json(*r.rules);
+  else j["layout"] = layout_json(*r.layout);
+  json statics = {{"source", r.static_source}, {"count", r.statics->size()}};
+  if (r.statics->size() <= 100000) statics["ids"] = r.statics->list();
+  j["static_states"] = statics;
+  j["robots"] = r.robots;
+  j["count"] = res.count;
+  j["desired_found"] = res.desired_found;
+  if (r.desired) {
+    j["outcome"] = to_string(res.outcome);
+    j["outcome_id"] = outcome_id(res.outcome);
+  } else {
+    j["outcome"] = nullptr;
+    j["outcome_id"] = nullptr;
+  }
+  json list = json::array();
+  for (const Pattern* p : counter_examples(r)) list.push_back(pattern_json(*p));
+  j["counter_examples_total"] = res.count - (res.desired_found ? 1 : 0);
+  j["counter_examples_listed"] = list.size();
+  j["counter_examples"] = list;
+  j["search"] = {{"seconds", res.seconds}, {"nodes", res.nodes}, {"threads", r.threads}};
+  if (r.matrices) j["matrices"] = matrices_json(*r.matrices);
+  return j;
+}
+
+}  // namespace swarmform

@@ -1,0 +1,39 @@
+#pragma once
+// What `swarmform unique` prints: a text summary with the first counter-examples drawn,
+// or JSON with all of them.
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "core/layout.hpp"
+#include "core/pattern.hpp"
+#include "rules/rule_set.hpp"
+#include "unique/match_matrices.hpp"
+#include "unique/uniqueness.hpp"
+
+namespace swarmform {
+
+struct UniqueReport {
+  const Layout* layout = nullptr;
+  const RuleSet* rules = nullptr;          // null when the static set did not come from rules
+  const Pattern* desired = nullptr;        // null when no pattern was given
+  std::string pattern_source;
+  std::string static_source;               // "rules", "--static-states ...", "--all-static"
+  const StaticSet* statics = nullptr;
+  std::size_t robots = 0;
+  int threads = 1;
+  const UniqueSearchResult* result = nullptr;
+  const MatchMatrices* matrices = nullptr; // optional
+  std::size_t show = 5;                    // counter-examples drawn in text
+};
+
+// The arrangements other than the desired pattern, in search order.
+std::vector<const Pattern*> counter_examples(const UniqueReport& report);
+std::string unique_report_text(const UniqueReport& report);
+nlohmann::json unique_report_json(const UniqueReport& report);
+// ASCII pictures side by side, each with a label above it, wrapped at `width` columns.
+std::string patterns_side_by_side(const std::vector<const Pattern*>& patterns, const std::vector<std::string>& labels,
+                                  std::size_t width = 100);
+
+}  // namespace swarmform
