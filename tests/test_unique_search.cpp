@@ -1,8 +1,10 @@
 // The uniqueness search (issue 3) against fixed-polyplet counts and a brute-force enumerator.
 #include <gtest/gtest.h>
 
+#include <map>
 #include <random>
 
+#include "core/error.hpp"
 #include "core/pattern_file.hpp"
 #include "rules/rule_set.hpp"
 #include "unique/arrangement_search.hpp"
@@ -10,7 +12,7 @@
 #include "unique_brute_force.hpp"
 
 using namespace swarmform;
-using swarmform::testing::brute_force_arrangements;
+using swarmform::testing::all_polyplets;
 using swarmform::testing::sorted_cells;
 
 namespace {
@@ -26,17 +28,58 @@ Pattern bundled(const std::string& name, const Layout& layout) {
   return load_pattern_file(std::string(SWARMFORM_SOURCE_DIR) + "/patterns/" + name + ".txt", layout).pattern;
 }
 
+// Polyplets are grown once per layout and size and shared by the tests below.
+const std::vector<Pattern>& polyplets(const Layout& layout, std::size_t n) {
+  static std::map<std::pair<std::string, std::size_t>, std::vector<Pattern>> cache;
+  auto& entry = cache[{layout.name(), n}];
+  if (entry.empty()) entry = all_polyplets(layout, n);
+  return entry;
+}
+
+std::vector<Pattern> brute_force(const Layout& layout, const StaticSet& statics, std::size_t n) {
+  std::vector<Pattern> out;
+  for (const auto& p : polyplets(layout, n)) {
+    const auto states = p.states(layout);
+    if (std::all_of(states.begin(), states.end(), [&](State s) { return statics.contains(s); })) out.push_back(p);
+  }
+  return out;
+}
+
 // Fast search and brute force find the same arrangements, each once.
-void expect_agree(const Layout& layout, const StaticSet& statics, std::size_t n, const std::string& what) {
+std::uint64_t expect_agree(const Layout& layout, const StaticSet& statics, std::size_t n, const std::string& what) {
   ArrangementSearchOptions o;
   const auto fast = search_arrangements(layout, statics, n, nullptr, o);
-  const auto slow = brute_force_arrangements(layout, statics, n);
-  ASSERT_EQ(fast.count, slow.size()) << what << " N=" << n;
-  ASSERT_EQ(fast.arrangements.size(), fast.count);
+  const auto slow = brute_force(layout, statics, n);
+  EXPECT_EQ(fast.count, slow.size()) << what << " N=" << n;
+  EXPECT_EQ(fast.arrangements.size(), fast.count);
   const auto a = sorted_cells(fast.arrangements);
   EXPECT_TRUE(std::adjacent_find(a.begin(), a.end()) == a.end()) << what << ": an arrangement found twice";
   EXPECT_EQ(a, sorted_cells(slow)) << what << " N=" << n;
-  for (const auto& p : fast.arrangements) EXPECT_TRUE(p.is_connected(layout)) << what;
+  for (const auto& p : fast.arrangements) {
+    EXPECT_TRUE(p.is_connected(layout)) << what;
+    for (State s : p.states(layout)) EXPECT_TRUE(statics.contains(s)) << what << ": state " << s;
+  }
+  return fast.count;
+}
+
+RuleSet preset_rules(const Layout& layout, const Pattern& pattern, const std::string& preset) {
+  return RuleSet(layout, ActionSpace::for_layout(layout), pattern.desired_states(layout), Behaviour::from_preset(preset));
+}
+
+// A random subset of the states that occur in the polyplets of n robots (so that the
+// subsets leave some arrangements standing).
+StaticSet random_subset(const Layout& layout, std::size_t n, double keep, unsigned seed) {
+  std::vector<State> seen;
+  for (const auto& p : polyplets(layout, n))
+    for (State s : p.states(layout)) seen.push_back(s);
+  std::sort(seen.begin(), seen.end());
+  seen.erase(std::unique(seen.begin(), seen.end()), seen.end());
+  std::mt19937 rng(seed);
+  std::bernoulli_distribution pick(keep);
+  std::vector<State> ids;
+  for (State s : seen)
+    if (s != 0 && pick(rng)) ids.push_back(s);  // the empty state (asymmetric layouts) is never in S
+  return StaticSet::from_ids(layout, ids);
 }
 
 }  // namespace
@@ -52,4 +95,112 @@ TEST(UniqueSearch, AllStaticVonNeumannCountsFixedPolyominoes) {
   const Layout vn = Layout::von_neumann();
   const std::vector<std::uint64_t> expected{2, 6, 19, 63, 216, 760, 2725};
   for (std::size_t n = 2; n <= 8; ++n) EXPECT_EQ(count_all(vn, n), expected[n - 2]) << "N=" << n;
+}
+
+TEST(UniqueSearch, BruteForceAgreesOnAllStatic) {
+  for (const char* spec : {"moore", "vonneumann"}) {
+    const Layout layout = Layout::parse(spec);
+    for (std::size_t n = 2; n <= 6; ++n) expect_agree(layout, StaticSet::all(layout), n, spec);
+  }
+}
+
+TEST(UniqueSearch, BruteForceAgreesOnPresetStaticSets) {
+  const Layout moore = Layout::moore();
+  std::uint64_t total = 0;
+  for (const char* name : {"triangle4", "triangle9", "square4"})
+    for (const char* preset : {"baseline", "alt1", "alt2", "alt3", "alt4"}) {
+      const auto rules = preset_rules(moore, bundled(name, moore), preset);
+      const auto statics = StaticSet::from_rules(rules);
+      for (std::size_t n = 2; n <= 7; ++n)
+        total += expect_agree(moore, statics, n, std::string(name) + "/" + preset);
+    }
+  EXPECT_GT(total, 0u);  // the comparison is not vacuous
+}
+
+TEST(UniqueSearch, BruteForceAgreesOnRandomSubsets) {
+  const Layout moore = Layout::moore();
+  std::uint64_t total = 0;
+  for (unsigned seed = 1; seed <= 6; ++seed)
+    for (std::size_t n = 3; n <= 7; ++n)
+      total += expect_agree(moore, random_subset(moore, n, seed % 2 ? 0.6 : 0.85, seed), n,
+                            "random seed " + std::to_string(seed));
+  EXPECT_GT(total, 0u);
+}
+
+TEST(UniqueSearch, BruteForceAgreesOnVonNeumann) {
+  const Layout vn = Layout::von_neumann();
+  std::uint64_t total = 0;
+  for (const char* preset : {"baseline", "alt2", "alt4"}) {
+    const auto statics = StaticSet::from_rules(preset_rules(vn, bundled("triangle4", vn), preset));
+    for (std::size_t n = 2; n <= 7; ++n) total += expect_agree(vn, statics, n, std::string("vonneumann/") + preset);
+  }
+  for (unsigned seed = 1; seed <= 4; ++seed)
+    for (std::size_t n = 3; n <= 7; ++n) total += expect_agree(vn, random_subset(vn, n, 0.7, seed), n, "vn random");
+  EXPECT_GT(total, 0u);
+}
+
+TEST(UniqueSearch, BruteForceAgreesOnMoore2) {
+  // 24 links: the generic candidate generator (no table), with a static set from the rules.
+  const Layout m2 = Layout::moore(2);
+  std::uint64_t total = 0;
+  for (std::size_t n = 2; n <= 4; ++n) {
+    total += expect_agree(m2, StaticSet::all(m2), n, "moore:2 all");
+    total += expect_agree(m2, random_subset(m2, n, 0.5, 7), n, "moore:2 random");
+  }
+  // alt2 blocks every state with more than 5 of 24 neighbours: millions of static states.
+  const auto statics = StaticSet::from_rules(preset_rules(m2, bundled("triangle4", m2), "alt2"));
+  EXPECT_GT(statics.size(), 1000000u);
+  for (std::size_t n = 2; n <= 4; ++n) total += expect_agree(m2, statics, n, "moore:2 triangle4 alt2");
+  EXPECT_GT(total, 0u);
+}
+
+TEST(UniqueSearch, BruteForceAgreesOnAsymmetricLayouts) {
+  // Robots that do not look West (or not West and NW): a robot is linked to robots it does
+  // not see. A robot that sees nobody has the empty state, which is not in S and so is
+  // never static.
+  std::uint64_t total = 0;
+  for (const char* spec : {"offsets:0,1;1,0;0,-1", "offsets:0,1;1,1;1,0;1,-1;0,-1;-1,-1"}) {
+    const Layout camera = Layout::parse(spec);
+    ASSERT_FALSE(camera.symmetric());
+    for (std::size_t n = 2; n <= 6; ++n) {
+      total += expect_agree(camera, StaticSet::all(camera), n, std::string(spec) + " all");
+      total += expect_agree(camera, random_subset(camera, n, 0.7, 3), n, std::string(spec) + " random");
+    }
+  }
+  EXPECT_GT(total, 0u);
+}
+
+TEST(UniqueSearch, SameResultForAnyThreadCount) {
+  const Layout moore = Layout::moore();
+  const auto rules = preset_rules(moore, bundled("triangle16", moore), "alt4");
+  const auto statics = StaticSet::from_rules(rules);
+  std::vector<ArrangementSearchResult> runs;
+  for (int t : {1, 2, 3}) {
+    ArrangementSearchOptions o;
+    o.threads = t;
+    runs.push_back(search_arrangements(moore, statics, 12, nullptr, o));
+    EXPECT_EQ(count_all(moore, 7, t), 23592u) << t << " threads";
+  }
+  EXPECT_GT(runs[0].count, 10u);
+  for (const auto& r : runs) {
+    EXPECT_EQ(r.count, runs[0].count);
+    EXPECT_EQ(r.nodes, runs[0].nodes);
+    EXPECT_EQ(r.arrangements, runs[0].arrangements);  // same order too
+  }
+}
+
+TEST(UniqueSearch, MaxKeptKeepsTheFirstButCountsAll) {
+  const Layout moore = Layout::moore();
+  ArrangementSearchOptions all, few;
+  few.max_kept = 7;
+  const auto a = search_arrangements(moore, StaticSet::all(moore), 5, nullptr, all);
+  const auto b = search_arrangements(moore, StaticSet::all(moore), 5, nullptr, few);
+  EXPECT_EQ(b.count, 638u);
+  ASSERT_EQ(b.arrangements.size(), 7u);
+  EXPECT_TRUE(std::equal(b.arrangements.begin(), b.arrangements.end(), a.arrangements.begin()));
+}
+
+TEST(UniqueSearch, RejectsTooFewRobots) {
+  const Layout moore = Layout::moore();
+  EXPECT_THROW(search_arrangements(moore, StaticSet::all(moore), 1, nullptr, {}), InputError);
 }

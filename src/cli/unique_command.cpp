@@ -29,6 +29,7 @@ struct UniqueArgs {
   std::string format = "text";
   std::size_t show = 5;
   std::size_t max_listed = 100000;
+  double time_limit = 0;
 };
 
 // "3,28,96", "@FILE", or the path of a file of ids.
@@ -83,6 +84,8 @@ void run_unique(const UniqueArgs& args, CommandContext& context) {
   options.robots = static_cast<std::size_t>(args.robots);
   options.threads = args.threads;
   options.progress = !args.quiet;
+  if (args.time_limit < 0) throw InputError("--time-limit: must be >= 0 seconds");
+  options.max_seconds = args.time_limit;
   // Keep what will be shown (the desired pattern may be among the kept ones).
   const std::size_t listed = args.format == "json" ? (args.max_listed == 0 ? std::numeric_limits<std::size_t>::max()
                                                                             : args.max_listed)
@@ -115,7 +118,8 @@ void run_unique(const UniqueArgs& args, CommandContext& context) {
     fmt::print("{}", unique_report_text(report));
   }
   // A check was asked for only when there is a desired pattern.
-  context.exit_code = (desired && result.outcome != UniqueOutcome::desired_unique) ? 1 : 0;
+  // (An incomplete search proves nothing: exit 1.)
+  context.exit_code = (desired && (!result.complete || result.outcome != UniqueOutcome::desired_unique)) ? 1 : 0;
 }
 
 }  // namespace
@@ -140,6 +144,9 @@ void register_unique_command(CLI::App& app, CommandContext& context) {
       ->capture_default_str();
   cmd->add_option("--show", args->show, "Counter-examples drawn in the text output")->capture_default_str();
   cmd->add_option("--max-listed", args->max_listed, "Most counter-examples listed in JSON (0: no limit)")
+      ->capture_default_str();
+  cmd->add_option("--time-limit", args->time_limit,
+                  "Stop after this many seconds (0: no limit); a stopped search is reported as incomplete (exit 1)")
       ->capture_default_str();
   cmd->add_flag("-q,--quiet", args->quiet, "No progress on stderr");
   cmd->callback([args, &context] { run_unique(*args, context); });

@@ -22,7 +22,7 @@ constexpr std::uint8_t kUnknown = 0, kOccupied = 1, kEmpty = 2;
 constexpr int kMaxTableLinks = 10;
 // Work is split into at least this many subtrees (independent of --threads, so that the
 // order of the arrangements is the same for any thread count).
-constexpr std::size_t kTargetTasks = 256;
+constexpr std::size_t kTargetTasks = 4096;
 // A static set this small is also kept as a sorted list for the generic candidate scan.
 constexpr std::uint64_t kMaxListedStates = std::uint64_t{1} << 20;
 
@@ -135,9 +135,20 @@ struct TaskResult {
   std::vector<Pattern> kept;
 };
 
+// Shared by the workers: the arrangements found so far (for progress) and the stop flag.
+struct RunControl {
+  std::atomic<std::uint64_t> found{0};
+  std::atomic<bool> stop{false};
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+  Progress* progress = nullptr;
+};
+
 class Searcher {
  public:
-  explicit Searcher(const SearchPlan& plan) : p_(plan), buffers_(plan.robots + 2) { reset(); }
+  Searcher(const SearchPlan& plan, RunControl* control = nullptr)
+      : p_(plan), buffers_(plan.robots + 2), control_(control) {
+    reset();
+  }
 
   // Every decision path of length `depth` (or shorter, ending in a complete arrangement).
   std::vector<std::vector<Decision>> collect(std::size_t depth) {
@@ -274,6 +285,7 @@ class Searcher {
   void leaf() {
     TaskResult& out = *out_;
     ++out.count;
+    if (control_) control_->found.fetch_add(1, std::memory_order_relaxed);
     if (!p_.desired_cells.empty() &&
         std::all_of(p_.desired_cells.begin(), p_.desired_cells.end(),
                     [&](int i) { return grid_[static_cast<std::size_t>(i)] == kOccupied; }))
@@ -301,6 +313,11 @@ class Searcher {
         apply(d);
         path_.push_back(d);
         dfs();
+        if (stopped_) {
+          path_.pop_back();
+          undo(tm, fm, pm);
+          return;
+        }
         path_.pop_back();
         undo(tm, fm, pm);
       }
@@ -308,6 +325,21 @@ class Searcher {
     }
   }
 
+  // Every 65536 nodes: progress, and the time limit.
+  void tick() {
+    if (control_->stop.load(std::memory_order_relaxed) || std::chrono::steady_clock::now() >= control_->deadline) {
+      control_->stop = true;
+      stopped_ = true;
+      return;
+    }
+    if (control_->progress)
+      control_->progress->advance(0, fmt::format("{} arrangements", control_->found.load(std::memory_order_relaxed)));
+  }
+
+ public:
+  bool stopped() const { return stopped_; }
+
+ private:
   void dfs() {
     if (frontier_.empty()) {
       if (placed_.size() == p_.robots) {
@@ -320,7 +352,8 @@ class Searcher {
       tasks_->push_back(path_);
       return;
     }
-    ++nodes_;
+    if (stopped_) return;
+    if ((++nodes_ & 0xffff) == 0 && control_) tick();
     const std::size_t remaining = p_.robots - placed_.size();
 
     // Decide the most constrained robot first; a robot with no consistent static state
@@ -361,12 +394,15 @@ class Searcher {
         const std::size_t new_cells = static_cast<std::size_t>(std::popcount(s) - occupied_count);
         if (new_cells > remaining) break;  // ranges are sorted by size
         branch(cell, s, new_cells, remaining);
+        if (stopped_) break;
       }
     } else {
       std::vector<State>& candidates = buffers_[path_.size()];
       generic_candidates(best_o, best_e, remaining, candidates);
-      for (State s : candidates)
+      for (State s : candidates) {
         branch(cell, s, static_cast<std::size_t>(std::popcount(s) - occupied_count), remaining);
+        if (stopped_) break;
+      }
     }
     restore_frontier(best, cell);
   }
@@ -381,6 +417,8 @@ class Searcher {
   TaskResult* out_ = nullptr;
   std::size_t max_kept_ = 0;
   std::uint64_t nodes_ = 0;
+  RunControl* control_ = nullptr;
+  bool stopped_ = false;
 };
 
 }  // namespace
@@ -410,15 +448,19 @@ ArrangementSearchResult search_arrangements(const Layout& layout, const StaticSe
   }
 
   std::vector<TaskResult> results(tasks.size());
-  Progress progress("unique", tasks.size(), !options.progress);
+  Progress progress("unique: subtrees", tasks.size(), !options.progress);
+  RunControl control;
+  control.progress = &progress;
+  if (options.max_seconds > 0)
+    control.deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                   std::chrono::duration<double>(options.max_seconds));
   std::atomic<std::size_t> next{0};
-  std::atomic<std::uint64_t> found{0};
   auto worker = [&] {
-    Searcher searcher(plan);
+    Searcher searcher(plan, &control);
     for (std::size_t t; (t = next.fetch_add(1)) < tasks.size();) {
       searcher.run(tasks[t], options.max_kept, results[t]);
-      const auto total = found.fetch_add(results[t].count) + results[t].count;
-      progress.advance(1, fmt::format("{} arrangements", total));
+      if (searcher.stopped()) break;
+      progress.advance(1, fmt::format("{} arrangements", control.found.load()));
     }
   };
   const int threads = std::max(1, std::min<int>(options.threads, static_cast<int>(std::max<std::size_t>(1, tasks.size()))));
@@ -434,6 +476,7 @@ ArrangementSearchResult search_arrangements(const Layout& layout, const StaticSe
   ArrangementSearchResult result;
   result.tasks = tasks.size();
   result.nodes = split_nodes;
+  result.complete = !control.stop.load();
   for (auto& r : results) {
     result.count += r.count;
     result.nodes += r.nodes;

@@ -18,6 +18,7 @@ struct ArrangementSearchOptions {
   int threads = 1;
   std::size_t max_kept = std::numeric_limits<std::size_t>::max();
   bool progress = false;
+  double max_seconds = 0;  // > 0: stop after this long; the result is then incomplete
 };
 
 struct ArrangementSearchResult {
@@ -26,6 +27,7 @@ struct ArrangementSearchResult {
   bool desired_found = false;
   std::uint64_t nodes = 0;              // search nodes visited (one per robot whose state was chosen)
   std::size_t tasks = 0;                // independent subtrees the work was split into
+  bool complete = true;                 // false when stopped by max_seconds (count is a lower bound)
   double seconds = 0;
 };
 

@@ -83,14 +83,21 @@ std::string unique_report_text(const UniqueReport& r) {
   if (r.rules) out += fmt::format("behaviour     {}\n", r.rules->behaviour().label());
   out += fmt::format("S_static      {}\n", static_summary(r));
   out += fmt::format("robots        {}\n", r.robots);
-  out += fmt::format("arrangements  {}{}\n", res.count,
+  out += fmt::format("arrangements  {}{}{}\n", res.complete ? "" : "at least ", res.count,
                      r.desired ? (res.desired_found ? " (the desired pattern is one of them)" : " (none is the desired pattern)")
                                : "");
-  out += fmt::format("outcome       {}\n", r.desired ? to_string(res.outcome) : "(no desired pattern given)");
+  const std::uint64_t total_others = res.count - (res.desired_found ? 1 : 0);
+  if (!res.complete) {
+    out += fmt::format("outcome       undetermined: the search stopped at the time limit; {}\n",
+                       total_others > 0 ? "but a counter-example was found, so the desired pattern is NOT unique"
+                                        : "no counter-example found so far");
+    if (res.desired_found && total_others > 0) out += fmt::format("              (at least: {})\n", to_string(res.outcome));
+  } else {
+    out += fmt::format("outcome       {}\n", r.desired ? to_string(res.outcome) : "(no desired pattern given)");
+  }
   out += fmt::format("search        {:.3f} s, {} nodes, {} thread{}\n", res.seconds, res.nodes, r.threads,
                      r.threads == 1 ? "" : "s");
   const auto others = counter_examples(r);
-  const std::uint64_t total_others = res.count - (res.desired_found ? 1 : 0);
   if (total_others > 0) {
     const std::size_t shown = std::min<std::size_t>(r.show, others.size());
     out += fmt::format("\n{} {}", r.desired ? "counter-examples" : "arrangements", total_others);
@@ -101,10 +108,14 @@ std::string unique_report_text(const UniqueReport& r) {
       std::vector<const Pattern*> pics(others.begin(), others.begin() + static_cast<std::ptrdiff_t>(shown));
       std::vector<std::string> labels;
       for (std::size_t i = 0; i < shown; ++i) labels.push_back(fmt::format("#{}", i + 1));
-      out += "\n" + patterns_side_by_side(pics, labels);
+      out += '\n';
+      out += patterns_side_by_side(pics, labels);
     }
   }
-  if (r.matrices) out += "\n" + matrices_text(*r.matrices);
+  if (r.matrices) {
+    out += '\n';
+    out += matrices_text(*r.matrices);
+  }
   return out;
 }
 
@@ -124,7 +135,8 @@ nlohmann::json unique_report_json(const UniqueReport& r) {
   j["robots"] = r.robots;
   j["count"] = res.count;
   j["desired_found"] = res.desired_found;
-  if (r.desired) {
+  j["complete"] = res.complete;
+  if (r.desired && res.complete) {
     j["outcome"] = to_string(res.outcome);
     j["outcome_id"] = outcome_id(res.outcome);
   } else {

@@ -42,6 +42,7 @@ UniqueSearchResult check_uniqueness(const Layout& layout, const StaticSet& stati
   search.threads = options.threads;
   search.max_kept = options.max_kept;
   search.progress = options.progress;
+  search.max_seconds = options.max_seconds;
   auto found = search_arrangements(layout, statics, robots, desired, search);
   UniqueSearchResult result;
   result.count = found.count;
@@ -50,6 +51,7 @@ UniqueSearchResult check_uniqueness(const Layout& layout, const StaticSet& stati
   result.outcome = classify_outcome(result.count, result.desired_found);
   result.seconds = found.seconds;
   result.nodes = found.nodes;
+  result.complete = found.complete;
   return result;
 }
 

@@ -24,6 +24,7 @@ struct UniqueSearchOptions {
   int threads = 1;
   std::size_t max_kept = std::numeric_limits<std::size_t>::max();  // arrangements stored; count is always exact
   bool progress = false;   // progress on stderr
+  double max_seconds = 0;  // > 0: stop after this long (the result is then incomplete)
 };
 
 struct UniqueSearchResult {
@@ -33,6 +34,9 @@ struct UniqueSearchResult {
   UniqueOutcome outcome = UniqueOutcome::no_pattern;
   double seconds = 0;
   std::uint64_t nodes = 0;  // search nodes (robots whose state was chosen)
+  // False when stopped by max_seconds: count is then a lower bound, and the outcome is
+  // only certain when a counter-example was found (the desired pattern is not unique).
+  bool complete = true;
 };
 
 UniqueOutcome classify_outcome(std::uint64_t count, bool desired_found);
