@@ -1,0 +1,105 @@
+// `swarmform unique` through the real binary: outcomes, exit codes, bad input.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_runner.hpp"
+
+using swarmform::testing::run_cli;
+using swarmform::testing::temp_dir;
+
+TEST(CliUnique, Triangle9BaselineIsUnique) {
+  const auto r = run_cli("unique patterns/triangle9.txt");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("desired pattern possible and unique"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("arrangements  1 "), std::string::npos) << r.out;
+}
+
+TEST(CliUnique, CounterExamplesMakeExitOne) {
+  const auto r = run_cli("unique triangle16 --variant alt2");
+  ASSERT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.out.find("desired pattern possible (with others)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("counter-examples 1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("#1"), std::string::npos);  // drawn
+}
+
+TEST(CliUnique, JsonListsEveryCounterExample) {
+  const auto r = run_cli("unique triangle16 --variant alt4 --format json --threads 2 -q");
+  ASSERT_EQ(r.exit_code, 1) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["outcome_id"], "desired_with_others");
+  EXPECT_EQ(j["desired_found"], true);
+  EXPECT_EQ(j["complete"], true);
+  const auto total = j["counter_examples_total"].get<std::uint64_t>();
+  EXPECT_EQ(total + 1, j["count"].get<std::uint64_t>());
+  EXPECT_EQ(j["counter_examples"].size(), total);
+  EXPECT_EQ(j["counter_examples"][0]["robots"], 16);
+}
+
+TEST(CliUnique, StaticStatesFromListAndFile) {
+  // moore: E=32, W=2, E+W=34. Three robots in a row is the only arrangement.
+  const auto dir = temp_dir("unique");
+  const auto pat = (dir / "line3.txt").string();
+  std::ofstream(pat) << "###\n";
+  const auto ids = (dir / "ids.txt").string();
+  std::ofstream(ids) << "# E, W, E+W\n32, 2\n34 ; both\n";
+  for (const std::string& spec : std::vector<std::string>{"32,2,34", "@" + ids, ids}) {
+    const auto r = run_cli("unique " + pat + " --static-states " + spec);
+    EXPECT_EQ(r.exit_code, 0) << spec << ": " << r.err << r.out;
+    EXPECT_NE(r.out.find("desired pattern possible and unique"), std::string::npos) << r.out;
+  }
+  const auto r = run_cli("unique " + pat + " --static-states 32,2 --format json");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(nlohmann::json::parse(r.out)["outcome_id"], "no_pattern");
+}
+
+TEST(CliUnique, AllStaticCountsPolyplets) {
+  const auto r = run_cli("unique --all-static -n 6 --format json --max-listed 3");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["count"], 3832);
+  EXPECT_EQ(j["counter_examples"].size(), 3u);
+  const auto v = run_cli("unique --all-static -n 5 --layout vonneumann");
+  EXPECT_EQ(v.exit_code, 0) << v.err;
+  EXPECT_NE(v.out.find("arrangements  63"), std::string::npos) << v.out;
+}
+
+TEST(CliUnique, MatricesTextAndJson) {
+  const auto r = run_cli("unique patterns/triangle4.txt --matrices");
+  ASSERT_EQ(r.exit_code == 0 || r.exit_code == 1, true) << r.err;
+  EXPECT_NE(r.out.find("M (number of matching links)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("D (links along which the states match"), std::string::npos);
+  const auto j = nlohmann::json::parse(run_cli("unique patterns/triangle4.txt --matrices --format json").out);
+  const auto n = j["static_states"]["count"].get<std::size_t>();
+  EXPECT_EQ(j["matrices"]["M"].size(), n);
+  EXPECT_EQ(j["matrices"]["D"].size(), n);
+}
+
+TEST(CliUnique, BadInputExitsTwo) {
+  auto r = run_cli("unique patterns/triangle9.txt --static-states 3,256");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("256 is not a state"), std::string::npos) << r.err;
+  r = run_cli("unique patterns/triangle9.txt --static-states 3,x");
+  EXPECT_EQ(r.exit_code, 2);
+  r = run_cli("unique patterns/triangle9.txt --static-states 0");
+  EXPECT_EQ(r.exit_code, 2);
+  r = run_cli("unique patterns/triangle9.txt -n 1");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("at least 2"), std::string::npos) << r.err;
+  r = run_cli("unique --all-static");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("-n"), std::string::npos) << r.err;
+  r = run_cli("unique patterns/no-such-file.txt");
+  EXPECT_EQ(r.exit_code, 2);
+  r = run_cli("unique patterns/triangle9.txt --threads 0");
+  EXPECT_EQ(r.exit_code, 2);
+}
+
+TEST(CliUnique, Help) {
+  const auto r = run_cli("unique --help");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("--static-states"), std::string::npos);
+  EXPECT_NE(r.out.find("--all-static"), std::string::npos);
+}
