@@ -103,3 +103,13 @@ TEST(CliUnique, Help) {
   EXPECT_NE(r.out.find("--static-states"), std::string::npos);
   EXPECT_NE(r.out.find("--all-static"), std::string::npos);
 }
+
+TEST(CliUnique, FirstStopsAtACounterExample) {
+  const auto r = run_cli("unique triangle16 --variant alt4 --first --format json -q");
+  ASSERT_EQ(r.exit_code, 1) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["complete"], false);
+  EXPECT_EQ(j["not_unique"], true);
+  EXPECT_GE(j["counter_examples"].size(), 1u);
+  EXPECT_TRUE(j["outcome"].is_null());  // not settled which of the two "not unique" outcomes
+}

@@ -204,3 +204,11 @@ TEST(UniqueSearch, RejectsTooFewRobots) {
   const Layout moore = Layout::moore();
   EXPECT_THROW(search_arrangements(moore, StaticSet::all(moore), 1, nullptr, {}), InputError);
 }
+
+TEST(UniqueSearch, EstimatorIsNearTheExactPolypletCount) {
+  // Knuth's estimator is unbiased; on the regular polyplet tree 20000 descents land close.
+  const Layout moore = Layout::moore();
+  const auto est = estimate_arrangements(moore, StaticSet::all(moore), 8, 20000, 5);
+  EXPECT_NEAR(est.arrangements, 147941.0, 0.15 * 147941.0);
+  EXPECT_GT(est.nodes, est.arrangements);
+}

@@ -9,6 +9,7 @@
 #include "cli/command.hpp"
 #include "cli/rule_options.hpp"
 #include "core/error.hpp"
+#include "unique/arrangement_search.hpp"
 #include "unique/match_matrices.hpp"
 #include "unique/unique_report.hpp"
 #include "unique/uniqueness.hpp"
@@ -30,6 +31,8 @@ struct UniqueArgs {
   std::size_t show = 5;
   std::size_t max_listed = 100000;
   double time_limit = 0;
+  bool first = false;
+  std::size_t estimate = 0;
 };
 
 // "3,28,96", "@FILE", or the path of a file of ids.
@@ -80,12 +83,35 @@ void run_unique(const UniqueArgs& args, CommandContext& context) {
   std::optional<MatchMatrices> matrices;
   if (args.matrices) matrices.emplace(match_matrices(layout, *statics));
 
+  if (args.estimate > 0) {
+    const std::size_t robots = args.robots ? static_cast<std::size_t>(args.robots) : pattern->pattern.size();
+    const auto est = estimate_arrangements(layout, *statics, robots, args.estimate);
+    if (args.format == "json") {
+      nlohmann::json j = {{"robots", robots},
+                          {"static_states", statics->size()},
+                          {"probes", est.probes},
+                          {"estimated_arrangements", est.arrangements},
+                          {"estimated_arrangements_stderr", est.arrangements_stderr},
+                          {"estimated_nodes", est.nodes}};
+      fmt::print("{}\n", j.dump(2));
+    } else {
+      fmt::print("estimate of the exact search (Knuth, {} random descents; no exact search run)\n", est.probes);
+      fmt::print("robots        {}\nS_static      {} states\n", robots, statics->size());
+      fmt::print("arrangements  about {:.3g} (standard error {:.2g})\n", est.arrangements, est.arrangements_stderr);
+      fmt::print("nodes         about {:.3g}\n", est.nodes);
+    }
+    // An estimate proves nothing about uniqueness.
+    context.exit_code = pattern ? 1 : 0;
+    return;
+  }
+
   UniqueSearchOptions options;
   options.robots = static_cast<std::size_t>(args.robots);
   options.threads = args.threads;
   options.progress = !args.quiet;
   if (args.time_limit < 0) throw InputError("--time-limit: must be >= 0 seconds");
   options.max_seconds = args.time_limit;
+  options.stop_at_counter_example = args.first;
   // Keep what will be shown (the desired pattern may be among the kept ones).
   const std::size_t listed = args.format == "json" ? (args.max_listed == 0 ? std::numeric_limits<std::size_t>::max()
                                                                             : args.max_listed)
@@ -148,6 +174,11 @@ void register_unique_command(CLI::App& app, CommandContext& context) {
   cmd->add_option("--time-limit", args->time_limit,
                   "Stop after this many seconds (0: no limit); a stopped search is reported as incomplete (exit 1)")
       ->capture_default_str();
+  cmd->add_flag("--first", args->first,
+                "Stop at the first counter-example: settles 'not unique' quickly (counts are then lower bounds)");
+  cmd->add_option("--estimate", args->estimate,
+                  "Do not search: estimate the number of arrangements and search nodes from this many random "
+                  "descents (Knuth's estimator)");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress on stderr");
   cmd->callback([args, &context] { run_unique(*args, context); });
 }

@@ -4,6 +4,8 @@
 #include <atomic>
 #include <bit>
 #include <chrono>
+#include <cmath>
+#include <random>
 #include <thread>
 
 #include <fmt/format.h>
@@ -139,6 +141,7 @@ struct TaskResult {
 struct RunControl {
   std::atomic<std::uint64_t> found{0};
   std::atomic<bool> stop{false};
+  bool stop_at_counter_example = false;
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
   Progress* progress = nullptr;
 };
@@ -286,15 +289,19 @@ class Searcher {
     TaskResult& out = *out_;
     ++out.count;
     if (control_) control_->found.fetch_add(1, std::memory_order_relaxed);
-    if (!p_.desired_cells.empty() &&
-        std::all_of(p_.desired_cells.begin(), p_.desired_cells.end(),
-                    [&](int i) { return grid_[static_cast<std::size_t>(i)] == kOccupied; }))
-      out.desired_found = true;
+    const bool desired = !p_.desired_cells.empty() &&
+                         std::all_of(p_.desired_cells.begin(), p_.desired_cells.end(),
+                                     [&](int i) { return grid_[static_cast<std::size_t>(i)] == kOccupied; });
+    if (desired) out.desired_found = true;
     if (out.kept.size() < max_kept_) {
       std::vector<Cell> cells;
       cells.reserve(placed_.size());
       for (int i : placed_) cells.push_back(p_.cell_of(i));
       out.kept.emplace_back(std::move(cells));
+    }
+    if (!desired && control_ && control_->stop_at_counter_example) {
+      control_->stop = true;
+      stopped_ = true;
     }
   }
 
@@ -325,6 +332,92 @@ class Searcher {
     }
   }
 
+  // Decide the most constrained robot first; a robot with no consistent static state
+  // ends this branch at once (false).
+  bool select(std::size_t remaining, std::size_t& best, State& best_o, State& best_e) const {
+    std::uint64_t best_score = ~std::uint64_t{0};
+    for (std::size_t i = 0; i < frontier_.size(); ++i) {
+      State o, e;
+      masks(frontier_[i], o, e);
+      std::uint64_t score;
+      if (p_.table) {
+        const std::size_t idx = static_cast<std::size_t>((o << p_.links) | e);
+        const std::uint32_t b = p_.table_start[idx], en = p_.table_start[idx + 1];
+        if (b == en || static_cast<std::size_t>(std::popcount(p_.table_states[b]) - std::popcount(o)) > remaining)
+          return false;
+        score = en - b;
+      } else {
+        score = static_cast<std::uint64_t>(std::popcount(p_.full & ~(o | e)));
+        if (score <= 6 && !exists_candidate(o, e, remaining)) return false;
+      }
+      if (score < best_score) {
+        best_score = score;
+        best = i;
+        best_o = o;
+        best_e = e;
+        if (score <= 1) break;
+      }
+    }
+    return true;
+  }
+
+  // Every decision for the robot on `cell` (for the estimator).
+  void decisions(int cell, State o, State e, std::size_t remaining, std::vector<Decision>& out) {
+    out.clear();
+    std::vector<State> states;
+    if (p_.table) {
+      const std::size_t idx = static_cast<std::size_t>((o << p_.links) | e);
+      for (std::uint32_t j = p_.table_start[idx]; j < p_.table_start[idx + 1]; ++j) states.push_back(p_.table_states[j]);
+    } else {
+      generic_candidates(o, e, remaining, states);
+    }
+    for (State s : states) {
+      const std::size_t new_cells = static_cast<std::size_t>(std::popcount(s & ~o));
+      if (new_cells > remaining) continue;
+      State rev_occupied = 0, rev_unknown = 0;
+      for (int i = 0; i < p_.reverse_links; ++i) {
+        const std::uint8_t st =
+            grid_[static_cast<std::size_t>(cell + p_.delta[static_cast<std::size_t>(p_.links + i)])];
+        if (st == kOccupied) rev_occupied |= State{1} << i;
+        else if (st == kUnknown) rev_unknown |= State{1} << i;
+      }
+      for (State sub = rev_unknown;; sub = (sub - 1) & rev_unknown) {
+        if (new_cells + static_cast<std::size_t>(std::popcount(sub)) <= remaining)
+          out.push_back({cell, s, rev_occupied | sub});
+        if (sub == 0) break;
+      }
+    }
+  }
+
+ public:
+  // One random descent from the root (Knuth's estimator): the product of the branching
+  // factors on the path estimates the tree; adds it to `leaves` when the path ends in an
+  // arrangement and to `nodes` for every node on the way.
+  template <class Rng>
+  void probe(Rng& rng, double& leaves, double& nodes) {
+    reset();
+    double weight = 1;
+    std::vector<Decision> options;
+    for (;;) {
+      if (frontier_.empty()) {
+        if (placed_.size() == p_.robots) leaves += weight;
+        return;
+      }
+      nodes += weight;
+      const std::size_t remaining = p_.robots - placed_.size();
+      std::size_t best = 0;
+      State o = 0, e = 0;
+      if (!select(remaining, best, o, e)) return;
+      const int cell = frontier_[best];
+      decisions(cell, o, e, remaining, options);
+      if (options.empty()) return;
+      remove_frontier(best);
+      weight *= static_cast<double>(options.size());
+      apply(options[std::uniform_int_distribution<std::size_t>(0, options.size() - 1)(rng)]);
+    }
+  }
+
+ private:
   // Every 65536 nodes: progress, and the time limit.
   void tick() {
     if (control_->stop.load(std::memory_order_relaxed) || std::chrono::steady_clock::now() >= control_->deadline) {
@@ -356,33 +449,9 @@ class Searcher {
     if ((++nodes_ & 0xffff) == 0 && control_) tick();
     const std::size_t remaining = p_.robots - placed_.size();
 
-    // Decide the most constrained robot first; a robot with no consistent static state
-    // ends this branch at once.
     std::size_t best = 0;
     State best_o = 0, best_e = 0;
-    std::uint64_t best_score = ~std::uint64_t{0};
-    for (std::size_t i = 0; i < frontier_.size(); ++i) {
-      State o, e;
-      masks(frontier_[i], o, e);
-      std::uint64_t score;
-      if (p_.table) {
-        const std::size_t idx = static_cast<std::size_t>((o << p_.links) | e);
-        const std::uint32_t b = p_.table_start[idx], en = p_.table_start[idx + 1];
-        if (b == en || static_cast<std::size_t>(std::popcount(p_.table_states[b]) - std::popcount(o)) > remaining)
-          return;
-        score = en - b;
-      } else {
-        score = static_cast<std::uint64_t>(std::popcount(p_.full & ~(o | e)));
-        if (score <= 6 && !exists_candidate(o, e, remaining)) return;
-      }
-      if (score < best_score) {
-        best_score = score;
-        best = i;
-        best_o = o;
-        best_e = e;
-        if (score <= 1) break;
-      }
-    }
+    if (!select(remaining, best, best_o, best_e)) return;
     const int cell = frontier_[best];
     remove_frontier(best);
     const int occupied_count = std::popcount(best_o);
@@ -423,6 +492,31 @@ class Searcher {
 
 }  // namespace
 
+ArrangementEstimate estimate_arrangements(const Layout& layout, const StaticSet& statics, std::size_t robots,
+                                          std::size_t probes, std::uint64_t seed) {
+  if (robots < 2)
+    throw InputError(fmt::format("unique: the number of robots must be at least 2 (got {})", robots));
+  const SearchPlan plan = make_plan(layout, statics, robots, nullptr);
+  Searcher searcher(plan);
+  std::mt19937_64 rng(seed);
+  ArrangementEstimate est;
+  est.probes = probes;
+  double sum_leaves = 0, sum_sq = 0, sum_nodes = 0;
+  for (std::size_t i = 0; i < probes; ++i) {
+    double leaves = 0, nodes = 0;
+    searcher.probe(rng, leaves, nodes);
+    sum_leaves += leaves;
+    sum_sq += leaves * leaves;
+    sum_nodes += nodes;
+  }
+  const double n = static_cast<double>(std::max<std::size_t>(1, probes));
+  est.arrangements = sum_leaves / n;
+  est.nodes = sum_nodes / n;
+  const double var = std::max(0.0, sum_sq / n - est.arrangements * est.arrangements);
+  est.arrangements_stderr = std::sqrt(var / n);
+  return est;
+}
+
 ArrangementSearchResult search_arrangements(const Layout& layout, const StaticSet& statics, std::size_t robots,
                                             const Pattern* desired, const ArrangementSearchOptions& options) {
   const auto start = std::chrono::steady_clock::now();
@@ -451,6 +545,7 @@ ArrangementSearchResult search_arrangements(const Layout& layout, const StaticSe
   Progress progress("unique: subtrees", tasks.size(), !options.progress);
   RunControl control;
   control.progress = &progress;
+  control.stop_at_counter_example = options.stop_at_counter_example;
   if (options.max_seconds > 0)
     control.deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                    std::chrono::duration<double>(options.max_seconds));

@@ -19,6 +19,8 @@ struct ArrangementSearchOptions {
   std::size_t max_kept = std::numeric_limits<std::size_t>::max();
   bool progress = false;
   double max_seconds = 0;  // > 0: stop after this long; the result is then incomplete
+  // Stop at the first arrangement that is not the desired one (it settles "not unique").
+  bool stop_at_counter_example = false;
 };
 
 struct ArrangementSearchResult {
@@ -27,7 +29,7 @@ struct ArrangementSearchResult {
   bool desired_found = false;
   std::uint64_t nodes = 0;              // search nodes visited (one per robot whose state was chosen)
   std::size_t tasks = 0;                // independent subtrees the work was split into
-  bool complete = true;                 // false when stopped by max_seconds (count is a lower bound)
+  bool complete = true;  // false when stopped early (max_seconds, stop_at_counter_example): count is a lower bound
   double seconds = 0;
 };
 
@@ -35,5 +37,16 @@ struct ArrangementSearchResult {
 // any layout of at most StaticSet::kMaxLinks links, symmetric or not.
 ArrangementSearchResult search_arrangements(const Layout& layout, const StaticSet& statics, std::size_t robots,
                                             const Pattern* desired, const ArrangementSearchOptions& options);
+
+// Knuth's estimate of the size of the search (random descents; unbiased, but with a large
+// spread when the tree is irregular): how many arrangements and nodes an exact run meets.
+struct ArrangementEstimate {
+  std::size_t probes = 0;
+  double arrangements = 0;
+  double arrangements_stderr = 0;
+  double nodes = 0;
+};
+ArrangementEstimate estimate_arrangements(const Layout& layout, const StaticSet& statics, std::size_t robots,
+                                          std::size_t probes, std::uint64_t seed = 1);
 
 }  // namespace swarmform

@@ -88,7 +88,7 @@ std::string unique_report_text(const UniqueReport& r) {
                                : "");
   const std::uint64_t total_others = res.count - (res.desired_found ? 1 : 0);
   if (!res.complete) {
-    out += fmt::format("outcome       undetermined: the search stopped at the time limit; {}\n",
+    out += fmt::format("outcome       undetermined: the search stopped early (--time-limit or --first); {}\n",
                        total_others > 0 ? "but a counter-example was found, so the desired pattern is NOT unique"
                                         : "no counter-example found so far");
     if (res.desired_found && total_others > 0) out += fmt::format("              (at least: {})\n", to_string(res.outcome));
@@ -136,6 +136,8 @@ nlohmann::json unique_report_json(const UniqueReport& r) {
   j["count"] = res.count;
   j["desired_found"] = res.desired_found;
   j["complete"] = res.complete;
+  // Settled even by an incomplete search: one counter-example is enough.
+  j["not_unique"] = r.desired && res.count > (res.desired_found ? 1u : 0u);
   if (r.desired && res.complete) {
     j["outcome"] = to_string(res.outcome);
     j["outcome_id"] = outcome_id(res.outcome);

@@ -43,6 +43,7 @@ UniqueSearchResult check_uniqueness(const Layout& layout, const StaticSet& stati
   search.max_kept = options.max_kept;
   search.progress = options.progress;
   search.max_seconds = options.max_seconds;
+  search.stop_at_counter_example = options.stop_at_counter_example;
   auto found = search_arrangements(layout, statics, robots, desired, search);
   UniqueSearchResult result;
   result.count = found.count;

@@ -25,6 +25,7 @@ struct UniqueSearchOptions {
   std::size_t max_kept = std::numeric_limits<std::size_t>::max();  // arrangements stored; count is always exact
   bool progress = false;   // progress on stderr
   double max_seconds = 0;  // > 0: stop after this long (the result is then incomplete)
+  bool stop_at_counter_example = false;  // stop at the first counter-example (incomplete)
 };
 
 struct UniqueSearchResult {
@@ -34,7 +35,7 @@ struct UniqueSearchResult {
   UniqueOutcome outcome = UniqueOutcome::no_pattern;
   double seconds = 0;
   std::uint64_t nodes = 0;  // search nodes (robots whose state was chosen)
-  // False when stopped by max_seconds: count is then a lower bound, and the outcome is
+  // False when stopped early (max_seconds or stop_at_counter_example): count is then a lower bound, and the outcome is
   // only certain when a counter-example was found (the desired pattern is not unique).
   bool complete = true;
 };

@@ -1,0 +1,60 @@
+// Speed goals of issue 3 (one thread): triangle9 baseline under 50 ms; triangle16 under
+// every preset and triangle25 under baseline and alt2 under 10 s each; counting the fixed
+// polyplets of 10 robots (--all-static) under 10 s.
+#include <benchmark/benchmark.h>
+
+#include "core/pattern_file.hpp"
+#include "rules/rule_set.hpp"
+#include "unique/uniqueness.hpp"
+
+using namespace swarmform;
+
+namespace {
+
+Pattern bundled(const std::string& name, const Layout& layout) {
+  return load_pattern_file(std::string(SWARMFORM_SOURCE_DIR) + "/patterns/" + name + ".txt", layout).pattern;
+}
+
+void BM_Unique(benchmark::State& state, const char* pattern_name, const char* preset) {
+  const Layout moore = Layout::moore();
+  const Pattern pattern = bundled(pattern_name, moore);
+  const RuleSet rules(moore, ActionSpace::for_layout(moore), pattern.desired_states(moore),
+                      Behaviour::from_preset(preset));
+  UniqueSearchOptions options;
+  options.max_kept = 10;
+  UniqueSearchResult r;
+  for (auto _ : state) {
+    r = check_uniqueness(rules, pattern, options);
+    benchmark::DoNotOptimize(r.count);
+  }
+  state.counters["arrangements"] = static_cast<double>(r.count);
+  state.counters["nodes"] = static_cast<double>(r.nodes);
+  state.counters["unique"] = r.outcome == UniqueOutcome::desired_unique ? 1 : 0;
+}
+
+void BM_AllStatic(benchmark::State& state) {
+  const Layout moore = Layout::moore();
+  const StaticSet all = StaticSet::all(moore);
+  UniqueSearchOptions options;
+  options.robots = static_cast<std::size_t>(state.range(0));
+  options.max_kept = 0;
+  UniqueSearchResult r;
+  for (auto _ : state) {
+    r = check_uniqueness(moore, all, nullptr, options);
+    benchmark::DoNotOptimize(r.count);
+  }
+  state.counters["arrangements"] = static_cast<double>(r.count);
+  state.counters["nodes"] = static_cast<double>(r.nodes);
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(BM_Unique, triangle9_baseline, "triangle9", "baseline")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Unique, triangle16_baseline, "triangle16", "baseline")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Unique, triangle16_alt1, "triangle16", "alt1")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Unique, triangle16_alt2, "triangle16", "alt2")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Unique, triangle16_alt3, "triangle16", "alt3")->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_Unique, triangle16_alt4, "triangle16", "alt4")->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_Unique, triangle25_baseline, "triangle25", "baseline")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Unique, triangle25_alt2, "triangle25", "alt2")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AllStatic)->Arg(8)->Arg(10)->Unit(benchmark::kMillisecond)->Iterations(1);
