@@ -101,7 +101,9 @@ std::string unique_report_text(const UniqueReport& r) {
   if (total_others > 0) {
     const std::size_t shown = std::min<std::size_t>(r.show, others.size());
     out += fmt::format("\n{} {}", r.desired ? "counter-examples" : "arrangements", total_others);
-    if (shown < total_others)
+    if (shown == 0)
+      out += " (--show K draws the first K; --format json lists them)";
+    else if (shown < total_others)
       out += fmt::format(" (the first {} drawn; --show K for more, --format json lists them)", shown);
     out += "\n";
     if (shown > 0) {
