@@ -69,7 +69,7 @@ TEST(CliUnique, AllStaticCountsPolyplets) {
 TEST(CliUnique, MatricesTextAndJson) {
   const auto r = run_cli("unique patterns/triangle4.txt --matrices");
   ASSERT_EQ(r.exit_code == 0 || r.exit_code == 1, true) << r.err;
-  EXPECT_NE(r.out.find("M (number of matching links)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("M (number of matching links"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("D (links along which the states match"), std::string::npos);
   const auto j = nlohmann::json::parse(run_cli("unique patterns/triangle4.txt --matrices --format json").out);
   const auto n = j["static_states"]["count"].get<std::size_t>();

@@ -63,13 +63,23 @@ std::string matrices_text(const MatchMatrices& m) {
     for (State s : m.states) h += fmt::format(" {:>{}}", s, cell);
     return h + "\n";
   };
-  // M: one column per state.
-  out += "\nM (number of matching links)\n" + header(id_width);
-  for (std::size_t i = 0; i < d; ++i) {
-    out += fmt::format("{:>{}} |", m.states[i], id_width);
-    for (std::size_t j = 0; j < d; ++j)
-      out += fmt::format(" {:>{}}", m.count[i][j] ? std::to_string(m.count[i][j]) : ".", id_width);
-    out += "\n";
+  // M: one column per state while it fits, otherwise one line per state.
+  if (d <= 24) {
+    out += "\nM (number of matching links)\n" + header(id_width);
+    for (std::size_t i = 0; i < d; ++i) {
+      out += fmt::format("{:>{}} |", m.states[i], id_width);
+      for (std::size_t j = 0; j < d; ++j)
+        out += fmt::format(" {:>{}}", m.count[i][j] ? std::to_string(m.count[i][j]) : ".", id_width);
+      out += "\n";
+    }
+  } else {
+    out += "\nM (number of matching links; s_i: s_j=count ..., zeros left out)\n";
+    for (std::size_t i = 0; i < d; ++i) {
+      std::string line = fmt::format("{:>{}}:", m.states[i], id_width);
+      for (std::size_t j = 0; j < d; ++j)
+        if (m.count[i][j]) line += fmt::format(" {}={}", m.states[j], m.count[i][j]);
+      out += line + "\n";
+    }
   }
   // D: a full table when it fits, otherwise one line per state with its matches.
   std::size_t cell = id_width;
