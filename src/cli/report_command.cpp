@@ -22,6 +22,10 @@ struct ReportArgs {
   RuleOptions rules;
   std::string proof_json, unique_json;
   std::vector<std::string> runs;
+  std::vector<std::string> skip;
+  double unique_time_limit = 60;
+  std::size_t max_counter_examples = 1000;
+  int threads = 1;
 };
 
 nlohmann::json read_json_file(const std::string& path, const std::string& what) {
@@ -53,6 +57,17 @@ void run_report(const ReportArgs& args, CommandContext& context) {
     const PatternFile pattern = load_pattern(args.target, layout);
     PatternReportOptions options;
     options.pattern_file = pattern.source;
+    if (args.unique_time_limit < 0) throw InputError("--unique-time-limit: must be >= 0 seconds");
+    if (args.threads < 1) throw InputError(fmt::format("--threads: must be at least 1 (got {})", args.threads));
+    options.unique_seconds = args.unique_time_limit;
+    options.max_counter_examples = args.max_counter_examples;
+    options.threads = args.threads;
+    for (const auto& part : args.skip) {
+      if (part == "proof")
+        options.run_proof = false;
+      else if (part == "unique")
+        options.run_unique = false;
+    }
     input = pattern_report_input(args.rules.build_rules(pattern.pattern), pattern.pattern, options);
   }
   for (const auto& dir : args.runs) {
@@ -84,6 +99,16 @@ void register_report_command(CLI::App& app, CommandContext& context) {
                   "Show this uniqueness document (swarmform unique --format json) instead of computing one");
   cmd->add_option("--run", args->runs,
                   "Add a grid/sim run directory of this pattern to a pattern report (repeat for several)");
+  cmd->add_option("--skip", args->skip, "Parts of a pattern report not to compute: proof, unique")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"proof", "unique"}));
+  cmd->add_option("--unique-time-limit", args->unique_time_limit,
+                  "Stop the uniqueness search after this many seconds (0: no limit); an unfinished search is shown as such")
+      ->capture_default_str();
+  cmd->add_option("--max-counter-examples", args->max_counter_examples,
+                  "Counter-examples of the uniqueness search kept in the page (the count is always exact)")
+      ->capture_default_str();
+  cmd->add_option("--threads", args->threads, "Threads for the uniqueness search")->capture_default_str();
   cmd->callback([args, &context] { run_report(*args, context); });
 }
 

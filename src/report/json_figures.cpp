@@ -185,7 +185,7 @@ std::string json_to_html(const std::string& key, const json& value, const Figure
       std::string out = "<div class=\"figure\">" + cells_svg(*cells, co);
       if (value.is_object())
         for (auto& [k, v] : value.items())
-          if (k != "cells" && k != "ascii" && (v.is_primitive()))
+          if (k != "cells" && k != "ascii" && k != "robots" && k != "width" && k != "height" && v.is_primitive())
             out += "<div>" + html_escape(k) + ": " + html_escape(json_scalar_text(v)) + "</div>";
       return out + "</div>";
     }

@@ -2,8 +2,13 @@
 
 #include <fmt/format.h>
 
+#include "core/error.hpp"
+
 #include "report/rules_summary.hpp"
 #include "report/run_directory.hpp"
+#include "unique/static_set.hpp"
+#include "unique/unique_report.hpp"
+#include "unique/uniqueness.hpp"
 
 namespace swarmform {
 
@@ -17,7 +22,30 @@ ReportInput pattern_report_input(const RuleSet& rules, const Pattern& pattern, c
   in.rules.data = rules_summary_json(rules, &pattern, ro);
   if (!options.pattern_file.empty()) in.rules.data["pattern_file"] = options.pattern_file;
   in.proof.unavailable = "proof checker not available in this build";
-  in.unique.unavailable = "uniqueness search not available in this build";
+  if (options.run_unique) try {
+    const StaticSet statics = StaticSet::from_rules(rules);
+    UniqueSearchOptions uo;
+    uo.threads = options.threads;
+    uo.max_seconds = options.unique_seconds;
+    uo.max_kept = options.max_counter_examples + 1;  // the desired pattern may be among them
+    const UniqueSearchResult result = check_uniqueness(rules.layout(), statics, &pattern, uo);
+    UniqueReport ur;
+    ur.layout = &rules.layout();
+    ur.rules = &rules;
+    ur.desired = &pattern;
+    ur.pattern_source = options.pattern_file;
+    ur.static_source = "rules";
+    ur.statics = &statics;
+    ur.robots = pattern.size();
+    ur.threads = options.threads;
+    ur.result = &result;
+    in.unique.data = unique_report_json(ur);
+  } catch (const InputError& e) {
+    // e.g. a layout too large for the search: the page says why instead of failing.
+    in.unique.unavailable = fmt::format("uniqueness search not run: {}", e.what());
+  } else {
+    in.unique.unavailable = "uniqueness search not run (--skip unique)";
+  }
   return in;
 }
 

@@ -13,6 +13,12 @@ namespace swarmform {
 struct PatternReportOptions {
   std::string pattern_file;      // shown on the page
   std::size_t table_limit = 2000;  // rows of the state-action table kept
+  // The uniqueness search: stop after this many seconds (0: no limit; an unfinished search
+  // is shown as such), keep this many counter-examples (the count is always exact).
+  double unique_seconds = 60;
+  std::size_t max_counter_examples = 1000;
+  int threads = 1;
+  bool run_proof = true, run_unique = true;
 };
 
 ReportInput pattern_report_input(const RuleSet& rules, const Pattern& pattern, const PatternReportOptions& options);

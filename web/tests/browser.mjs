@@ -20,6 +20,14 @@ export function runSwarmform(bin, args, options = {}) {
   return execFileSync(bin, args, { encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'], ...options });
 }
 
+// Runs a check command whose exit code 1 means "the check failed" (not an error): returns
+// its stdout for exit codes 0 and 1, throws for anything else.
+export function runCheck(bin, args) {
+  const r = spawnSync(bin, args, { encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
+  if (r.status !== 0 && r.status !== 1) throw new Error(`${bin} ${args.join(' ')}: exit ${r.status}: ${r.stderr}`);
+  return r.stdout;
+}
+
 export async function launch() {
   const profile = mkdtempSync(join(tmpdir(), 'swarmform-chromium-'));
   // A fresh profile directory per run (playwright passes it as --user-data-dir).

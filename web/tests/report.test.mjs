@@ -6,7 +6,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync, writeFileSync, mkdirSync, rmSync } from 'node:fs';
 import { join } from 'node:path';
-import { launch, openPage, hasSubcommand, pngVariance, runSwarmform, testArgs, tempDir } from './browser.mjs';
+import { launch, openPage, hasSubcommand, pngVariance, runCheck, runSwarmform, testArgs, tempDir } from './browser.mjs';
 
 const { bin, dir: baseDir } = testArgs();
 let work, chrome;
@@ -80,6 +80,30 @@ test('report with proof and uniqueness documents draws their witnesses', async (
   assert.equal(await page.locator('#counter-examples svg.cells').first().getAttribute('data-robots'), '4');
   assert.match(await page.textContent('#unique-outcome'), /with others/);
   await page.close();
+});
+
+test('uniqueness section: the counter-examples of swarmform unique, drawn', async (t) => {
+  if (!hasSubcommand(bin, 'unique')) {
+    t.skip('swarmform unique is not in this build');
+    return;
+  }
+  // line5 under alt3 has static arrangements other than the line (found by swarmform unique).
+  const unique = JSON.parse(runCheck(bin, ['unique', 'line5', '--variant', 'alt3', '--format', 'json']));
+  const { page } = await loadReport(['line5', '--variant', 'alt3'], 'line5-alt3');
+  const total = unique.counter_examples_total;
+  assert.ok(total > 0, 'line5 alt3 was expected to have counter-examples');
+  assert.equal(await page.getAttribute('#counter-examples', 'data-total'), String(total));
+  assert.equal(await page.locator('#counter-examples svg.cells').count(), Math.min(total, 60));
+  assert.equal(await page.textContent('#unique-outcome'), unique.outcome);
+  // Each drawn arrangement has the robots of the search's arrangement.
+  const robots = await page.$$eval('#counter-examples svg.cells', (s) => s.map((e) => Number(e.dataset.robots)));
+  assert.deepEqual(robots, unique.counter_examples.slice(0, 60).map((c) => c.cells.length));
+  await page.close();
+  // Under baseline the line is unique: no counter-example drawn.
+  const base = await loadReport(['line5'], 'line5-baseline');
+  assert.equal(await base.page.getAttribute('#counter-examples', 'data-count'), '0');
+  assert.match(await base.page.textContent('#unique-outcome'), /unique/);
+  await base.page.close();
 });
 
 function writeSyntheticRun(dir) {
