@@ -1,7 +1,7 @@
 // Shared helpers of the browser tests: Debian's headless chromium driven by playwright-core
 // (never a downloaded browser), pages opened from file:// with every network request refused.
 import { chromium } from 'playwright-core';
-import { mkdtempSync, rmSync } from 'node:fs';
+import { mkdirSync, mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
@@ -97,6 +97,7 @@ export async function pngVariance(browser, png) {
 }
 
 export function tempDir(base, name) {
+  mkdirSync(base, { recursive: true });
   return mkdtempSync(join(base, name + '-'));
 }
 
