@@ -1,0 +1,17 @@
+#pragma once
+// Random connected start arrangements (SPEC 8): grow from one robot, adding each next robot
+// at a uniformly random empty cell linked to the group; redraw when the result is already
+// the pattern to avoid.
+#include <vector>
+
+#include "core/layout.hpp"
+#include "core/pattern.hpp"
+#include "sim/grid/rng.hpp"
+
+namespace swarmform {
+
+// `robots` >= 1 cells, the first at (0, 0). `avoid`: redraw while the arrangement equals it
+// (nullptr: no redraw). Throws InputError when every draw of many gives `avoid`.
+std::vector<Cell> random_connected_start(const Layout& layout, std::size_t robots, const Pattern* avoid, GridRng& rng);
+
+}  // namespace swarmform

@@ -1,0 +1,47 @@
+#include "sim/grid/grid_trial.hpp"
+
+namespace swarmform {
+
+const char* to_string(GridOutcome o) {
+  switch (o) {
+    case GridOutcome::formed: return "formed";
+    case GridOutcome::stuck: return "stuck";
+    case GridOutcome::capped: return "capped";
+  }
+  return "?";
+}
+
+namespace {
+
+// Nobody active: formed when the arrangement is the pattern (then every robot is in a
+// desired state, so the cells are compared only in that case), stuck otherwise.
+GridOutcome settled(const GridWorld& world, const Pattern& desired) {
+  return world.all_desired() && world.is_formed(desired) ? GridOutcome::formed : GridOutcome::stuck;
+}
+
+}  // namespace
+
+GridTrialResult run_grid_trial(const RuleSet& rules, const Pattern& desired, const std::vector<Cell>& start,
+                               std::uint64_t seed, const GridTrialOptions& options) {
+  GridWorld world(rules, start, options.full_checks);
+  GridRng rng(seed);
+  GridTrialResult result;
+  if (world.is_formed(desired)) {
+    result.outcome = GridOutcome::formed;
+  } else if (!options.trace) {
+    while (world.steps() < options.max_steps && world.step(rng)) {
+    }
+  } else {
+    GridMove m;
+    while (world.steps() < options.max_steps && world.step(rng, &m)) options.trace->move(world.steps(), m);
+  }
+  if (result.outcome != GridOutcome::formed)
+    result.outcome = world.active().empty() ? settled(world, desired) : GridOutcome::capped;
+  result.steps = world.steps();
+  result.final_cells = world.positions();
+  if (!world.connected()) throw SimulationBug("grid simulator bug: the swarm is not connected at the end of a trial");
+  if (options.trace) options.trace->end(to_string(result.outcome), result.steps, result.final_cells);
+  return result;
+}
+
+}  // namespace swarmform

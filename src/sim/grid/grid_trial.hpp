@@ -1,0 +1,39 @@
+#pragma once
+// One grid trial (SPEC 8), reusable outside the batch runner: e.g. Monte Carlo runs from a
+// fixed start to compare with exact expected steps.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/pattern.hpp"
+#include "rules/rule_set.hpp"
+#include "sim/grid/grid_trace.hpp"
+
+namespace swarmform {
+
+enum class GridOutcome { formed, stuck, capped };
+const char* to_string(GridOutcome o);
+
+struct GridTrialOptions {
+  std::uint64_t max_steps = 10'000'000;
+  bool full_checks = false;          // verify everything from scratch after every step (slow)
+  GridTraceWriter* trace = nullptr;  // every move and the end record (header written by its owner)
+};
+
+struct GridTrialResult {
+  GridOutcome outcome = GridOutcome::capped;
+  std::uint64_t steps = 0;
+  std::vector<Cell> final_cells;  // robot i's last cell
+};
+
+// Runs from `start` with the step rule of SPEC 8, random numbers from GridRng(seed), until
+// the arrangement is `desired` (formed), nobody is active (stuck) or max_steps moves
+// (capped). A start that already is the pattern is formed after 0 steps. The swarm's
+// connectivity is also checked by BFS at the end (SimulationBug when broken).
+GridTrialResult run_grid_trial(const RuleSet& rules, const Pattern& desired, const std::vector<Cell>& start,
+                               std::uint64_t seed, const GridTrialOptions& options = {});
+
+// The random numbers of a trial's random start, kept apart from those of its moves.
+inline std::uint64_t start_seed(std::uint64_t trial_seed) { return splitmix64(trial_seed ^ 0x5354415254ULL); }
+
+}  // namespace swarmform

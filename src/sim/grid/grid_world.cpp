@@ -1,0 +1,289 @@
+#include "sim/grid/grid_world.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cstdlib>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+#include "rules/movers.hpp"
+
+namespace swarmform {
+
+namespace {
+
+// Layouts up to this many links remember the local check in flat arrays.
+constexpr int kMaxCachedLinks = 16;
+
+}  // namespace
+
+std::string arrangement_ascii(const std::vector<Cell>& cells) {
+  if (cells.empty()) return "";
+  std::set<Cell> occupied(cells.begin(), cells.end());
+  int min_x = cells[0].x, max_x = min_x, min_y = cells[0].y, max_y = min_y;
+  for (auto c : cells) {
+    min_x = std::min(min_x, c.x), max_x = std::max(max_x, c.x);
+    min_y = std::min(min_y, c.y), max_y = std::max(max_y, c.y);
+  }
+  std::string out;
+  for (int y = max_y; y >= min_y; --y) {
+    for (int x = min_x; x <= max_x; ++x) out += occupied.count({x, y}) ? '#' : '.';
+    out += '\n';
+  }
+  return out;
+}
+
+std::string arrangement_rows(const std::vector<Cell>& cells) {
+  std::string art = arrangement_ascii(cells);
+  if (!art.empty()) art.pop_back();
+  std::replace(art.begin(), art.end(), '\n', '/');
+  return art;
+}
+
+GridWorld::GridWorld(const RuleSet& rules, const std::vector<Cell>& start, bool full_checks)
+    : rules_(&rules), full_checks_(full_checks), pos_(start) {
+  const Layout& layout = rules.layout();
+  const ActionSpace& actions = rules.actions();
+  if (start.empty()) throw InputError("grid: the start arrangement holds no robot");
+  {
+    std::set<Cell> seen;
+    for (auto c : start)
+      if (!seen.insert(c).second)
+        throw InputError(fmt::format("grid: two robots start on the same cell ({}, {})", c.x, c.y));
+  }
+  reach_ = std::max(1, layout.reach());
+  for (auto m : actions.moves()) reach_ = std::max({reach_, std::abs(m.x), std::abs(m.y)});
+  // A connected swarm spans at most (N-1)*reach+1 cells; the margin lets it drift a while
+  // before the window is recentred.
+  const int span = static_cast<int>(start.size() - 1) * reach_ + 1;
+  const int margin = std::max(16 * reach_, span / 2);
+  width_ = height_ = span + 2 * margin;
+  grid_.assign(static_cast<std::size_t>(width_) * height_, -1);
+  for (auto o : layout.offsets()) {
+    link_delta_.push_back(o.x + o.y * width_);
+    link_bit_.push_back(layout.bit(static_cast<int>(link_bit_.size())));
+  }
+  for (auto m : actions.moves()) move_delta_.push_back(m.x + m.y * width_);
+  const std::size_t n = start.size();
+  idx_.assign(n, -1);
+  state_.assign(n, 0);
+  mask_.assign(n, 0);
+  slot_.assign(n, -1);
+  recentres_ = 0;
+  recentre();
+  recentres_ = 0;
+  if (!connected())
+    throw InputError(fmt::format("grid: the start arrangement is not connected under layout {}:\n{}", layout.name(),
+                                 arrangement_ascii(start)));
+  for (std::size_t r = 0; r < n; ++r) {
+    state_[r] = scan(idx_[r]);
+    refresh(static_cast<int>(r));
+  }
+  if (layout.size() <= kMaxCachedLinks) {
+    local_checked_.assign(static_cast<std::size_t>(layout.full_mask()) + 1, 0);
+    local_ok_.assign(local_checked_.size(), 0);
+  }
+}
+
+bool GridWorld::near_edge(Cell c) const {
+  const int x = c.x - origin_.x, y = c.y - origin_.y;
+  return x < reach_ || y < reach_ || x >= width_ - reach_ || y >= height_ - reach_;
+}
+
+void GridWorld::recentre() {
+  int min_x = pos_[0].x, max_x = min_x, min_y = pos_[0].y, max_y = min_y;
+  for (auto c : pos_) {
+    min_x = std::min(min_x, c.x), max_x = std::max(max_x, c.x);
+    min_y = std::min(min_y, c.y), max_y = std::max(max_y, c.y);
+  }
+  for (int i : idx_)
+    if (i >= 0) grid_[i] = -1;
+  origin_ = {min_x - (width_ - (max_x - min_x + 1)) / 2, min_y - (height_ - (max_y - min_y + 1)) / 2};
+  for (std::size_t r = 0; r < pos_.size(); ++r) {
+    idx_[r] = index_of(pos_[r]);
+    grid_[idx_[r]] = static_cast<int>(r);
+  }
+  ++recentres_;
+}
+
+State GridWorld::scan(int index) const {
+  State s = 0;
+  for (std::size_t k = 0; k < link_delta_.size(); ++k)
+    if (grid_[index + link_delta_[k]] >= 0) s |= link_bit_[k];
+  return s;
+}
+
+void GridWorld::refresh(int robot) {
+  const ActionMask mask = rules_->actions_of(state_[robot]);
+  mask_[robot] = mask;
+  const bool was = slot_[robot] >= 0;
+  if (mask && !was) {
+    slot_[robot] = static_cast<int>(active_.size());
+    active_.push_back(robot);
+  } else if (!mask && was) {
+    const int slot = slot_[robot];
+    const int moved = active_.back();
+    active_[slot] = moved;
+    slot_[moved] = slot;
+    active_.pop_back();
+    slot_[robot] = -1;
+  }
+}
+
+bool GridWorld::locally_connected(State s, int action) {
+  const ActionMask bit = ActionMask{1} << action;
+  if (!local_checked_.empty() && (local_checked_[s] & bit)) return local_ok_[s] & bit;
+  // The prior neighbours (offsets from the old cell) and the mover at its new cell.
+  const Layout& layout = rules_->layout();
+  std::vector<Cell> group = layout.occupied_offsets(s);
+  group.push_back(rules_->actions().move(action));
+  std::vector<char> reached(group.size(), 0);
+  std::vector<std::size_t> todo{group.size() - 1};
+  reached.back() = 1;
+  std::size_t count = 1;
+  while (!todo.empty()) {
+    const std::size_t i = todo.back();
+    todo.pop_back();
+    for (std::size_t j = 0; j < group.size(); ++j)
+      if (!reached[j] && layout.linked(group[i], group[j])) {
+        reached[j] = 1;
+        ++count;
+        todo.push_back(j);
+      }
+  }
+  const bool ok = count == group.size();
+  if (!local_checked_.empty()) {
+    local_checked_[s] |= bit;
+    if (ok) local_ok_[s] |= bit;
+  }
+  return ok;
+}
+
+bool GridWorld::step(GridRng& rng, GridMove* move) {
+  if (active_.empty()) return false;
+  const Behaviour& behaviour = rules_->behaviour();
+  const int last_slot = last_mover_ >= 0 ? slot_[last_mover_] : -1;
+  const std::size_t count = eligible_mover_count(active_.size(), last_slot, behaviour);
+  const int robot = eligible_mover_at(active_, last_slot, behaviour, rng.below(count));
+  ActionMask mask = mask_[robot];
+  for (auto k = rng.below(static_cast<std::uint64_t>(std::popcount(mask))); k > 0; --k) mask &= mask - 1;
+  const GridMove m = apply(robot, std::countr_zero(mask));
+  if (move) *move = m;
+  return true;
+}
+
+GridMove GridWorld::apply(int robot, int action) {
+  const GridMove move{robot, pos_[robot], pos_[robot] + rules_->actions().move(action), action};
+  const State old_state = state_[robot];
+  if (!(mask_[robot] >> action & 1)) bug("the action is not allowed in the mover's state", move);
+  int a = idx_[robot];
+  int b = a + move_delta_[action];
+  if (grid_[b] >= 0) bug(fmt::format("collision: the target cell holds robot {}", grid_[b]), move);
+  if (!locally_connected(old_state, action))
+    bug("separation: the mover's prior neighbours and the mover are not connected after the move", move);
+  grid_[a] = -1;
+  grid_[b] = robot;
+  pos_[robot] = move.to;
+  idx_[robot] = b;
+  if (near_edge(move.to)) {
+    recentre();
+    a = index_of(move.from);
+    b = idx_[robot];
+  }
+  // Robots whose layout holds the old cell lose it, those whose layout holds the new one gain it.
+  const std::size_t links = link_delta_.size();
+  for (std::size_t k = 0; k < links; ++k) {
+    const int q = grid_[a - link_delta_[k]];
+    if (q >= 0 && q != robot) {
+      state_[q] &= ~link_bit_[k];
+      refresh(q);
+    }
+  }
+  for (std::size_t k = 0; k < links; ++k) {
+    const int q = grid_[b - link_delta_[k]];
+    if (q >= 0 && q != robot) {
+      state_[q] |= link_bit_[k];
+      refresh(q);
+    }
+  }
+  state_[robot] = scan(b);
+  refresh(robot);
+  last_mover_ = robot;
+  ++steps_;
+  if (full_checks_) {
+    try {
+      verify();
+    } catch (const SimulationBug& e) {
+      bug(e.what(), move);
+    }
+  }
+  return move;
+}
+
+bool GridWorld::all_desired() const {
+  for (State s : state_)
+    if (!rules_->is_desired(s)) return false;
+  return true;
+}
+
+bool GridWorld::is_formed(const Pattern& desired) const {
+  return pos_.size() == desired.size() && Pattern(pos_) == desired;
+}
+
+bool GridWorld::connected() const {
+  std::vector<char> reached(pos_.size(), 0);
+  std::vector<int> todo{0};
+  reached[0] = 1;
+  std::size_t count = 1;
+  while (!todo.empty()) {
+    const int r = todo.back();
+    todo.pop_back();
+    for (int d : link_delta_)
+      for (int q : {grid_[idx_[r] + d], grid_[idx_[r] - d]})
+        if (q >= 0 && !reached[q]) {
+          reached[q] = 1;
+          ++count;
+          todo.push_back(q);
+        }
+  }
+  return count == pos_.size();
+}
+
+void GridWorld::verify() const {
+  std::size_t occupied = 0;
+  for (int g : grid_) occupied += g >= 0;
+  if (occupied != pos_.size()) throw SimulationBug(fmt::format("grid holds {} robots, not {}", occupied, pos_.size()));
+  std::set<Cell> cells(pos_.begin(), pos_.end());
+  if (cells.size() != pos_.size()) throw SimulationBug("two robots share a cell");
+  std::size_t active_count = 0;
+  for (std::size_t r = 0; r < pos_.size(); ++r) {
+    if (idx_[r] != index_of(pos_[r]) || grid_[idx_[r]] != static_cast<int>(r))
+      throw SimulationBug(fmt::format("robot {}: grid and position disagree", r));
+    if (near_edge(pos_[r])) throw SimulationBug(fmt::format("robot {} is at the edge of the window", r));
+    const State fresh = state_at(rules_->layout(), cells, pos_[r]);
+    if (fresh != state_[r])
+      throw SimulationBug(fmt::format("robot {}: kept state {} but the arrangement gives {}", r, state_[r], fresh));
+    const bool act = rules_->actions_of(fresh) != 0;
+    if (mask_[r] != rules_->actions_of(fresh) || act != (slot_[r] >= 0) ||
+        (act && active_[slot_[r]] != static_cast<int>(r)))
+      throw SimulationBug(fmt::format("robot {}: kept actions or active flag disagree with state {}", r, fresh));
+    active_count += act;
+  }
+  if (active_count != active_.size()) throw SimulationBug("the active list holds robots that are not active");
+  if (!connected()) throw SimulationBug("the swarm is not connected");
+}
+
+void GridWorld::bug(const std::string& what, const GridMove& move) const {
+  std::string states;
+  for (std::size_t r = 0; r < pos_.size(); ++r)
+    states += fmt::format("  robot {} at ({}, {}) state {}\n", r, pos_[r].x, pos_[r].y, state_[r]);
+  throw SimulationBug(fmt::format(
+      "grid simulator bug at step {}: {}\n  move: robot {} from ({}, {}) to ({}, {}) by action {} ({})\n"
+      "arrangement:\n{}{}",
+      steps_ + 1, what, move.robot, move.from.x, move.from.y, move.to.x, move.to.y, move.action,
+      rules_->actions().label(move.action), arrangement_ascii(pos_), states));
+}
+
+}  // namespace swarmform

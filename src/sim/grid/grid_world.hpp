@@ -1,0 +1,110 @@
+#pragma once
+// The discrete grid world of SPEC 8: robots on the unbounded grid, one robot moves per step.
+//
+// Kept incrementally: a dense occupancy grid (a window that is recentred when a robot nears
+// its edge), each robot's local state and allowed actions, and the active robots as an array
+// with swap-remove (O(1) uniform choice). A move changes only the states of robots whose
+// layout holds the old or the new cell; only those are updated.
+//
+// Every move is checked: the target is empty (collision) and the mover's prior neighbours
+// plus the mover at its new cell are connected (the local separation check, done by an
+// independent BFS on the cells and remembered per state and action). With full checks on,
+// every step also recomputes every state from scratch and checks global connectivity by
+// BFS. A failed check throws SimulationBug with the arrangement.
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/cell.hpp"
+#include "core/pattern.hpp"
+#include "rules/rule_set.hpp"
+#include "sim/grid/rng.hpp"
+
+namespace swarmform {
+
+// A broken invariant of the simulator (a bug, never bad input).
+class SimulationBug : public std::logic_error {
+ public:
+  using std::logic_error::logic_error;
+};
+
+struct GridMove {
+  int robot = -1;
+  Cell from, to;
+  int action = -1;
+};
+
+class GridWorld {
+ public:
+  // `start`: distinct cells (robot i starts at start[i]). Throws InputError when cells
+  // repeat or the arrangement is not connected. `rules` must outlive the world.
+  GridWorld(const RuleSet& rules, const std::vector<Cell>& start, bool full_checks = false);
+
+  std::size_t size() const { return pos_.size(); }
+  const RuleSet& rules() const { return *rules_; }
+  const std::vector<Cell>& positions() const { return pos_; }
+  Cell position(int robot) const { return pos_[robot]; }
+  State state(int robot) const { return state_[robot]; }
+  const std::vector<State>& states() const { return state_; }
+  // The active robots (any order); empty when nobody can move.
+  const std::vector<int>& active() const { return active_; }
+  bool is_active(int robot) const { return slot_[robot] >= 0; }
+  int last_mover() const { return last_mover_; }
+  std::uint64_t steps() const { return steps_; }
+  std::uint64_t recentres() const { return recentres_; }
+
+  // One step (SPEC 8): a uniformly random eligible mover (behaviour's no-repeat rule), then
+  // a uniformly random action of its allowed set. Returns false (and does nothing) when no
+  // robot is active.
+  bool step(GridRng& rng, GridMove* move = nullptr);
+  // Moves `robot` by `action` (which must be allowed in its state), with every check.
+  GridMove apply(int robot, int action);
+
+  bool all_desired() const;
+  // The arrangement equals `desired` up to translation.
+  bool is_formed(const Pattern& desired) const;
+  Pattern arrangement() const { return Pattern(pos_); }
+
+  // From-scratch checks (slow): states, active set and grid agree with the positions, and
+  // the swarm is connected. Throws SimulationBug.
+  void verify() const;
+  bool connected() const;
+
+ private:
+  [[noreturn]] void bug(const std::string& what, const GridMove& move) const;
+  int index_of(Cell c) const { return (c.x - origin_.x) + (c.y - origin_.y) * width_; }
+  bool near_edge(Cell c) const;
+  void recentre();
+  State scan(int index) const;
+  void refresh(int robot);
+  bool locally_connected(State s, int action);
+
+  const RuleSet* rules_;
+  bool full_checks_;
+  int reach_ = 1;                 // largest offset of a link or a move
+  int width_ = 0, height_ = 0;
+  Cell origin_;                   // the absolute cell of grid index 0
+  std::vector<int> grid_;         // robot index or -1
+  std::vector<int> link_delta_;   // grid index offset of each link
+  std::vector<State> link_bit_;
+  std::vector<int> move_delta_;   // grid index offset of each action
+  std::vector<Cell> pos_;
+  std::vector<int> idx_;          // grid index of each robot
+  std::vector<State> state_;
+  std::vector<ActionMask> mask_;  // allowed actions of each robot's state
+  std::vector<int> active_;
+  std::vector<int> slot_;         // index in active_, or -1
+  int last_mover_ = -1;
+  std::uint64_t steps_ = 0;
+  std::uint64_t recentres_ = 0;
+  // Local separation check per (state, action), filled on first use.
+  std::vector<ActionMask> local_checked_, local_ok_;
+};
+
+// ASCII art of an arbitrary set of cells ('#' robot), North row first.
+std::string arrangement_ascii(const std::vector<Cell>& cells);
+// The same, rows joined with '/' (one CSV-friendly field).
+std::string arrangement_rows(const std::vector<Cell>& cells);
+
+}  // namespace swarmform
