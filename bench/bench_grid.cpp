@@ -1,0 +1,46 @@
+// Grid world speed: steps per second on one core (goal: >= 5 million for triangle9 baseline).
+// A trial that forms is restarted from a fresh random start; that cost is included.
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "core/pattern_file.hpp"
+#include "sim/grid/grid_start.hpp"
+#include "sim/grid/grid_world.hpp"
+
+using namespace swarmform;
+
+namespace {
+
+void run(benchmark::State& bench, const std::string& pattern_name, const std::string& variant) {
+  const Layout layout = Layout::moore();
+  const auto file = load_pattern_file(std::string(SWARMFORM_SOURCE_DIR) + "/patterns/" + pattern_name + ".txt", layout);
+  const RuleSet rules(layout, ActionSpace::moore(), file.pattern.desired_states(layout), Behaviour::from_preset(variant));
+  GridRng rng(12345);
+  auto start = [&] { return random_connected_start(layout, file.pattern.size(), &file.pattern, rng); };
+  GridWorld world(rules, start());
+  std::uint64_t steps = 0, restarts = 0;
+  for (auto _ : bench) {
+    for (int i = 0; i < 1000; ++i) {
+      if (!world.step(rng)) {
+        world = GridWorld(rules, start());
+        ++restarts;
+      }
+    }
+    steps += 1000;
+  }
+  bench.SetItemsProcessed(static_cast<std::int64_t>(steps));
+  bench.counters["restarts"] = static_cast<double>(restarts);
+}
+
+void BM_GridTriangle9Baseline(benchmark::State& s) { run(s, "triangle9", "baseline"); }
+void BM_GridTriangle9Alt4(benchmark::State& s) { run(s, "triangle9", "alt4"); }
+void BM_GridHexagonAlt3(benchmark::State& s) { run(s, "hexagon", "alt3"); }
+void BM_GridTriangle25Baseline(benchmark::State& s) { run(s, "triangle25", "baseline"); }
+
+}  // namespace
+
+BENCHMARK(BM_GridTriangle9Baseline);
+BENCHMARK(BM_GridTriangle9Alt4);
+BENCHMARK(BM_GridHexagonAlt3);
+BENCHMARK(BM_GridTriangle25Baseline);
