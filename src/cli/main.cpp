@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   cli::CommandContext context;
   cli::register_rules_command(app, context);
   cli::register_unique_command(app, context);
+  cli::register_grid_command(app, context);
 
   try {
     app.parse(argc, argv);
