@@ -1,0 +1,233 @@
+// swarmform sim: batches of continuous-time, continuous-space trials with asynchronous
+// robots (SPEC 9). The simulator is in src/sim/continuous/, the batch runner in src/sim/runner/.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include <fmt/format.h>
+
+#include "cli/command.hpp"
+#include "cli/rule_options.hpp"
+#include "core/error.hpp"
+#include "report/json_common.hpp"
+#include "report/svg_histogram.hpp"
+#include "sim/continuous/sim_trial.hpp"
+#include "sim/continuous/trajectory_svg.hpp"
+#include "sim/runner/batch.hpp"
+
+namespace swarmform::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct SimArgs {
+  std::string pattern;
+  std::string config_path;
+  bool print_config = false;
+  std::size_t trials = 50;
+  std::uint64_t seed = 1;
+  int threads = 1;
+  double time_limit = 0;  // 0: the configuration's
+  std::string out;
+  std::string resume;
+  bool trace = false;
+  bool quiet = false;
+  std::vector<std::string> command_line;
+};
+
+json read_json_file(const std::string& path) {
+  const std::string text = read_text_file(path, "configuration");
+  try {
+    return json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw InputError(fmt::format("{}: not valid JSON ({})", path, e.what()));
+  }
+}
+
+std::string print_config_text() {
+  std::string s = SimConfig::defaults().to_json().dump(2) + "\n";
+  s += "\n# Keys (JSON above; a --config file may give any subset):\n";
+  for (auto& [key, doc] : sim_config_documentation()) s += fmt::format("#   {:36} {}\n", key, doc);
+  return s;
+}
+
+Pattern pattern_from_json(const json& j) {
+  std::vector<Cell> cells;
+  for (auto& c : j.at("cells")) cells.push_back({c.at(0).get<int>(), c.at(1).get<int>()});
+  return Pattern(cells);
+}
+
+// The start arrangement of placement kind "pattern": read once, kept in the configuration.
+void resolve_placement(SimConfig& config, std::size_t robots) {
+  auto& p = config.placement;
+  if (p.kind != "pattern") return;
+  if (p.cells.empty()) {
+    const auto file = load_pattern(p.file, Layout::moore());
+    p.cells = file.pattern.cells();
+  }
+  if (p.cells.size() != robots)
+    throw InputError(fmt::format("placement: the start arrangement has {} robots, the pattern {}", p.cells.size(), robots));
+}
+
+void write_text(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text;
+  if (!out) throw InputError(fmt::format("{}: cannot write", path.string()));
+}
+
+void run_sim(const SimArgs& args, CommandContext& context, const CLI::App& cmd) {
+  if (args.print_config) {
+    fmt::print("{}", print_config_text());
+    context.exit_code = 0;
+    return;
+  }
+  json configuration;
+  std::size_t trials = args.trials;
+  std::uint64_t seed = args.seed;
+  fs::path out_dir;
+  const bool resume = !args.resume.empty();
+  if (resume) {
+    for (const char* name : {"pattern", "--config", "--trials", "--seed", "--time-limit", "--out", "--trace"})
+      if (cmd.count(name) > 0)
+        throw InputError(fmt::format("--resume: {} cannot be given; the batch's own settings are in its manifest", name));
+    out_dir = args.resume;
+    const json manifest = read_manifest(out_dir);
+    if (manifest.value("command", "") != "sim")
+      throw InputError(fmt::format("{}: not a swarmform sim run directory", out_dir.string()));
+    configuration = manifest.at("configuration");
+    trials = manifest.at("trials").get<std::size_t>();
+    seed = manifest.at("master_seed").get<std::uint64_t>();
+  } else {
+    if (args.pattern.empty()) throw InputError("sim: a PATTERN is needed (or --print-config, or --resume DIR)");
+    const auto file = load_pattern(args.pattern, Layout::moore());
+    SimConfig config;
+    if (!args.config_path.empty()) config = SimConfig::from_json(read_json_file(args.config_path), args.config_path);
+    if (cmd.count("--time-limit") > 0) {
+      config.time_limit = args.time_limit;
+      config.validate("--time-limit");
+    }
+    resolve_placement(config, file.pattern.size());
+    if (args.trials < 1) throw InputError("--trials: must be at least 1");
+    configuration = {{"pattern", {{"source", file.source}, {"cells", pattern_json(file.pattern)["cells"]}}},
+                     {"sim", config.to_json()},
+                     {"trace", args.trace}};
+    out_dir = args.out.empty() ? fs::path("out") / fmt::format("sim-{}", fs::path(file.source).stem().string()) : fs::path(args.out);
+  }
+
+  SimTrialSetup setup;
+  setup.pattern = pattern_from_json(configuration.at("pattern"));
+  setup.config = SimConfig::from_json(configuration.at("sim"), "configuration");
+  setup.rules = sim_rules(setup.pattern, setup.config);
+  const bool trace = configuration.value("trace", false);
+  if (trace) {
+    setup.trace_dir = out_dir / "traces";
+    std::error_code ec;
+    fs::create_directories(*setup.trace_dir, ec);
+    if (ec) throw InputError(fmt::format("{}: cannot create ({})", setup.trace_dir->string(), ec.message()));
+  }
+
+  BatchSpec spec;
+  spec.out_dir = out_dir;
+  spec.command = "sim";
+  spec.configuration = configuration;
+  spec.master_seed = seed;
+  spec.trials = trials;
+  spec.threads = args.threads;
+  spec.measure_name = "time_s";
+  spec.columns = sim_trial_columns();
+  spec.resume = resume;
+  spec.quiet = args.quiet;
+  spec.command_line = args.command_line;
+  spec.run_trial = [&setup](std::size_t index, std::uint64_t trial_seed) {
+    return to_trial_result(run_sim_trial(setup, index, trial_seed));
+  };
+  const BatchSummary summary = run_batch(spec);
+
+  // Figures and the simulator's own totals.
+  std::vector<double> formed_times;
+  std::size_t started = 0, interrupted = 0, pattern_ok = 0;
+  double min_distance = std::numeric_limits<double>::infinity();
+  long first_formed = -1;
+  const auto& columns = sim_trial_columns();
+  auto column = [&](const BatchRow& r, const std::string& name) {
+    const auto k = static_cast<std::size_t>(std::find(columns.begin(), columns.end(), name) - columns.begin());
+    return r.result.fields.at(k);
+  };
+  for (auto& r : summary.rows) {
+    if (r.result.outcome == "formed") {
+      formed_times.push_back(r.result.measure);
+      if (first_formed < 0) first_formed = static_cast<long>(r.index);
+    }
+    started += std::stoull(column(r, "actions_started"));
+    interrupted += std::stoull(column(r, "actions_interrupted"));
+    pattern_ok += column(r, "final_is_pattern") == "1" ? 1 : 0;
+    min_distance = std::min(min_distance, std::stod(column(r, "min_distance_m")));
+  }
+  const std::size_t not_formed = summary.trials - formed_times.size();
+  HistogramOptions h;
+  h.title = fmt::format("swarmform sim {}: time to form", configuration["pattern"].value("source", ""));
+  h.x_label = "simulated time to form (s)";
+  h.note = fmt::format("{} of {} trials formed; time limit {} s", formed_times.size(), summary.trials, setup.config.time_limit);
+  write_text(out_dir / "times.svg", histogram_svg(formed_times, h));
+
+  json s = read_manifest(out_dir).is_object() ? json::object() : json::object();
+  {
+    std::ifstream in(out_dir / "summary.json");
+    s = json::parse(in);
+  }
+  s["actions_started_total"] = started;
+  s["actions_interrupted_total"] = interrupted;
+  s["final_is_pattern_trials"] = pattern_ok;
+  s["min_distance_m"] = summary.rows.empty() ? json(nullptr) : json(min_distance);
+  s["time_limit_s"] = setup.config.time_limit;
+  write_text(out_dir / "summary.json", s.dump(2) + "\n");
+
+  if (trace && !summary.rows.empty()) {
+    const std::size_t shown = first_formed >= 0 ? static_cast<std::size_t>(first_formed) : summary.rows.front().index;
+    const auto& row = summary.rows[shown];
+    TrajectoryOptions t;
+    t.title = fmt::format("swarmform sim {}: trial {} trajectories", configuration["pattern"].value("source", ""), shown);
+    t.note = fmt::format("{} at {:.1f} s simulated; seed {}", row.result.outcome, row.result.measure, row.seed);
+    write_text(out_dir / "trajectories.svg",
+               trajectory_svg(read_trace_paths(*setup.trace_dir / fmt::format("trial-{}.jsonl", shown)), t));
+  }
+
+  fmt::print("sim {}: {} trials, seed {}, time limit {} s -> {}\n", configuration["pattern"].value("source", ""),
+             summary.trials, seed, setup.config.time_limit, out_dir.string());
+  for (auto& [outcome, count] : summary.outcomes) fmt::print("  {:12} {}\n", outcome, count);
+  if (!formed_times.empty()) {
+    const auto& d = summary.formed;
+    fmt::print("  time to form (s): mean {:.1f}  median {:.1f}  q1 {:.1f}  q3 {:.1f}  p95 {:.1f}  min {:.1f}  max {:.1f}\n",
+               d.mean, d.median, d.q1, d.q3, d.p95, d.min, d.max);
+  }
+  fmt::print("  actions started {}, interrupted {}; smallest distance {:.3f} m; end positions are the pattern in {} of {}\n",
+             started, interrupted, min_distance, pattern_ok, summary.trials);
+  (void)not_formed;
+  context.exit_code = 0;
+}
+
+}  // namespace
+
+void register_sim_command(CLI::App& app, CommandContext& context) {
+  auto args = std::make_shared<SimArgs>();
+  auto* cmd = app.add_subcommand("sim", "Continuous-time simulation of asynchronous robots (SPEC 9): batches of trials");
+  add_pattern_argument(*cmd, args->pattern, false);
+  cmd->add_option("--config", args->config_path, "JSON file of simulator parameters (any subset; see --print-config)");
+  cmd->add_flag("--print-config", args->print_config, "Print the default configuration with every key documented");
+  cmd->add_option("--trials", args->trials, "Number of trials")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Master seed (trial i uses a seed derived from it)")->capture_default_str();
+  cmd->add_option("--threads", args->threads, "Worker threads (results do not depend on it)")->capture_default_str();
+  cmd->add_option("--time-limit", args->time_limit, "Simulated seconds per trial (overrides the configuration's time_limit)");
+  cmd->add_option("--out", args->out, "Run directory (default out/sim-<pattern>)");
+  cmd->add_option("--resume", args->resume, "Finish the batch in this run directory (its manifest gives the settings)");
+  cmd->add_flag("--trace", args->trace, "Write traces/trial-<i>.jsonl and trajectories.svg");
+  cmd->add_flag("--quiet", args->quiet, "No progress output");
+  cmd->callback([args, &context, cmd] {
+    args->command_line.clear();
+    run_sim(*args, context, *cmd);
+  });
+}
+
+}  // namespace swarmform::cli

@@ -1,0 +1,77 @@
+#include "sim/continuous/alignment_law.hpp"
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "sim/continuous/sim_config.hpp"
+
+namespace swarmform {
+
+RadialLaw::RadialLaw(double k_r, double k_a, double rho_des) : k_r_(k_r), k_a_(k_a) {
+  // v_r(rho_des) = 0  <=>  sigmoid(k_a (rho_des - rho_s)) = k_r / rho_des.
+  const double sigma = k_r / rho_des;
+  saturated_ = sigma >= 1.0 - 1e-12;
+  rho_s_ = saturated_ ? -std::numeric_limits<double>::infinity()
+                      : rho_des - std::log(sigma / (1.0 - sigma)) / k_a;
+}
+
+double RadialLaw::speed(double rho) const {
+  const double attraction = saturated_ ? 1.0 : 1.0 / (1.0 + std::exp(-k_a_ * (rho - rho_s_)));
+  return -k_r_ / rho + attraction;
+}
+
+AlignmentLaw::AlignmentLaw(const SimConfig& c)
+    : cardinal_(c.k_r, c.k_a, c.rho_des),
+      diagonal_(c.k_r, c.k_a, std::numbers::sqrt2 * c.rho_des),
+      v_b_(c.v_b),
+      rho_safe_(c.rho_safe) {
+  for (double deg : c.beta_des_deg) {
+    beta_des_.push_back(deg * std::numbers::pi / 180.0);
+    beta_diagonal_.push_back(deg == 45 || deg == 135);
+  }
+}
+
+double AlignmentLaw::closest_bearing(double bearing, bool* diagonal) const {
+  double best = beta_des_[0], best_gap = 10;
+  bool best_diagonal = beta_diagonal_[0];
+  for (std::size_t k = 0; k < beta_des_.size(); ++k) {
+    // Angular gap modulo pi, in [0, pi/2].
+    double gap = std::fmod(std::abs(bearing - beta_des_[k]), std::numbers::pi);
+    if (gap > std::numbers::pi / 2) gap = std::numbers::pi - gap;
+    if (gap < best_gap - 1e-12) {
+      best_gap = gap;
+      best = beta_des_[k];
+      best_diagonal = beta_diagonal_[k];
+    }
+  }
+  if (diagonal) *diagonal = best_diagonal;
+  return best;
+}
+
+Vec2 AlignmentLaw::term(Vec2 offset) const {
+  const double rho = norm(offset);
+  if (rho <= 0) return {};
+  const double s = offset.x / rho, c = offset.y / rho;  // sin, cos of the bearing
+  const double beta = std::atan2(offset.x, offset.y);
+  bool diagonal = false;
+  const double b = closest_bearing(beta, &diagonal);
+  const double v_r = (diagonal ? diagonal_ : cardinal_).speed(rho);
+  // u(2b - beta) via angle differences: sin(2b - beta), cos(2b - beta).
+  const double s2 = std::sin(2 * b), c2 = std::cos(2 * b);
+  const double sin_m = s2 * c - c2 * s, cos_m = c2 * c + s2 * s;
+  return {(v_r + v_b_) * s - v_b_ * sin_m, (v_r + v_b_) * c - v_b_ * cos_m};
+}
+
+Vec2 AlignmentLaw::command(const std::vector<Vec2>& offsets) const {
+  if (offsets.empty()) return {};
+  std::size_t closest = 0;
+  for (std::size_t k = 1; k < offsets.size(); ++k)
+    if (norm2(offsets[k]) < norm2(offsets[closest])) closest = k;
+  if (norm(offsets[closest]) < rho_safe_) return term(offsets[closest]);
+  Vec2 v;
+  for (auto o : offsets) v += term(o);
+  return v;
+}
+
+}  // namespace swarmform

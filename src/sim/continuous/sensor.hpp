@@ -1,0 +1,59 @@
+#pragma once
+// The simulated sensor: what one robot can know about the others. It sees every robot within
+// rho_sensor (relative position, and whether that robot is visibly executing an action) and
+// bins them into the 8 links of the moore layout by bearing.
+//
+// Sectors: link k (0 = N, 1 = NE, ..., 7 = NW, clockwise as in SPEC 1) covers bearings
+// [45k - 22.5, 45k + 22.5) degrees clockwise from North. So a bearing exactly on a border
+// belongs to the sector clockwise of it: 22.5 deg is NE, 67.5 is E, 337.5 is N, 0 is N.
+// The nearest robot in a sector is the one that occupies that link.
+#include <array>
+#include <vector>
+
+#include "core/state.hpp"
+#include "sim/continuous/vec2.hpp"
+
+namespace swarmform {
+
+class World;
+
+// Bearing of an offset in degrees clockwise from North, in [0, 360).
+double bearing_degrees(Vec2 offset);
+// The link (0..7) whose sector holds a bearing in degrees (any real value).
+int sector_of_bearing(double degrees);
+inline int sector_of(Vec2 offset) { return sector_of_bearing(bearing_degrees(offset)); }
+
+struct SensedNeighbour {
+  Vec2 offset;        // position relative to the sensing robot, m (x East, y North)
+  double distance = 0;
+  int sector = 0;     // link 0..7
+  bool acting = false;
+};
+
+struct SensorReading {
+  double time = 0;
+  Vec2 odometry;  // the robot's own position (its dead reckoning; perfect here)
+  std::vector<SensedNeighbour> neighbours;  // every robot within range, nearest first
+  std::array<int, 8> nearest{-1, -1, -1, -1, -1, -1, -1, -1};  // per link: index into neighbours, -1 empty
+  State state = 0;               // moore local state id (l1 = N is the most significant bit)
+  bool any_acting = false;       // some neighbour is executing an action
+  double nearest_distance = 0;   // to the closest neighbour (infinity when alone)
+};
+
+// Bins neighbour offsets (with their acting flags) into a reading. Used by Sensor and tests.
+SensorReading make_reading(std::vector<SensedNeighbour> neighbours, double time = 0, Vec2 odometry = {});
+
+class Sensor {
+ public:
+  explicit Sensor(double range) : range_(range) {}
+  double range() const { return range_; }
+  // What robot i senses at time t.
+  SensorReading read(const World& world, std::size_t i, double t) const;
+  // Only the local state id (the ground-truth checks use the same binning).
+  State state_of(const World& world, std::size_t i, double t) const;
+
+ private:
+  double range_;
+};
+
+}  // namespace swarmform

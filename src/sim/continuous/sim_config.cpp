@@ -1,0 +1,239 @@
+#include "sim/continuous/sim_config.hpp"
+
+#include <cmath>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+#include "rules/behaviour.hpp"
+
+namespace swarmform {
+
+using nlohmann::json;
+
+namespace {
+
+double number(const json& j, const std::string& key, const std::string& where) {
+  if (!j.is_number()) throw InputError(fmt::format("{}: \"{}\" must be a number, not {}", where, key, j.dump()));
+  const double v = j.get<double>();
+  if (!std::isfinite(v)) throw InputError(fmt::format("{}: \"{}\" must be finite", where, key));
+  return v;
+}
+
+int integer(const json& j, const std::string& key, const std::string& where) {
+  if (!j.is_number_integer()) throw InputError(fmt::format("{}: \"{}\" must be a whole number, not {}", where, key, j.dump()));
+  const auto v = j.get<long long>();
+  if (v < 1 || v > 100000000) throw InputError(fmt::format("{}: \"{}\" must be between 1 and 1e8", where, key));
+  return static_cast<int>(v);
+}
+
+std::string text(const json& j, const std::string& key, const std::string& where) {
+  if (!j.is_string()) throw InputError(fmt::format("{}: \"{}\" must be a string, not {}", where, key, j.dump()));
+  return j.get<std::string>();
+}
+
+void require(bool ok, const std::string& where, const std::string& key, const std::string& what) {
+  if (!ok) throw InputError(fmt::format("{}: \"{}\" {}", where, key, what));
+}
+
+json cells_json(const std::vector<Cell>& cells) {
+  json a = json::array();
+  for (auto c : cells) a.push_back({c.x, c.y});
+  return a;
+}
+
+PlacementConfig placement_from_json(const json& j, const std::string& where, PlacementConfig p) {
+  if (!j.is_object()) throw InputError(fmt::format("{}: \"placement\" must be an object", where));
+  for (auto& [key, value] : j.items()) {
+    const std::string k = "placement." + key;
+    if (key == "kind") p.kind = text(value, k, where);
+    else if (key == "min_spacing") p.min_spacing = number(value, k, where);
+    else if (key == "disc_radius") p.disc_radius = number(value, k, where);
+    else if (key == "disc_radius_per_sqrt_robot") p.disc_radius_per_sqrt_robot = number(value, k, where);
+    else if (key == "connect_range") p.connect_range = number(value, k, where);
+    else if (key == "max_redraws") p.max_redraws = integer(value, k, where);
+    else if (key == "file") p.file = text(value, k, where);
+    else if (key == "jitter") p.jitter = number(value, k, where);
+    else if (key == "cells") {
+      if (!value.is_array()) throw InputError(fmt::format("{}: \"{}\" must be a list of [x, y]", where, k));
+      p.cells.clear();
+      for (auto& c : value) {
+        if (!c.is_array() || c.size() != 2 || !c[0].is_number_integer() || !c[1].is_number_integer())
+          throw InputError(fmt::format("{}: \"{}\": {} is not an [x, y] pair of whole numbers", where, k, c.dump()));
+        p.cells.push_back({c[0].get<int>(), c[1].get<int>()});
+      }
+    } else {
+      throw InputError(fmt::format("{}: unknown key \"{}\" (see swarmform sim --print-config)", where, k));
+    }
+  }
+  return p;
+}
+
+}  // namespace
+
+json SimConfig::to_json() const {
+  json p = {{"kind", placement.kind},
+            {"min_spacing", placement.min_spacing},
+            {"disc_radius", placement.disc_radius},
+            {"disc_radius_per_sqrt_robot", placement.disc_radius_per_sqrt_robot},
+            {"connect_range", placement.connect_range},
+            {"max_redraws", placement.max_redraws},
+            {"file", placement.file},
+            {"cells", cells_json(placement.cells)},
+            {"jitter", placement.jitter}};
+  return {{"rho_sensor", rho_sensor},
+          {"rho_des", rho_des},
+          {"rho_safe", rho_safe},
+          {"t_adj1", t_adj1},
+          {"t_adj2", t_adj2},
+          {"k_r", k_r},
+          {"k_a", k_a},
+          {"v_action", v_action},
+          {"v_b", v_b},
+          {"beta_des_deg", beta_des_deg},
+          {"variant", variant},
+          {"k_v", k_v},
+          {"v_max", v_max},
+          {"controller_rate_hz", controller_rate_hz},
+          {"controller_rate_spread", controller_rate_spread},
+          {"controller_jitter", controller_jitter},
+          {"action_tolerance", action_tolerance},
+          {"dt", dt},
+          {"t_settle", t_settle},
+          {"collision_radius", collision_radius},
+          {"time_limit", time_limit},
+          {"frame_interval", frame_interval},
+          {"placement", p}};
+}
+
+SimConfig SimConfig::from_json(const json& j, const std::string& where, SimConfig c) {
+  if (!j.is_object()) throw InputError(fmt::format("{}: the configuration must be a JSON object", where));
+  for (auto& [key, value] : j.items()) {
+    auto num = [&](double& field) { field = number(value, key, where); };
+    if (key == "rho_sensor") num(c.rho_sensor);
+    else if (key == "rho_des") num(c.rho_des);
+    else if (key == "rho_safe") num(c.rho_safe);
+    else if (key == "t_adj1") num(c.t_adj1);
+    else if (key == "t_adj2") num(c.t_adj2);
+    else if (key == "k_r") num(c.k_r);
+    else if (key == "k_a") num(c.k_a);
+    else if (key == "v_action") num(c.v_action);
+    else if (key == "v_b") num(c.v_b);
+    else if (key == "k_v") num(c.k_v);
+    else if (key == "v_max") num(c.v_max);
+    else if (key == "controller_rate_hz") num(c.controller_rate_hz);
+    else if (key == "controller_rate_spread") num(c.controller_rate_spread);
+    else if (key == "controller_jitter") num(c.controller_jitter);
+    else if (key == "action_tolerance") num(c.action_tolerance);
+    else if (key == "dt") num(c.dt);
+    else if (key == "t_settle") num(c.t_settle);
+    else if (key == "collision_radius") num(c.collision_radius);
+    else if (key == "time_limit") num(c.time_limit);
+    else if (key == "frame_interval") num(c.frame_interval);
+    else if (key == "variant") c.variant = text(value, key, where);
+    else if (key == "beta_des_deg") {
+      if (!value.is_array() || value.empty())
+        throw InputError(fmt::format("{}: \"beta_des_deg\" must be a non-empty list of degrees", where));
+      c.beta_des_deg.clear();
+      for (auto& b : value) c.beta_des_deg.push_back(number(b, key, where));
+    } else if (key == "placement") {
+      c.placement = placement_from_json(value, where, c.placement);
+    } else {
+      throw InputError(fmt::format("{}: unknown key \"{}\" (see swarmform sim --print-config)", where, key));
+    }
+  }
+  c.validate(where);
+  return c;
+}
+
+SimConfig SimConfig::defaults() { return SimConfig{}; }
+
+SimConfig SimConfig::from_json(const json& j, const std::string& where) { return from_json(j, where, SimConfig{}); }
+
+void SimConfig::validate(const std::string& where) const {
+  auto positive = [&](double v, const char* key) { require(v > 0, where, key, "must be > 0"); };
+  positive(rho_sensor, "rho_sensor");
+  positive(rho_des, "rho_des");
+  require(rho_safe >= 0, where, "rho_safe", "must be >= 0");
+  require(t_adj1 >= 0, where, "t_adj1", "must be >= 0");
+  require(t_adj2 >= 0, where, "t_adj2", "must be >= 0");
+  positive(k_r, "k_r");
+  positive(k_a, "k_a");
+  positive(v_action, "v_action");
+  require(v_b >= 0, where, "v_b", "must be >= 0");
+  positive(k_v, "k_v");
+  positive(v_max, "v_max");
+  positive(controller_rate_hz, "controller_rate_hz");
+  require(controller_rate_spread >= 0 && controller_rate_spread < 1, where, "controller_rate_spread", "must be in [0, 1)");
+  require(controller_jitter >= 0 && controller_jitter < 1, where, "controller_jitter", "must be in [0, 1)");
+  positive(action_tolerance, "action_tolerance");
+  positive(dt, "dt");
+  require(dt <= 1, where, "dt", "must be at most 1 s");
+  require(t_settle >= 0, where, "t_settle", "must be >= 0");
+  require(collision_radius >= 0, where, "collision_radius", "must be >= 0");
+  positive(time_limit, "time_limit");
+  require(frame_interval >= dt, where, "frame_interval", "must be at least dt");
+  // The equilibrium v_r(rho) = 0 needs the sigmoid to reach k_r / rho for both distances.
+  require(k_r <= rho_des, where, "k_r",
+          fmt::format("must be at most rho_des ({}) so that v_r(rho_des) = 0 has a solution", rho_des));
+  require(rho_sensor > std::sqrt(2.0) * rho_des, where, "rho_sensor",
+          "must exceed sqrt(2) * rho_des so that diagonal neighbours are seen");
+  std::set<double> allowed{0, 45, 90, 135};
+  for (double b : beta_des_deg)
+    require(allowed.count(b) > 0, where, "beta_des_deg", fmt::format("holds {}: only 0, 45, 90 and 135 are lattice bearings", b));
+  try {
+    (void)Behaviour::from_preset(variant);
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}: \"variant\": {}", where, e.what()));
+  }
+  require(placement.kind == "random" || placement.kind == "pattern", where, "placement.kind", "must be \"random\" or \"pattern\"");
+  require(placement.min_spacing >= 0, where, "placement.min_spacing", "must be >= 0");
+  require(placement.min_spacing < rho_sensor, where, "placement.min_spacing", "must be below rho_sensor");
+  require(placement.connect_range >= 0 && placement.connect_range <= rho_sensor, where, "placement.connect_range",
+          "must be in [0, rho_sensor]");
+  require(placement.disc_radius >= 0, where, "placement.disc_radius", "must be >= 0");
+  positive(placement.disc_radius_per_sqrt_robot, "placement.disc_radius_per_sqrt_robot");
+  require(placement.jitter >= 0, where, "placement.jitter", "must be >= 0");
+  if (placement.kind == "pattern")
+    require(!placement.cells.empty() || !placement.file.empty(), where, "placement.file", "is needed for placement kind \"pattern\"");
+}
+
+const std::vector<std::pair<std::string, std::string>>& sim_config_documentation() {
+  static const std::vector<std::pair<std::string, std::string>> doc{
+      {"rho_sensor", "m, sensing range (paper: 1.6)"},
+      {"rho_des", "m, desired distance on N/E/S/W bearings; diagonals use sqrt(2) rho_des (paper: 1)"},
+      {"rho_safe", "m, a neighbour this near stops an action and is the only one aligned to (paper: 0.3)"},
+      {"t_adj1", "s, a robot acts only after no neighbour has acted for this long (paper: 2)"},
+      {"t_adj2", "s, alignment after an action, completed or interrupted (paper: 9)"},
+      {"k_r", "repulsion gain of v_r (paper: 1)"},
+      {"k_a", "attraction gain of v_r (paper: 5)"},
+      {"v_action", "m/s, speed of an action (paper: 1)"},
+      {"v_b", "m/s, bearing alignment gain (paper: 10)"},
+      {"beta_des_deg", "allowed bearings in degrees, modulo 180, subset of 0,45,90,135 (paper: all four)"},
+      {"variant", "behaviour preset of the rules: baseline, alt1..alt4 (paper: alt4)"},
+      {"k_v", "1/s, velocity tracking gain: dv/dt = k_v (v_cmd - v)"},
+      {"v_max", "m/s, the commanded velocity is scaled down to this length"},
+      {"controller_rate_hz", "mean controller rate"},
+      {"controller_rate_spread", "each robot's own rate is uniform in rate*(1 +- spread)"},
+      {"controller_jitter", "each controller period is uniform in period*(1 +- jitter)"},
+      {"action_tolerance", "m, an action is complete when the robot is this near its lattice point (or has passed it)"},
+      {"dt", "s, world step: trial ends, smallest distance and frames are evaluated every step"},
+      {"t_settle", "s, the formed condition must hold this long"},
+      {"collision_radius", "m, two robots nearer than this end the trial as a collision"},
+      {"time_limit", "s of simulated time before the trial ends as time_limit"},
+      {"frame_interval", "s of simulated time between trace frames (--trace)"},
+      {"placement.kind", "random (scattered in a disc, redrawn until connected) or pattern (lattice points of a file)"},
+      {"placement.min_spacing", "m, smallest start distance between robots (random)"},
+      {"placement.disc_radius", "m, radius of the start disc; 0: sqrt(N) * disc_radius_per_sqrt_robot"},
+      {"placement.disc_radius_per_sqrt_robot", "m, see disc_radius"},
+      {"placement.connect_range", "m, random starts are redrawn until the pairs nearer than this connect all robots (0: rho_sensor)"},
+      {"placement.max_redraws", "whole arrangements drawn before giving up (random)"},
+      {"placement.file", "pattern file of the start (kind pattern); read into cells"},
+      {"placement.cells", "lattice points of the start (kind pattern), x East, y North"},
+      {"placement.jitter", "m, each start coordinate moved by uniform [-jitter, jitter]"},
+  };
+  return doc;
+}
+
+}  // namespace swarmform

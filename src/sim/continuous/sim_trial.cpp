@@ -1,0 +1,132 @@
+#include "sim/continuous/sim_trial.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "core/action_space.hpp"
+#include "core/error.hpp"
+#include "core/layout.hpp"
+#include "sim/runner/seeds.hpp"
+
+namespace swarmform {
+
+std::shared_ptr<const RuleSet> sim_rules(const Pattern& pattern, const SimConfig& config) {
+  Layout layout = Layout::moore();
+  auto desired = pattern.desired_states(layout);
+  return std::make_shared<const RuleSet>(layout, ActionSpace::moore(), std::move(desired),
+                                         Behaviour::from_preset(config.variant));
+}
+
+bool positions_form_pattern(const std::vector<Vec2>& positions, double rho_des, const Pattern& pattern) {
+  if (positions.size() != pattern.size() || positions.empty()) return false;
+  std::vector<Cell> cells;
+  for (auto p : positions) {
+    const Vec2 d = (1.0 / rho_des) * (p - positions[0]);
+    cells.push_back({static_cast<int>(std::lround(d.x)), static_cast<int>(std::lround(d.y))});
+  }
+  try {
+    return Pattern(cells) == pattern;
+  } catch (const std::invalid_argument&) {
+    return false;  // two robots rounded to one lattice point
+  }
+}
+
+namespace {
+
+std::string points_json(const std::vector<Vec2>& points) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < points.size(); ++i)
+    s += fmt::format("{}[{:.4f},{:.4f}]", i ? "," : "", points[i].x, points[i].y);
+  return s + "]";
+}
+
+}  // namespace
+
+SimTrialReport run_sim_trial(const SimTrialSetup& setup, std::size_t index, std::uint64_t seed) {
+  SimTrialReport report;
+  Rng placement_rng(splitmix64(seed ^ 0x706c6163656d656eULL));
+  // A start in which every robot already senses a desired state is drawn again (as SPEC 8
+  // redraws a start that is already the pattern).
+  const Sensor sensor(setup.config.rho_sensor);
+  auto already_formed = [&](const std::vector<Vec2>& positions) {
+    World w(positions, setup.config.k_v, setup.config.v_max, setup.config.rho_sensor);
+    for (std::size_t i = 0; i < positions.size(); ++i)
+      if (!setup.rules->is_desired(sensor.state_of(w, i, 0))) return false;
+    return true;
+  };
+  Placement placement = place_robots(setup.config, setup.pattern.size(), placement_rng, already_formed);
+  report.placement_draws = placement.draws;
+  report.start = placement.positions;
+  Simulation sim(setup.config, setup.rules, placement.positions, splitmix64(seed));
+
+  std::ofstream trace;
+  if (setup.trace_dir) {
+    const auto path = *setup.trace_dir / fmt::format("trial-{}.jsonl", index);
+    trace.open(path, std::ios::binary | std::ios::trunc);
+    if (!trace) throw InputError(fmt::format("{}: cannot write the trace", path.string()));
+    nlohmann::json pattern = nlohmann::json::array();
+    for (auto c : setup.pattern.cells()) pattern.push_back({c.x, c.y});
+    nlohmann::json header = {{"kind", "continuous"},
+                             {"version", 1},
+                             {"trial", index},
+                             {"seed", seed},
+                             {"robots", setup.pattern.size()},
+                             {"pattern", pattern},
+                             {"frame_interval_s", setup.config.frame_interval},
+                             {"config", setup.config.to_json()}};
+    trace << header.dump() << '\n';
+    sim.set_frame_sink([&trace](const SimFrame& f) {
+      std::string line = fmt::format("{{\"t\":{:.3f},\"pos\":[", f.time);
+      for (std::size_t i = 0; i < f.positions.size(); ++i)
+        line += fmt::format("{}[{:.4f},{:.4f}]", i ? "," : "", f.positions[i].x, f.positions[i].y);
+      line += "],\"acting\":[";
+      for (std::size_t i = 0; i < f.acting.size(); ++i) line += fmt::format("{}{}", i ? "," : "", int(f.acting[i]));
+      line += "],\"state\":[";
+      for (std::size_t i = 0; i < f.states.size(); ++i) line += fmt::format("{}{}", i ? "," : "", f.states[i]);
+      line += "]}\n";
+      trace << line;
+    });
+  }
+  sim.run();
+  report.stats = sim.stats();
+  for (std::size_t i = 0; i < sim.world().size(); ++i) report.final_positions.push_back(sim.world().position_at(i, sim.time()));
+  report.final_is_pattern = positions_form_pattern(report.final_positions, setup.config.rho_des, setup.pattern);
+  if (trace.is_open()) {
+    nlohmann::json end = {{"end", to_string(report.stats.outcome)},
+                          {"time_s", report.stats.end_time},
+                          {"formed_time_s", report.stats.outcome == SimOutcome::formed ? nlohmann::json(report.stats.formed_time)
+                                                                                       : nlohmann::json(nullptr)},
+                          {"start", nlohmann::json::parse(points_json(report.start))},
+                          {"final", nlohmann::json::parse(points_json(report.final_positions))}};
+    trace << end.dump() << '\n';
+  }
+  return report;
+}
+
+const std::vector<std::string>& sim_trial_columns() {
+  static const std::vector<std::string> columns{"end_time_s",          "actions_started", "actions_completed",
+                                                "actions_interrupted", "min_distance_m",  "final_is_pattern",
+                                                "placement_draws"};
+  return columns;
+}
+
+TrialResult to_trial_result(const SimTrialReport& r) {
+  TrialResult t;
+  t.outcome = to_string(r.stats.outcome);
+  // The measure: the time to form for formed trials, the end time otherwise.
+  const double m = r.stats.outcome == SimOutcome::formed ? r.stats.formed_time : r.stats.end_time;
+  t.measure = std::round(m * 1e6) / 1e6;  // world steps are multiples of dt: drop float dust
+  t.fields = {fmt::format("{:.2f}", r.stats.end_time),
+              std::to_string(r.stats.actions_started),
+              std::to_string(r.stats.actions_completed),
+              std::to_string(r.stats.actions_interrupted),
+              fmt::format("{:.4f}", r.stats.min_distance),
+              r.final_is_pattern ? "1" : "0",
+              std::to_string(r.placement_draws)};
+  return t;
+}
+
+}  // namespace swarmform

@@ -1,0 +1,46 @@
+#pragma once
+// One trial of a `swarmform sim` batch: placement, simulation, the CSV row, and (on request)
+// the trace file of docs/trace-format.md.
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/pattern.hpp"
+#include "rules/rule_set.hpp"
+#include "sim/continuous/placement.hpp"
+#include "sim/continuous/sim_config.hpp"
+#include "sim/continuous/simulation.hpp"
+#include "sim/runner/batch.hpp"
+
+namespace swarmform {
+
+struct SimTrialSetup {
+  SimConfig config;
+  Pattern pattern;
+  std::shared_ptr<const RuleSet> rules;
+  std::optional<std::filesystem::path> trace_dir;  // write traces/trial-<i>.jsonl there
+};
+
+struct SimTrialReport {
+  SimStats stats;
+  int placement_draws = 0;
+  bool final_is_pattern = false;  // the end positions, rounded to the lattice, are the pattern
+  std::vector<Vec2> start, final_positions;
+};
+
+// The RuleSet of a pattern for the continuous simulator: moore layout and actions, the
+// configured behaviour preset, the pattern's desired states.
+std::shared_ptr<const RuleSet> sim_rules(const Pattern& pattern, const SimConfig& config);
+
+SimTrialReport run_sim_trial(const SimTrialSetup& setup, std::size_t index, std::uint64_t seed);
+
+// The extra trials.csv columns and a report as a row.
+const std::vector<std::string>& sim_trial_columns();
+TrialResult to_trial_result(const SimTrialReport& report);
+
+// Whether positions, rounded to the lattice of spacing rho_des around robot 0, are `pattern`.
+bool positions_form_pattern(const std::vector<Vec2>& positions, double rho_des, const Pattern& pattern);
+
+}  // namespace swarmform

@@ -1,0 +1,189 @@
+#include "sim/continuous/simulation.hpp"
+
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "sim/continuous/pattern_controller.hpp"
+
+namespace swarmform {
+
+const char* to_string(SimOutcome o) {
+  switch (o) {
+    case SimOutcome::running: return "running";
+    case SimOutcome::formed: return "formed";
+    case SimOutcome::separated: return "separated";
+    case SimOutcome::collision: return "collision";
+    case SimOutcome::time_limit: return "time_limit";
+  }
+  return "?";
+}
+
+namespace {
+
+std::vector<std::unique_ptr<Controller>> pattern_controllers(const SimConfig& c, const std::shared_ptr<const RuleSet>& rules,
+                                                             std::size_t n) {
+  std::vector<std::unique_ptr<Controller>> out;
+  for (std::size_t i = 0; i < n; ++i) out.push_back(std::make_unique<PatternController>(rules, c));
+  return out;
+}
+
+// Union-find over robot indices, for the connectivity of the sensing graph.
+struct Components {
+  std::vector<std::uint32_t> parent;
+  std::size_t count;
+  explicit Components(std::size_t n) : parent(n), count(n) { std::iota(parent.begin(), parent.end(), 0u); }
+  std::uint32_t find(std::uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  void join(std::uint32_t a, std::uint32_t b) {
+    a = find(a);
+    b = find(b);
+    if (a == b) return;
+    parent[a > b ? a : b] = a > b ? b : a;
+    --count;
+  }
+};
+
+}  // namespace
+
+Simulation::Simulation(const SimConfig& config, std::shared_ptr<const RuleSet> rules, std::vector<Vec2> start,
+                       std::uint64_t seed)
+    : Simulation(config, rules, start, seed, pattern_controllers(config, rules, start.size())) {}
+
+Simulation::Simulation(const SimConfig& config, std::shared_ptr<const RuleSet> rules, std::vector<Vec2> start,
+                       std::uint64_t seed, std::vector<std::unique_ptr<Controller>> controllers)
+    : config_(config),
+      rules_(std::move(rules)),
+      world_(std::move(start), config.k_v, config.v_max, config.rho_sensor + 2 * config.v_max * config.dt),
+      sensor_(config.rho_sensor),
+      controllers_(std::move(controllers)) {
+  Rng master(seed);
+  const std::size_t n = world_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double rate = config_.controller_rate_hz * (1 + config_.controller_rate_spread * master.uniform(-1, 1));
+    period_.push_back(1.0 / rate);
+    clock_rng_.emplace_back(master.next());
+    controllers_[i]->init(master.next(), 0.0);
+    ticks_.push({master.uniform(0, period_[i]), static_cast<std::uint32_t>(i)});
+  }
+  stats_.min_distance = std::numeric_limits<double>::infinity();
+  world_step(0.0);
+}
+
+double Simulation::next_period(std::uint32_t robot) {
+  return period_[robot] * (1 + config_.controller_jitter * clock_rng_[robot].uniform(-1, 1));
+}
+
+SimFrame Simulation::frame() const {
+  SimFrame f;
+  f.time = now_;
+  for (std::size_t i = 0; i < world_.size(); ++i) {
+    f.positions.push_back(world_.position_at(i, now_));
+    f.acting.push_back(world_.acting(i) ? 1 : 0);
+    f.states.push_back(sensor_.state_of(world_, i, now_));
+  }
+  return f;
+}
+
+bool Simulation::formed_now() const {
+  for (std::size_t i = 0; i < world_.size(); ++i)
+    if (world_.acting(i)) return false;
+  for (std::size_t i = 0; i < world_.size(); ++i)
+    if (!rules_->is_desired(sensor_.state_of(world_, i, now_))) return false;
+  return true;
+}
+
+void Simulation::end(SimOutcome outcome, double t) {
+  if (stats_.outcome != SimOutcome::running) return;
+  stats_.outcome = outcome;
+  stats_.end_time = t;
+  ended_ = true;
+}
+
+void Simulation::world_step(double t) {
+  now_ = t;
+  world_.rebase(t);
+  // Smallest distance, collisions and the sensing graph's components in one pass over the
+  // pairs within sensing range.
+  Components components(world_.size());
+  double nearest = std::numeric_limits<double>::infinity();
+  world_.for_each_pair_within(config_.rho_sensor, [&](std::size_t i, std::size_t j, double d) {
+    nearest = std::min(nearest, d);
+    components.join(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j));
+  });
+  stats_.min_distance = std::min(stats_.min_distance, nearest);
+  if (nearest < config_.collision_radius) end(SimOutcome::collision, t);
+  if (components.count > 1) end(SimOutcome::separated, t);
+  if (stats_.outcome == SimOutcome::running) {
+    if (formed_now()) {
+      if (formed_since_ < 0) formed_since_ = t;
+      if (t - formed_since_ >= config_.t_settle - 1e-9) {
+        stats_.formed_time = formed_since_;
+        end(SimOutcome::formed, t);
+      }
+    } else {
+      formed_since_ = -1;
+    }
+  }
+  if (frame_sink_ && t >= next_frame_ - 1e-9) {
+    emit_frame();
+    next_frame_ += config_.frame_interval;
+  }
+  if (t >= config_.time_limit - 1e-9) end(SimOutcome::time_limit, t);
+}
+
+void Simulation::controller_tick(std::uint32_t robot, double t) {
+  now_ = t;
+  const SensorReading reading = sensor_.read(world_, robot, t);
+  ControlEvent event = ControlEvent::none;
+  const ActuatorCommand cmd = controllers_[robot]->control_step(reading, &event);
+  world_.set_command(robot, t, cmd.velocity, cmd.acting);
+  ++stats_.controller_ticks;
+  if (event == ControlEvent::action_started) ++stats_.actions_started;
+  if (event == ControlEvent::action_completed) ++stats_.actions_completed;
+  if (event == ControlEvent::action_interrupted) ++stats_.actions_interrupted;
+}
+
+void Simulation::advance_to(double t_end) {
+  const bool limit_reached_before = stats_.outcome == SimOutcome::time_limit;
+  if (limit_reached_before) return;
+  while (true) {
+    if (ended_ && (stop_at_end_ || stats_.outcome == SimOutcome::time_limit)) return;
+    if (step_index_ * config_.dt >= config_.time_limit - 1e-9) return;
+    const double t_step = static_cast<double>(step_index_ + 1) * config_.dt;
+    const Tick tick = ticks_.top();
+    if (t_step <= tick.time) {
+      if (t_step > t_end) return;
+      ++step_index_;
+      world_step(t_step);
+    } else {
+      if (tick.time > t_end) return;
+      ticks_.pop();
+      controller_tick(tick.robot, tick.time);
+      ticks_.push({tick.time + next_period(tick.robot), tick.robot});
+    }
+  }
+}
+
+void Simulation::emit_frame() {
+  if (now_ == last_frame_time_) return;
+  last_frame_time_ = now_;
+  frame_sink_(frame());
+}
+
+void Simulation::set_frame_sink(std::function<void(const SimFrame&)> sink) {
+  frame_sink_ = std::move(sink);
+  if (!frame_sink_) return;
+  emit_frame();
+  next_frame_ = now_ + config_.frame_interval;
+}
+
+SimOutcome Simulation::run() {
+  advance_to(std::numeric_limits<double>::infinity());
+  if (frame_sink_) emit_frame();
+  return stats_.outcome;
+}
+
+}  // namespace swarmform

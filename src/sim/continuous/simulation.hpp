@@ -1,0 +1,102 @@
+#pragma once
+// One continuous-time trial: a World, one Sensor, a Controller per robot on its own clock.
+//
+// Time advances from event to event, in order: the controllers' ticks (each robot has its
+// own rate, a random phase and a jittered period) and the world steps every dt, at which the
+// ends are checked and frames recorded. Ties go world step first, then lower robot index.
+// Everything random comes from Rngs seeded by the trial seed, so a seed fixes the run.
+#include <functional>
+#include <memory>
+#include <optional>
+#include <queue>
+#include <string>
+#include <vector>
+
+#include "rules/rule_set.hpp"
+#include "sim/continuous/controller.hpp"
+#include "sim/continuous/rng.hpp"
+#include "sim/continuous/sensor.hpp"
+#include "sim/continuous/sim_config.hpp"
+#include "sim/continuous/world.hpp"
+
+namespace swarmform {
+
+enum class SimOutcome : unsigned char { running, formed, separated, collision, time_limit };
+const char* to_string(SimOutcome o);
+
+struct SimFrame {
+  double time = 0;
+  std::vector<Vec2> positions;
+  std::vector<unsigned char> acting;
+  std::vector<State> states;
+};
+
+struct SimStats {
+  SimOutcome outcome = SimOutcome::running;
+  double end_time = 0;          // simulated time when the trial ended
+  double formed_time = 0;       // formed: when the formed condition first held (and then held)
+  std::size_t actions_started = 0;
+  std::size_t actions_completed = 0;
+  std::size_t actions_interrupted = 0;
+  double min_distance = 0;      // smallest distance between two robots at any world step
+  std::size_t controller_ticks = 0;
+};
+
+class Simulation {
+ public:
+  // One controller per robot (built by `make_controller`), seeded from `seed`.
+  Simulation(const SimConfig& config, std::shared_ptr<const RuleSet> rules, std::vector<Vec2> start,
+             std::uint64_t seed);
+  Simulation(const SimConfig& config, std::shared_ptr<const RuleSet> rules, std::vector<Vec2> start,
+             std::uint64_t seed, std::vector<std::unique_ptr<Controller>> controllers);
+
+  // Runs until an end or the time limit. With `stop_at_end` false, only the time limit (or
+  // advance_to's argument) stops it; the first end is still recorded in stats().
+  SimOutcome run();
+  // Processes every event up to time t.
+  void advance_to(double t);
+
+  double time() const { return now_; }
+  const World& world() const { return world_; }
+  const Sensor& sensor() const { return sensor_; }
+  const SimStats& stats() const { return stats_; }
+  const Controller& controller(std::size_t i) const { return *controllers_[i]; }
+  void set_stop_at_end(bool stop) { stop_at_end_ = stop; }
+  // Called with a frame now, then every frame_interval, and at the end of run().
+  void set_frame_sink(std::function<void(const SimFrame&)> sink);
+  SimFrame frame() const;
+
+ private:
+  struct Tick {
+    double time;
+    std::uint32_t robot;
+    bool operator>(const Tick& o) const { return time != o.time ? time > o.time : robot > o.robot; }
+  };
+  void world_step(double t);
+  void controller_tick(std::uint32_t robot, double t);
+  double next_period(std::uint32_t robot);
+  bool formed_now() const;
+  bool connected_now() const;
+  void end(SimOutcome outcome, double t);
+
+  SimConfig config_;
+  std::shared_ptr<const RuleSet> rules_;
+  World world_;
+  Sensor sensor_;
+  std::vector<std::unique_ptr<Controller>> controllers_;
+  std::vector<double> period_;     // each robot's own mean period
+  std::vector<Rng> clock_rng_;     // each robot's clock jitter
+  std::priority_queue<Tick, std::vector<Tick>, std::greater<Tick>> ticks_;
+  std::uint64_t step_index_ = 0;   // world steps done: next step at (step_index_ + 1) dt
+  double now_ = 0;
+  double formed_since_ = -1;       // start of the current formed stretch, -1 none
+  double next_frame_ = 0;
+  double last_frame_time_ = -1;
+  void emit_frame();
+  bool stop_at_end_ = true;
+  bool ended_ = false;
+  SimStats stats_;
+  std::function<void(const SimFrame&)> frame_sink_;
+};
+
+}  // namespace swarmform
