@@ -4,6 +4,7 @@
 #include <limits>
 #include <numbers>
 
+#include "sim/continuous/sensor.hpp"
 #include "sim/continuous/sim_config.hpp"
 
 namespace swarmform {
@@ -26,9 +27,18 @@ AlignmentLaw::AlignmentLaw(const SimConfig& c)
       diagonal_(c.k_r, c.k_a, std::numbers::sqrt2 * c.rho_des),
       v_b_(c.v_b),
       rho_safe_(c.rho_safe) {
+  bool seen[4] = {false, false, false, false};
   for (double deg : c.beta_des_deg) {
     beta_des_.push_back(deg * std::numbers::pi / 180.0);
     beta_diagonal_.push_back(deg == 45 || deg == 135);
+    seen[static_cast<int>(deg / 45)] = true;
+  }
+  all_bearings_ = seen[0] && seen[1] && seen[2] && seen[3];
+  // 2 beta = 0, 90, 180, 270 degrees.
+  const double s2[4] = {0, 1, 0, -1}, c2[4] = {1, 0, -1, 0};
+  for (int k = 0; k < 4; ++k) {
+    sin2_[k] = s2[k];
+    cos2_[k] = c2[k];
   }
 }
 
@@ -49,18 +59,39 @@ double AlignmentLaw::closest_bearing(double bearing, bool* diagonal) const {
   return best;
 }
 
+Vec2 AlignmentLaw::term_with(Vec2 offset, double rho, int k) const {
+  const double s = offset.x / rho, c = offset.y / rho;  // sin, cos of the bearing
+  const double v_r = (k % 2 == 1 ? diagonal_ : cardinal_).speed(rho);
+  // u(2b - beta) via angle differences: sin(2b - beta), cos(2b - beta).
+  const double sin_m = sin2_[k] * c - cos2_[k] * s, cos_m = cos2_[k] * c + sin2_[k] * s;
+  return {(v_r + v_b_) * s - v_b_ * sin_m, (v_r + v_b_) * c - v_b_ * cos_m};
+}
+
 Vec2 AlignmentLaw::term(Vec2 offset) const {
   const double rho = norm(offset);
   if (rho <= 0) return {};
-  const double s = offset.x / rho, c = offset.y / rho;  // sin, cos of the bearing
   const double beta = std::atan2(offset.x, offset.y);
-  bool diagonal = false;
-  const double b = closest_bearing(beta, &diagonal);
-  const double v_r = (diagonal ? diagonal_ : cardinal_).speed(rho);
-  // u(2b - beta) via angle differences: sin(2b - beta), cos(2b - beta).
-  const double s2 = std::sin(2 * b), c2 = std::cos(2 * b);
-  const double sin_m = s2 * c - c2 * s, cos_m = c2 * c + s2 * s;
-  return {(v_r + v_b_) * s - v_b_ * sin_m, (v_r + v_b_) * c - v_b_ * cos_m};
+  const double b = closest_bearing(beta, nullptr);
+  const int k = static_cast<int>(std::lround(b / (std::numbers::pi / 4))) % 4;
+  return term_with(offset, rho, k);
+}
+
+Vec2 AlignmentLaw::term(Vec2 offset, double rho, int sector) const {
+  if (rho <= 0) return {};
+  if (!all_bearings_) return term(offset);
+  return term_with(offset, rho, sector % 4);  // sector k is centred on 45k degrees
+}
+
+Vec2 AlignmentLaw::command(const std::vector<SensedNeighbour>& neighbours) const {
+  if (neighbours.empty()) return {};
+  std::size_t closest = 0;
+  for (std::size_t k = 1; k < neighbours.size(); ++k)
+    if (neighbours[k].distance < neighbours[closest].distance) closest = k;
+  const auto& c = neighbours[closest];
+  if (c.distance < rho_safe_) return term(c.offset, c.distance, c.sector);
+  Vec2 v;
+  for (auto& n : neighbours) v += term(n.offset, n.distance, n.sector);
+  return v;
 }
 
 Vec2 AlignmentLaw::command(const std::vector<Vec2>& offsets) const {

@@ -16,6 +16,7 @@
 namespace swarmform {
 
 struct SimConfig;
+struct SensedNeighbour;
 
 // v_r as a function of distance, for one desired distance.
 class RadialLaw {
@@ -35,8 +36,11 @@ class AlignmentLaw {
   explicit AlignmentLaw(const SimConfig& config);
   // The commanded velocity from neighbour offsets (relative positions, any order).
   Vec2 command(const std::vector<Vec2>& offsets) const;
+  // The same from a sensor reading's neighbours (uses their sectors; no trigonometry).
+  Vec2 command(const std::vector<SensedNeighbour>& neighbours) const;
   // One neighbour's term.
   Vec2 term(Vec2 offset) const;
+  Vec2 term(Vec2 offset, double rho, int sector) const;
   // The allowed bearing (radians) closest to `bearing` modulo pi, and whether it is diagonal.
   double closest_bearing(double bearing, bool* diagonal) const;
 
@@ -45,6 +49,9 @@ class AlignmentLaw {
   double v_b_, rho_safe_;
   std::vector<double> beta_des_;  // radians
   std::vector<bool> beta_diagonal_;
+  bool all_bearings_ = false;  // 0, 45, 90, 135 all allowed: the closest is the sector's
+  double sin2_[4], cos2_[4];   // sin, cos of 2 beta for beta = 0, 45, 90, 135 deg
+  Vec2 term_with(Vec2 offset, double rho, int bearing_index) const;
 };
 
 }  // namespace swarmform

@@ -33,9 +33,7 @@ ActuatorCommand PatternController::align(const SensorReading& reading) const {
   // Algorithm 1 adjusts only while no neighbour acts; otherwise the robot holds still, so
   // that it does not follow the mover.
   if (reading.any_acting) return {{0, 0}, false};
-  offsets_.clear();
-  for (auto& n : reading.neighbours) offsets_.push_back(n.offset);
-  return {law_.command(offsets_), false};
+  return {law_.command(reading.neighbours), false};
 }
 
 ActuatorCommand PatternController::control_step(const SensorReading& r, ControlEvent* event) {

@@ -50,7 +50,6 @@ class PatternController final : public Controller {
   double settle_until_ = 0;
   int action_ = -1;
   Vec2 target_, direction_;
-  mutable std::vector<Vec2> offsets_;
 };
 
 }  // namespace swarmform

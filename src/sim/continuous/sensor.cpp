@@ -30,35 +30,50 @@ SensorReading make_reading(std::vector<SensedNeighbour> neighbours, double time,
   SensorReading r;
   r.time = time;
   r.odometry = odometry;
-  // Nearest first; ties by bearing so the order never depends on the caller's order.
-  std::sort(neighbours.begin(), neighbours.end(), [](const SensedNeighbour& a, const SensedNeighbour& b) {
-    if (a.distance != b.distance) return a.distance < b.distance;
-    if (a.offset.x != b.offset.x) return a.offset.x < b.offset.x;
-    return a.offset.y < b.offset.y;
-  });
   r.neighbours = std::move(neighbours);
+  finish_reading(r);
+  return r;
+}
+
+void finish_reading(SensorReading& r) {
+  r.nearest.fill(-1);
+  r.state = 0;
+  r.any_acting = false;
   r.nearest_distance = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < r.neighbours.size(); ++k) {
     const auto& n = r.neighbours[k];
-    if (r.nearest[n.sector] < 0) r.nearest[n.sector] = static_cast<int>(k);
+    int& best = r.nearest[n.sector];
+    // Nearest wins; an exact tie goes to the smaller (x, y) offset, whatever the order.
+    if (best < 0 || n.distance < r.neighbours[best].distance ||
+        (n.distance == r.neighbours[best].distance &&
+         (n.offset.x < r.neighbours[best].offset.x ||
+          (n.offset.x == r.neighbours[best].offset.x && n.offset.y < r.neighbours[best].offset.y))))
+      best = static_cast<int>(k);
     r.state |= link_bit(n.sector);
     r.any_acting = r.any_acting || n.acting;
     r.nearest_distance = std::min(r.nearest_distance, n.distance);
   }
-  return r;
 }
 
 SensorReading Sensor::read(const World& world, std::size_t i, double t) const {
-  std::vector<SensedNeighbour> seen;
+  SensorReading r;
+  read_into(world, i, t, r);
+  return r;
+}
+
+void Sensor::read_into(const World& world, std::size_t i, double t, SensorReading& out) const {
+  out.time = t;
+  out.odometry = world.position_at(i, t);
+  out.neighbours.clear();
   world.for_each_within(i, t, range_, [&](std::size_t j, Vec2 d) {
     SensedNeighbour n;
     n.offset = d;
     n.distance = norm(d);
     n.sector = sector_of(d);
     n.acting = world.acting(j);
-    seen.push_back(n);
+    out.neighbours.push_back(n);
   });
-  return make_reading(std::move(seen), t, world.position_at(i, t));
+  finish_reading(out);
 }
 
 State Sensor::state_of(const World& world, std::size_t i, double t) const {

@@ -33,7 +33,7 @@ struct SensedNeighbour {
 struct SensorReading {
   double time = 0;
   Vec2 odometry;  // the robot's own position (its dead reckoning; perfect here)
-  std::vector<SensedNeighbour> neighbours;  // every robot within range, nearest first
+  std::vector<SensedNeighbour> neighbours;  // every robot within range (in the world's index order)
   std::array<int, 8> nearest{-1, -1, -1, -1, -1, -1, -1, -1};  // per link: index into neighbours, -1 empty
   State state = 0;               // moore local state id (l1 = N is the most significant bit)
   bool any_acting = false;       // some neighbour is executing an action
@@ -42,6 +42,8 @@ struct SensorReading {
 
 // Bins neighbour offsets (with their acting flags) into a reading. Used by Sensor and tests.
 SensorReading make_reading(std::vector<SensedNeighbour> neighbours, double time = 0, Vec2 odometry = {});
+// The same into `out`, reusing its storage (neighbours already in out.neighbours).
+void finish_reading(SensorReading& out);
 
 class Sensor {
  public:
@@ -49,6 +51,8 @@ class Sensor {
   double range() const { return range_; }
   // What robot i senses at time t.
   SensorReading read(const World& world, std::size_t i, double t) const;
+  // The same into `out`, reusing its storage.
+  void read_into(const World& world, std::size_t i, double t, SensorReading& out) const;
   // Only the local state id (the ground-truth checks use the same binning).
   State state_of(const World& world, std::size_t i, double t) const;
 

@@ -136,9 +136,9 @@ void Simulation::world_step(double t) {
 
 void Simulation::controller_tick(std::uint32_t robot, double t) {
   now_ = t;
-  const SensorReading reading = sensor_.read(world_, robot, t);
+  sensor_.read_into(world_, robot, t, reading_);
   ControlEvent event = ControlEvent::none;
-  const ActuatorCommand cmd = controllers_[robot]->control_step(reading, &event);
+  const ActuatorCommand cmd = controllers_[robot]->control_step(reading_, &event);
   world_.set_command(robot, t, cmd.velocity, cmd.acting);
   ++stats_.controller_ticks;
   if (event == ControlEvent::action_started) ++stats_.actions_started;

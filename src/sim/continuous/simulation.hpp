@@ -96,6 +96,7 @@ class Simulation {
   bool stop_at_end_ = true;
   bool ended_ = false;
   SimStats stats_;
+  SensorReading reading_;  // reused by every tick
   std::function<void(const SimFrame&)> frame_sink_;
 };
 

@@ -38,6 +38,15 @@ class World {
   // offset = p_j(t) - p_i(t).
   template <class F>
   void for_each_within(std::size_t i, double t, double r, F&& f) const {
+    if (t == index_time_) {  // at a world step every position is already known
+      const Vec2 p = indexed_[i];
+      grid_.for_each_candidate(p, r, [&](std::uint32_t j) {
+        if (j == i) return;
+        const Vec2 d = indexed_[j] - p;
+        if (norm2(d) <= r * r) f(static_cast<std::size_t>(j), d);
+      });
+      return;
+    }
     const Vec2 p = position_at(i, t);
     // Since the index was built each robot moved at most v_max (t - index_time).
     const double drift = 2 * v_max_ * (t - index_time_);

@@ -1,0 +1,70 @@
+// Speed of the continuous simulator: simulated seconds per wall second.
+//  - Sim9: the 9-robot triangle with the default configuration (goal >= 10,000x real time).
+//  - Sim1000: 1,000 robots on a jittered 40 x 25 lattice, baseline rules (goal >= 100x);
+//    Sim1000_10Hz the same with 10 Hz controllers and a 0.05 s world step.
+// Trial ends are recorded but do not stop the run, so every iteration simulates the same span.
+#include <benchmark/benchmark.h>
+
+#include "core/pattern_file.hpp"
+#include "sim/continuous/placement.hpp"
+#include "sim/continuous/sim_trial.hpp"
+#include "sim/continuous/simulation.hpp"
+
+using namespace swarmform;
+
+namespace {
+
+Pattern bundled(const std::string& name) {
+  return load_pattern_file(std::string(SWARMFORM_SOURCE_DIR) + "/patterns/" + name + ".txt", Layout::moore()).pattern;
+}
+
+void run_span(benchmark::State& state, const SimConfig& config, const std::shared_ptr<const RuleSet>& rules,
+              const std::vector<Vec2>& start, double span) {
+  double simulated = 0;
+  std::uint64_t seed = 1;
+  for (auto _ : state) {
+    Simulation sim(config, rules, start, seed++);
+    sim.set_stop_at_end(false);
+    sim.advance_to(span);
+    simulated += sim.time();
+    benchmark::DoNotOptimize(sim.stats().actions_started);
+  }
+  state.counters["sim_s_per_wall_s"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+}
+
+void BM_Sim9(benchmark::State& state) {
+  SimConfig config;
+  config.time_limit = 1e9;
+  const Pattern pattern = bundled("triangle9");
+  auto rules = sim_rules(pattern, config);
+  Rng rng(7);
+  const auto start = place_robots(config, pattern.size(), rng).positions;
+  run_span(state, config, rules, start, 200.0);
+}
+BENCHMARK(BM_Sim9)->Unit(benchmark::kMillisecond);
+
+void sim1000(benchmark::State& state, SimConfig config) {
+  config.time_limit = 1e9;
+  config.variant = "baseline";
+  config.placement.kind = "pattern";
+  config.placement.jitter = 0.05;
+  for (int y = 0; y < 25; ++y)
+    for (int x = 0; x < 40; ++x) config.placement.cells.push_back({x, y});
+  auto rules = sim_rules(bundled("triangle9"), config);
+  Rng rng(7);
+  const auto start = place_robots(config, 1000, rng).positions;
+  run_span(state, config, rules, start, 5.0);
+}
+void BM_Sim1000(benchmark::State& state) { sim1000(state, SimConfig{}); }
+BENCHMARK(BM_Sim1000)->Unit(benchmark::kMillisecond);
+
+// The same scene with slower clocks: controllers at 10 Hz, world step 0.05 s.
+void BM_Sim1000_10Hz(benchmark::State& state) {
+  SimConfig config;
+  config.controller_rate_hz = 10;
+  config.dt = 0.05;
+  sim1000(state, config);
+}
+BENCHMARK(BM_Sim1000_10Hz)->Unit(benchmark::kMillisecond);
+
+}  // namespace
