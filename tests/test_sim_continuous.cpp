@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <set>
 
 #include "cli_runner.hpp"
 #include "core/error.hpp"
@@ -154,6 +155,26 @@ TEST(SimSensor, SectorBordersBelongToTheClockwiseSector) {
   for (int k = 0; k < 8; ++k) EXPECT_EQ(sector_of({double(lattice[k].x), double(lattice[k].y)}), k);
 }
 
+TEST(SimSensor, ComparisonBinningAgreesWithTheBearingRule) {
+  Rng rng(21);
+  int checked = 0;
+  for (int k = 0; k < 200000; ++k) {
+    const Vec2 v{rng.uniform(-2, 2), rng.uniform(-2, 2)};
+    const double b = bearing_degrees(v);
+    const double to_border = std::abs(std::remainder(b - 22.5, 45.0));
+    if (to_border < 1e-9) continue;  // rounding decides exactly on a border
+    ++checked;
+    ASSERT_EQ(sector_of(v), sector_of_bearing(b)) << v.x << "," << v.y;
+  }
+  EXPECT_GT(checked, 199000);
+  // Axis directions and the origin.
+  EXPECT_EQ(sector_of({0, 1}), 0);
+  EXPECT_EQ(sector_of({1, 0}), 2);
+  EXPECT_EQ(sector_of({0, -1}), 4);
+  EXPECT_EQ(sector_of({-1, 0}), 6);
+  EXPECT_EQ(sector_of({0, 0}), 0);
+}
+
 TEST(SimSensor, NearestPerSectorAndStateOnHandPlacedRobots) {
   // Robot 0 at the origin. N: two robots, the nearer (index 2) wins. E at 1 m. SW at 1.5 m.
   // One robot at 1.7 m (out of range), one at 22.6 deg (NE), one acting robot at W.
@@ -205,6 +226,24 @@ TEST(SimSensor, GridFindsTheSameNeighboursAsAScan) {
   }
 }
 
+TEST(SimSensor, GridPairsAreExactlyTheScannedPairs) {
+  Rng rng(8);
+  std::vector<Vec2> pts;
+  for (int i = 0; i < 400; ++i) pts.push_back({rng.uniform(-15, 15), rng.uniform(-10, 10)});
+  pts.push_back({-60, 30});
+  NeighbourGrid grid;
+  grid.build(pts, 1.7, true);
+  std::set<std::pair<int, int>> by_grid, by_scan;
+  grid.for_each_pair(pts, 1.6, [&](std::uint32_t i, std::uint32_t j, double) {
+    EXPECT_TRUE(by_grid.insert({std::min(i, j), std::max(i, j)}).second) << "pair seen twice";
+  });
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    for (std::size_t j = i + 1; j < pts.size(); ++j)
+      if (norm2(pts[i] - pts[j]) <= 1.6 * 1.6) by_scan.insert({int(i), int(j)});
+  EXPECT_EQ(by_grid, by_scan);
+  EXPECT_GT(by_scan.size(), 100u);
+}
+
 TEST(SimWorld, ClosedFormMotionMatchesAFineEulerIntegration) {
   World w({{0, 0}}, 15, 2, 2);
   w.set_command(0, 0, {1, -0.5}, false);
@@ -217,6 +256,13 @@ TEST(SimWorld, ClosedFormMotionMatchesAFineEulerIntegration) {
   const Vec2 q = w.position_at(0, 0.3);
   EXPECT_NEAR(q.x, p.x, 1e-5);
   EXPECT_NEAR(q.y, p.y, 1e-5);
+  // The series used for short intervals agrees with the expm1 form.
+  for (double tau : {1e-4, 0.003, 0.02, 0.033, 0.05, 0.2}) {
+    World u({{0, 0}}, 15, 2, 2);
+    u.set_command(0, 0, {1, 0}, false);
+    const double exact = tau + std::expm1(-15 * tau) / 15;  // v0 = 0, c = 1
+    EXPECT_NEAR(u.position_at(0, tau).x, exact, 1e-15) << tau;
+  }
   // The command is bounded to v_max.
   w.set_command(0, 0.3, {10, 0}, false);
   EXPECT_NEAR(norm(w.command_of(0)), 2, 1e-12);

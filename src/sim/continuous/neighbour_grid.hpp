@@ -34,6 +34,60 @@ class NeighbourGrid {
         for (std::uint32_t k = start_[c]; k < start_[c + 1]; ++k) f(order_[k]);
       }
   }
+  // Calls f(i, j, d2) once for every pair i != j of the built points with squared distance
+  // d2 <= r * r; r must not exceed the cell size given to build(). Each cell is paired with
+  // itself and four of its neighbours (a half shell), so every pair is looked at once.
+  template <class F>
+  void for_each_pair(const std::vector<Vec2>& points, double r, F&& f) const {
+    const double r2 = r * r;
+    if (!gridded_) {
+      for (std::uint32_t i = 0; i < count_; ++i)
+        for (std::uint32_t j = i + 1; j < count_; ++j) {
+          const double d2 = norm2(points[j] - points[i]);
+          if (d2 <= r2) f(i, j, d2);
+        }
+      return;
+    }
+    static constexpr int shell[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
+    for (int cy = 0; cy < height_; ++cy)
+      for (int cx = 0; cx < width_; ++cx) {
+        const std::size_t c = static_cast<std::size_t>(cy) * width_ + cx;
+        for (std::uint32_t a = start_[c]; a < start_[c + 1]; ++a) {
+          const std::uint32_t i = order_[a];
+          for (std::uint32_t b = a + 1; b < start_[c + 1]; ++b) {
+            const std::uint32_t j = order_[b];
+            const double d2 = norm2(points[j] - points[i]);
+            if (d2 <= r2) f(i, j, d2);
+          }
+          for (auto& o : shell) {
+            const int nx = cx + o[0], ny = cy + o[1];
+            if (nx < 0 || nx >= width_ || ny >= height_) continue;
+            const std::size_t n = static_cast<std::size_t>(ny) * width_ + nx;
+            for (std::uint32_t b = start_[n]; b < start_[n + 1]; ++b) {
+              const std::uint32_t j = order_[b];
+              const double d2 = norm2(points[j] - points[i]);
+              if (d2 <= r2) f(i, j, d2);
+            }
+          }
+        }
+      }
+  }
+  // Calls f(j, point_j) for every candidate (as for_each_candidate), reading the points from
+  // a copy in cell order (better locality than indexing the caller's array).
+  template <class F>
+  void for_each_candidate_point(Vec2 p, double r, const std::vector<Vec2>& points, F&& f) const {
+    if (!gridded_) {
+      for (std::uint32_t j = 0; j < count_; ++j) f(j, points[j]);
+      return;
+    }
+    const int x0 = clamp_x(cell_x(p.x - r)), x1 = clamp_x(cell_x(p.x + r));
+    const int y0 = clamp_y(cell_y(p.y - r)), y1 = clamp_y(cell_y(p.y + r));
+    for (int cy = y0; cy <= y1; ++cy) {
+      const std::size_t row = static_cast<std::size_t>(cy) * width_;
+      // Cells x0..x1 of a row are contiguous in order_.
+      for (std::uint32_t k = start_[row + x0]; k < start_[row + x1 + 1]; ++k) f(order_[k], sorted_[k]);
+    }
+  }
   bool gridded() const { return gridded_; }
 
  private:
@@ -49,6 +103,7 @@ class NeighbourGrid {
   std::vector<std::uint32_t> start_;  // per cell, into order_ (size cells + 1)
   std::vector<std::uint32_t> order_;  // point indices sorted by cell
   std::vector<std::uint32_t> cell_of_;
+  std::vector<Vec2> sorted_;  // points in order_ order
 };
 
 }  // namespace swarmform

@@ -21,6 +21,30 @@ int sector_of_bearing(double degrees) {
   return ((k % 8) + 8) % 8;
 }
 
+int sector_of(Vec2 o) {
+  constexpr double t = 0.41421356237309504880;  // tan(22.5 deg) = sqrt(2) - 1
+  const double ax = std::abs(o.x), ay = std::abs(o.y);
+  // In each quadrant the border bearing goes to the sector clockwise of it, so the strict
+  // and non-strict comparisons alternate.
+  if (o.x >= 0 && o.y > 0) {  // bearings [0, 90): N, NE, E
+    if (ax < t * ay) return 0;
+    return ay <= t * ax ? 2 : 1;
+  }
+  if (o.x > 0 && o.y <= 0) {  // [90, 180): E, SE, S
+    if (ay < t * ax) return 2;
+    return ax <= t * ay ? 4 : 3;
+  }
+  if (o.x <= 0 && o.y < 0) {  // [180, 270): S, SW, W
+    if (ax < t * ay) return 4;
+    return ay <= t * ax ? 6 : 5;
+  }
+  if (o.x < 0 && o.y >= 0) {  // [270, 360): W, NW, N
+    if (ay < t * ax) return 6;
+    return ax <= t * ay ? 0 : 7;
+  }
+  return 0;  // the robot's own position: bearing 0
+}
+
 namespace {
 // Moore state bit of link k: l1 (k = 0) is the most significant of 8 bits.
 constexpr State link_bit(int k) { return State{1} << (7 - k); }

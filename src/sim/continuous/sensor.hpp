@@ -21,7 +21,9 @@ class World;
 double bearing_degrees(Vec2 offset);
 // The link (0..7) whose sector holds a bearing in degrees (any real value).
 int sector_of_bearing(double degrees);
-inline int sector_of(Vec2 offset) { return sector_of_bearing(bearing_degrees(offset)); }
+// The link of an offset, by comparisons against tan(22.5 deg) (no trigonometry); the same
+// rule as sector_of_bearing(bearing_degrees(offset)) up to rounding right at a border.
+int sector_of(Vec2 offset);
 
 struct SensedNeighbour {
   Vec2 offset;        // position relative to the sensing robot, m (x East, y North)

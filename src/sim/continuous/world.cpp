@@ -12,10 +12,29 @@ World::World(std::vector<Vec2> start, double k_v, double v_max, double grid_cell
   rebase(0);
 }
 
+namespace {
+
+// (1 - e^{-x}) / x for x >= 0. Segments restart every world step, so x = k_v tau is usually
+// small: there a Taylor series (terms to x^12; the first omitted term is below 2e-15 for
+// x <= 0.5) is several times cheaper than expm1; elsewhere expm1.
+double one_minus_exp_over_x(double x) {
+  if (x > 0.5 || x < 0) return -std::expm1(-x) / x;
+  // sum_{n>=0} (-x)^n / (n+1)!, by Horner.
+  static constexpr double inv_fact[13] = {1.0,          1.0 / 2,       1.0 / 6,        1.0 / 24,      1.0 / 120,
+                                          1.0 / 720,    1.0 / 5040,    1.0 / 40320,    1.0 / 362880,  1.0 / 3628800,
+                                          1.0 / 39916800, 1.0 / 479001600, 1.0 / 6227020800.0};
+  double r = inv_fact[12];
+  for (int n = 11; n >= 0; --n) r = inv_fact[n] - x * r;
+  return r;
+}
+
+}  // namespace
+
 Vec2 World::position_at(std::size_t i, double t) const {
   const Motion& m = motion_[i];
   const double tau = t - m.t0;
-  const double decay = -std::expm1(-k_v_ * tau) / k_v_;  // (1 - e^{-k tau}) / k
+  if (tau == 0) return m.p0;
+  const double decay = tau * one_minus_exp_over_x(k_v_ * tau);  // (1 - e^{-k tau}) / k
   return m.p0 + tau * m.command + decay * (m.v0 - m.command);
 }
 

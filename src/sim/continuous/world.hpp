@@ -52,24 +52,20 @@ class World {
     const double drift = 2 * v_max_ * (t - index_time_);
     const double coarse = r + drift;
     const Vec2 pi = indexed_[i];
-    grid_.for_each_candidate(pi, coarse, [&](std::uint32_t j) {
+    grid_.for_each_candidate_point(pi, coarse, indexed_, [&](std::uint32_t j, Vec2 pj) {
       if (j == i) return;
-      if (norm2(indexed_[j] - pi) > coarse * coarse) return;
+      if (norm2(pj - pi) > coarse * coarse) return;
       const Vec2 d = position_at(j, t) - p;
       if (norm2(d) <= r * r) f(static_cast<std::size_t>(j), d);
     });
   }
-  // Calls f(i, j, distance) for every pair i < j within r of each other at index_time().
+  // Calls f(i, j, distance) once for every pair within r (r <= grid_cell) at index_time(),
+  // i and j in no particular order.
   template <class F>
   void for_each_pair_within(double r, F&& f) const {
-    for (std::size_t i = 0; i < indexed_.size(); ++i) {
-      const Vec2 p = indexed_[i];
-      grid_.for_each_candidate(p, r, [&](std::uint32_t j) {
-        if (j <= i) return;
-        const double d2 = norm2(indexed_[j] - p);
-        if (d2 <= r * r) f(i, static_cast<std::size_t>(j), std::sqrt(d2));
-      });
-    }
+    grid_.for_each_pair(indexed_, r, [&](std::uint32_t i, std::uint32_t j, double d2) {
+      f(static_cast<std::size_t>(i), static_cast<std::size_t>(j), std::sqrt(d2));
+    });
   }
 
  private:
