@@ -147,7 +147,7 @@ void run_sim(const SimArgs& args, CommandContext& context, const CLI::App& cmd) 
 
   // Figures and the simulator's own totals.
   std::vector<double> formed_times;
-  std::size_t started = 0, interrupted = 0, pattern_ok = 0;
+  std::size_t started = 0, interrupted = 0, concurrent = 0, pattern_ok = 0;
   double min_distance = std::numeric_limits<double>::infinity();
   long first_formed = -1;
   const auto& columns = sim_trial_columns();
@@ -162,23 +162,24 @@ void run_sim(const SimArgs& args, CommandContext& context, const CLI::App& cmd) 
     }
     started += std::stoull(column(r, "actions_started"));
     interrupted += std::stoull(column(r, "actions_interrupted"));
+    concurrent += std::stoull(column(r, "actions_concurrent"));
     pattern_ok += column(r, "final_is_pattern") == "1" ? 1 : 0;
     min_distance = std::min(min_distance, std::stod(column(r, "min_distance_m")));
   }
-  const std::size_t not_formed = summary.trials - formed_times.size();
   HistogramOptions h;
   h.title = fmt::format("swarmform sim {}: time to form", configuration["pattern"].value("source", ""));
   h.x_label = "simulated time to form (s)";
   h.note = fmt::format("{} of {} trials formed; time limit {} s", formed_times.size(), summary.trials, setup.config.time_limit);
   write_text(out_dir / "times.svg", histogram_svg(formed_times, h));
 
-  json s = read_manifest(out_dir).is_object() ? json::object() : json::object();
+  json s;
   {
     std::ifstream in(out_dir / "summary.json");
     s = json::parse(in);
   }
   s["actions_started_total"] = started;
   s["actions_interrupted_total"] = interrupted;
+  s["actions_concurrent_total"] = concurrent;
   s["final_is_pattern_trials"] = pattern_ok;
   s["min_distance_m"] = summary.rows.empty() ? json(nullptr) : json(min_distance);
   s["time_limit_s"] = setup.config.time_limit;
@@ -202,9 +203,9 @@ void run_sim(const SimArgs& args, CommandContext& context, const CLI::App& cmd) 
     fmt::print("  time to form (s): mean {:.1f}  median {:.1f}  q1 {:.1f}  q3 {:.1f}  p95 {:.1f}  min {:.1f}  max {:.1f}\n",
                d.mean, d.median, d.q1, d.q3, d.p95, d.min, d.max);
   }
-  fmt::print("  actions started {}, interrupted {}; smallest distance {:.3f} m; end positions are the pattern in {} of {}\n",
-             started, interrupted, min_distance, pattern_ok, summary.trials);
-  (void)not_formed;
+  fmt::print("  actions started {}, interrupted {}, started while another robot acted {}; smallest distance {:.3f} m;\n"
+             "  end positions are the pattern in {} of {}\n",
+             started, interrupted, concurrent, min_distance, pattern_ok, summary.trials);
   context.exit_code = 0;
 }
 

@@ -92,7 +92,10 @@ SimTrialReport run_sim_trial(const SimTrialSetup& setup, std::size_t index, std:
   }
   sim.run();
   report.stats = sim.stats();
-  for (std::size_t i = 0; i < sim.world().size(); ++i) report.final_positions.push_back(sim.world().position_at(i, sim.time()));
+  for (std::size_t i = 0; i < sim.world().size(); ++i) {
+    report.final_positions.push_back(sim.world().position_at(i, sim.time()));
+    report.acting_at_end += sim.world().acting(i) ? 1 : 0;
+  }
   report.final_is_pattern = positions_form_pattern(report.final_positions, setup.config.rho_des, setup.pattern);
   if (trace.is_open()) {
     nlohmann::json end = {{"end", to_string(report.stats.outcome)},
@@ -107,9 +110,9 @@ SimTrialReport run_sim_trial(const SimTrialSetup& setup, std::size_t index, std:
 }
 
 const std::vector<std::string>& sim_trial_columns() {
-  static const std::vector<std::string> columns{"end_time_s",          "actions_started", "actions_completed",
-                                                "actions_interrupted", "min_distance_m",  "final_is_pattern",
-                                                "placement_draws"};
+  static const std::vector<std::string> columns{"end_time_s",         "actions_started",     "actions_completed",
+                                                "actions_interrupted", "actions_concurrent", "min_distance_m",
+                                                "final_is_pattern",    "placement_draws",    "acting_at_end"};
   return columns;
 }
 
@@ -123,9 +126,11 @@ TrialResult to_trial_result(const SimTrialReport& r) {
               std::to_string(r.stats.actions_started),
               std::to_string(r.stats.actions_completed),
               std::to_string(r.stats.actions_interrupted),
+              std::to_string(r.stats.actions_concurrent),
               fmt::format("{:.4f}", r.stats.min_distance),
               r.final_is_pattern ? "1" : "0",
-              std::to_string(r.placement_draws)};
+              std::to_string(r.placement_draws),
+              std::to_string(r.acting_at_end)};
   return t;
 }
 

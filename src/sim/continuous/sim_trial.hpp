@@ -26,6 +26,7 @@ struct SimTrialSetup {
 struct SimTrialReport {
   SimStats stats;
   int placement_draws = 0;
+  int acting_at_end = 0;  // robots executing an action when the trial ended
   bool final_is_pattern = false;  // the end positions, rounded to the lattice, are the pattern
   std::vector<Vec2> start, final_positions;
 };

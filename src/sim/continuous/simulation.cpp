@@ -141,7 +141,14 @@ void Simulation::controller_tick(std::uint32_t robot, double t) {
   const ActuatorCommand cmd = controllers_[robot]->control_step(reading_, &event);
   world_.set_command(robot, t, cmd.velocity, cmd.acting);
   ++stats_.controller_ticks;
-  if (event == ControlEvent::action_started) ++stats_.actions_started;
+  if (event == ControlEvent::action_started) {
+    ++stats_.actions_started;
+    for (std::size_t j = 0; j < world_.size(); ++j)
+      if (j != robot && world_.acting(j)) {
+        ++stats_.actions_concurrent;
+        break;
+      }
+  }
   if (event == ControlEvent::action_completed) ++stats_.actions_completed;
   if (event == ControlEvent::action_interrupted) ++stats_.actions_interrupted;
 }

@@ -38,6 +38,7 @@ struct SimStats {
   std::size_t actions_started = 0;
   std::size_t actions_completed = 0;
   std::size_t actions_interrupted = 0;
+  std::size_t actions_concurrent = 0;  // started while another robot (out of sight) was acting
   double min_distance = 0;      // smallest distance between two robots at any world step
   std::size_t controller_ticks = 0;
 };
