@@ -146,6 +146,7 @@ void run_sim(const SimArgs& args, CommandContext& context, const CLI::App& cmd) 
   const BatchSummary summary = run_batch(spec);
 
   // Figures and the simulator's own totals.
+  const std::string name = fs::path(configuration["pattern"].value("source", "")).filename().string();
   std::vector<double> formed_times;
   std::size_t started = 0, interrupted = 0, concurrent = 0, pattern_ok = 0;
   double min_distance = std::numeric_limits<double>::infinity();
@@ -167,7 +168,7 @@ void run_sim(const SimArgs& args, CommandContext& context, const CLI::App& cmd) 
     min_distance = std::min(min_distance, std::stod(column(r, "min_distance_m")));
   }
   HistogramOptions h;
-  h.title = fmt::format("swarmform sim {}: time to form", configuration["pattern"].value("source", ""));
+  h.title = fmt::format("swarmform sim {}: time to form", name);
   h.x_label = "simulated time to form (s)";
   h.note = fmt::format("{} of {} trials formed; time limit {} s", formed_times.size(), summary.trials, setup.config.time_limit);
   write_text(out_dir / "times.svg", histogram_svg(formed_times, h));
@@ -189,7 +190,7 @@ void run_sim(const SimArgs& args, CommandContext& context, const CLI::App& cmd) 
     const std::size_t shown = first_formed >= 0 ? static_cast<std::size_t>(first_formed) : summary.rows.front().index;
     const auto& row = summary.rows[shown];
     TrajectoryOptions t;
-    t.title = fmt::format("swarmform sim {}: trial {} trajectories", configuration["pattern"].value("source", ""), shown);
+    t.title = fmt::format("swarmform sim {}: trial {} trajectories", name, shown);
     t.note = fmt::format("{} at {:.1f} s simulated; seed {}", row.result.outcome, row.result.measure, row.seed);
     write_text(out_dir / "trajectories.svg",
                trajectory_svg(read_trace_paths(*setup.trace_dir / fmt::format("trial-{}.jsonl", shown)), t));
@@ -226,7 +227,16 @@ void register_sim_command(CLI::App& app, CommandContext& context) {
   cmd->add_flag("--trace", args->trace, "Write traces/trial-<i>.jsonl and trajectories.svg");
   cmd->add_flag("--quiet", args->quiet, "No progress output");
   cmd->callback([args, &context, cmd] {
-    args->command_line.clear();
+    // The command as parsed (for the manifest).
+    auto& line = args->command_line;
+    line = {"swarmform", "sim"};
+    if (!args->pattern.empty()) line.push_back(args->pattern);
+    for (const auto* opt : cmd->get_options()) {
+      if (opt->get_name() == "pattern" || opt->count() == 0 || opt->get_name() == "--help") continue;
+      line.push_back(opt->get_name());
+      if (opt->get_expected_max() != 0)
+        for (const auto& v : opt->results()) line.push_back(v);
+    }
     run_sim(*args, context, *cmd);
   });
 }

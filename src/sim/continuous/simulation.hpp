@@ -45,13 +45,13 @@ struct SimStats {
 
 class Simulation {
  public:
-  // One controller per robot (built by `make_controller`), seeded from `seed`.
+  // One PatternController per robot, or the given controllers; all seeded from `seed`.
   Simulation(const SimConfig& config, std::shared_ptr<const RuleSet> rules, std::vector<Vec2> start,
              std::uint64_t seed);
   Simulation(const SimConfig& config, std::shared_ptr<const RuleSet> rules, std::vector<Vec2> start,
              std::uint64_t seed, std::vector<std::unique_ptr<Controller>> controllers);
 
-  // Runs until an end or the time limit. With `stop_at_end` false, only the time limit (or
+  // Runs until an end or the time limit. With set_stop_at_end(false) only the time limit (or
   // advance_to's argument) stops it; the first end is still recorded in stats().
   SimOutcome run();
   // Processes every event up to time t.
