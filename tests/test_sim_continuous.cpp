@@ -510,5 +510,12 @@ TEST(SimCli, ResumeFinishesABatchAndBadInputIsExitTwo) {
   const auto printed = run_cli("sim --print-config");
   EXPECT_EQ(printed.exit_code, 0);
   EXPECT_NE(printed.out.find("\"rho_sensor\": 1.6"), std::string::npos);
+  EXPECT_NE(printed.err.find("placement.connect_range"), std::string::npos);
+  // The printed defaults are a valid configuration file.
+  std::ofstream(dir / "defaults.json") << printed.out;
+  EXPECT_EQ(run_cli("sim triangle4 --trials 1 --time-limit 20 --quiet --config " + (dir / "defaults.json").string() +
+                    " --out " + (dir / "z").string())
+                .exit_code,
+            0);
   std::filesystem::remove_all(dir);
 }

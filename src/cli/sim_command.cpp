@@ -46,11 +46,12 @@ json read_json_file(const std::string& path) {
   }
 }
 
-std::string print_config_text() {
-  std::string s = SimConfig::defaults().to_json().dump(2) + "\n";
-  s += "\n# Keys (JSON above; a --config file may give any subset):\n";
-  for (auto& [key, doc] : sim_config_documentation()) s += fmt::format("#   {:36} {}\n", key, doc);
-  return s;
+// The defaults as JSON (stdout: usable as a --config file) and what each key means (stderr).
+void print_config() {
+  fmt::print("{}\n", SimConfig::defaults().to_json().dump(2));
+  std::string doc = "# swarmform sim configuration keys (a --config file may give any subset):\n";
+  for (auto& [key, text] : sim_config_documentation()) doc += fmt::format("#   {:36} {}\n", key, text);
+  fmt::print(stderr, "{}", doc);
 }
 
 Pattern pattern_from_json(const json& j) {
@@ -79,7 +80,7 @@ void write_text(const fs::path& path, const std::string& text) {
 
 void run_sim(const SimArgs& args, CommandContext& context, const CLI::App& cmd) {
   if (args.print_config) {
-    fmt::print("{}", print_config_text());
+    print_config();
     context.exit_code = 0;
     return;
   }
@@ -217,7 +218,8 @@ void register_sim_command(CLI::App& app, CommandContext& context) {
   auto* cmd = app.add_subcommand("sim", "Continuous-time simulation of asynchronous robots (SPEC 9): batches of trials");
   add_pattern_argument(*cmd, args->pattern, false);
   cmd->add_option("--config", args->config_path, "JSON file of simulator parameters (any subset; see --print-config)");
-  cmd->add_flag("--print-config", args->print_config, "Print the default configuration with every key documented");
+  cmd->add_flag("--print-config", args->print_config,
+                "Print the default configuration as JSON (stdout) and what every key means (stderr)");
   cmd->add_option("--trials", args->trials, "Number of trials")->capture_default_str();
   cmd->add_option("--seed", args->seed, "Master seed (trial i uses a seed derived from it)")->capture_default_str();
   cmd->add_option("--threads", args->threads, "Worker threads (results do not depend on it)")->capture_default_str();
