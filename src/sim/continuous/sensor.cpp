@@ -1,0 +1,109 @@
+#include "sim/continuous/sensor.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "sim/continuous/world.hpp"
+
+namespace swarmform {
+
+double bearing_degrees(Vec2 offset) {
+  double deg = std::atan2(offset.x, offset.y) * (180.0 / std::numbers::pi);
+  if (deg < 0) deg += 360.0;
+  if (deg >= 360.0) deg -= 360.0;
+  return deg;
+}
+
+int sector_of_bearing(double degrees) {
+  const int k = static_cast<int>(std::floor((degrees + 22.5) / 45.0));
+  return ((k % 8) + 8) % 8;
+}
+
+int sector_of(Vec2 o) {
+  constexpr double t = 0.41421356237309504880;  // tan(22.5 deg) = sqrt(2) - 1
+  const double ax = std::abs(o.x), ay = std::abs(o.y);
+  // In each quadrant the border bearing goes to the sector clockwise of it, so the strict
+  // and non-strict comparisons alternate.
+  if (o.x >= 0 && o.y > 0) {  // bearings [0, 90): N, NE, E
+    if (ax < t * ay) return 0;
+    return ay <= t * ax ? 2 : 1;
+  }
+  if (o.x > 0 && o.y <= 0) {  // [90, 180): E, SE, S
+    if (ay < t * ax) return 2;
+    return ax <= t * ay ? 4 : 3;
+  }
+  if (o.x <= 0 && o.y < 0) {  // [180, 270): S, SW, W
+    if (ax < t * ay) return 4;
+    return ay <= t * ax ? 6 : 5;
+  }
+  if (o.x < 0 && o.y >= 0) {  // [270, 360): W, NW, N
+    if (ay < t * ax) return 6;
+    return ax <= t * ay ? 0 : 7;
+  }
+  return 0;  // the robot's own position: bearing 0
+}
+
+namespace {
+// Moore state bit of link k: l1 (k = 0) is the most significant of 8 bits.
+constexpr State link_bit(int k) { return State{1} << (7 - k); }
+}  // namespace
+
+SensorReading make_reading(std::vector<SensedNeighbour> neighbours, double time, Vec2 odometry) {
+  SensorReading r;
+  r.time = time;
+  r.odometry = odometry;
+  r.neighbours = std::move(neighbours);
+  finish_reading(r);
+  return r;
+}
+
+void finish_reading(SensorReading& r) {
+  r.nearest.fill(-1);
+  r.state = 0;
+  r.any_acting = false;
+  r.nearest_distance = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < r.neighbours.size(); ++k) {
+    const auto& n = r.neighbours[k];
+    int& best = r.nearest[n.sector];
+    // Nearest wins; an exact tie goes to the smaller (x, y) offset, whatever the order.
+    if (best < 0 || n.distance < r.neighbours[best].distance ||
+        (n.distance == r.neighbours[best].distance &&
+         (n.offset.x < r.neighbours[best].offset.x ||
+          (n.offset.x == r.neighbours[best].offset.x && n.offset.y < r.neighbours[best].offset.y))))
+      best = static_cast<int>(k);
+    r.state |= link_bit(n.sector);
+    r.any_acting = r.any_acting || n.acting;
+    r.nearest_distance = std::min(r.nearest_distance, n.distance);
+  }
+}
+
+SensorReading Sensor::read(const World& world, std::size_t i, double t) const {
+  SensorReading r;
+  read_into(world, i, t, r);
+  return r;
+}
+
+void Sensor::read_into(const World& world, std::size_t i, double t, SensorReading& out) const {
+  out.time = t;
+  out.odometry = world.position_at(i, t);
+  out.neighbours.clear();
+  world.for_each_within(i, t, range_, [&](std::size_t j, Vec2 d) {
+    SensedNeighbour n;
+    n.offset = d;
+    n.distance = norm(d);
+    n.sector = sector_of(d);
+    n.acting = world.acting(j);
+    out.neighbours.push_back(n);
+  });
+  finish_reading(out);
+}
+
+State Sensor::state_of(const World& world, std::size_t i, double t) const {
+  State s = 0;
+  world.for_each_within(i, t, range_, [&](std::size_t, Vec2 d) { s |= link_bit(sector_of(d)); });
+  return s;
+}
+
+}  // namespace swarmform

@@ -1,0 +1,70 @@
+#include "sim/continuous/world.hpp"
+
+#include <cmath>
+
+namespace swarmform {
+
+World::World(std::vector<Vec2> start, double k_v, double v_max, double grid_cell)
+    : k_v_(k_v), v_max_(v_max), grid_cell_(grid_cell) {
+  motion_.resize(start.size());
+  for (std::size_t i = 0; i < start.size(); ++i) motion_[i].p0 = start[i];
+  acting_.assign(start.size(), 0);
+  rebase(0);
+}
+
+namespace {
+
+// (1 - e^{-x}) / x for x >= 0. Segments restart every world step, so x = k_v tau is usually
+// small: there a Taylor series (terms to x^12; the first omitted term is below 2e-15 for
+// x <= 0.5) is several times cheaper than expm1; elsewhere expm1.
+double one_minus_exp_over_x(double x) {
+  if (x > 0.5 || x < 0) return -std::expm1(-x) / x;
+  // sum_{n>=0} (-x)^n / (n+1)!, by Horner.
+  static constexpr double inv_fact[13] = {1.0,          1.0 / 2,       1.0 / 6,        1.0 / 24,      1.0 / 120,
+                                          1.0 / 720,    1.0 / 5040,    1.0 / 40320,    1.0 / 362880,  1.0 / 3628800,
+                                          1.0 / 39916800, 1.0 / 479001600, 1.0 / 6227020800.0};
+  double r = inv_fact[12];
+  for (int n = 11; n >= 0; --n) r = inv_fact[n] - x * r;
+  return r;
+}
+
+}  // namespace
+
+Vec2 World::position_at(std::size_t i, double t) const {
+  const Motion& m = motion_[i];
+  const double tau = t - m.t0;
+  if (tau == 0) return m.p0;
+  const double decay = tau * one_minus_exp_over_x(k_v_ * tau);  // (1 - e^{-k tau}) / k
+  return m.p0 + tau * m.command + decay * (m.v0 - m.command);
+}
+
+Vec2 World::velocity_at(std::size_t i, double t) const {
+  const Motion& m = motion_[i];
+  return m.command + std::exp(-k_v_ * (t - m.t0)) * (m.v0 - m.command);
+}
+
+void World::set_command(std::size_t i, double t, Vec2 v_cmd, bool acting) {
+  Motion& m = motion_[i];
+  const Vec2 p = position_at(i, t), v = velocity_at(i, t);
+  m.t0 = t;
+  m.p0 = p;
+  m.v0 = v;
+  m.command = clamp_length(v_cmd, v_max_);
+  acting_[i] = acting ? 1 : 0;
+}
+
+void World::rebase(double t) {
+  indexed_.resize(motion_.size());
+  for (std::size_t i = 0; i < motion_.size(); ++i) {
+    Motion& m = motion_[i];
+    const Vec2 p = position_at(i, t), v = velocity_at(i, t);
+    m.t0 = t;
+    m.p0 = p;
+    m.v0 = v;
+    indexed_[i] = p;
+  }
+  index_time_ = t;
+  grid_.build(indexed_, grid_cell_);
+}
+
+}  // namespace swarmform
