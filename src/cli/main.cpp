@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
   cli::CommandContext context;
   cli::register_rules_command(app, context);
   cli::register_unique_command(app, context);
+  cli::register_grid_command(app, context);
+  cli::register_sim_command(app, context);
   cli::register_report_command(app, context);
   cli::register_view_command(app, context);
 
