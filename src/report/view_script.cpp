@@ -174,7 +174,11 @@ constexpr const char* kViewScript = R"js(
 
   var endText = 'end: ' + (D.outcome || '?');
   if (grid) endText += ' after ' + (D.end && D.end.steps !== undefined ? D.end.steps : F - 1) + ' steps';
-  else if (D.end && D.end.time_s !== undefined) endText += ' at t = ' + D.end.time_s + ' s';
+  else if (D.end && D.end.time_s !== undefined) {
+    endText += ' at t = ' + D.end.time_s + ' s';
+    if (D.end.formed_time_s !== undefined && D.end.formed_time_s !== null)
+      endText += ' (the pattern first held at t = ' + D.end.formed_time_s + ' s)';
+  }
   outcome.textContent = endText;
 
   // Playback: `speed` frames per second of wall time.

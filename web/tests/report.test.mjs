@@ -150,3 +150,20 @@ test('report of a real swarmform grid run', async (t) => {
   await notBlank(page);
   await page.close();
 });
+
+test('report of a real swarmform sim run: times and trajectories figures inlined', async (t) => {
+  if (!hasSubcommand(bin, 'sim')) {
+    t.skip('swarmform sim is not in this build');
+    return;
+  }
+  const run = join(work, 'sim-run');
+  runSwarmform(bin, ['sim', 'triangle4', '--trials', '2', '--seed', '4', '--trace', '--out', run]);
+  const summary = JSON.parse(readFileSync(join(run, 'summary.json'), 'utf8'));
+  const { page } = await loadReport([run], 'sim-run');
+  for (const [outcome, count] of Object.entries(summary.outcomes))
+    assert.equal(await page.textContent(`#outcomes tr[data-outcome="${outcome}"] td.num`), String(count));
+  assert.equal(await page.locator('#run-figures .figure[data-file="times.svg"] svg').count(), 1);
+  assert.equal(await page.locator('#run-figures .figure[data-file="trajectories.svg"] svg').count(), 1);
+  await notBlank(page);
+  await page.close();
+});

@@ -34,7 +34,21 @@ function readTrace(file) {
   return { header, end, frames: frames.length, final: frames[frames.length - 1].pos, robots: header.robots };
 }
 
-const sortCells = (cells) => cells.map((c) => c.map((v) => Math.round(v * 1000) / 1000)).map((c) => c.join(',')).sort();
+const sortCells = (cells) => cells.map((c) => c.join(',')).sort();
+
+// Grid cells: the same set of cells. Continuous positions: robot by robot within 1 mm (the
+// page keeps 3 decimals of the trace's metres).
+function assertSamePositions(actual, expected, message) {
+  assert.equal(actual.length, expected.length, message);
+  if (expected.flat().every(Number.isInteger)) {
+    assert.deepEqual(sortCells(actual), sortCells(expected), message);
+    return;
+  }
+  actual.forEach((p, i) => {
+    assert.ok(Math.abs(p[0] - expected[i][0]) <= 1e-3 + 1e-9 && Math.abs(p[1] - expected[i][1]) <= 1e-3 + 1e-9,
+              `${message}: robot ${i} at ${p} instead of ${expected[i]}`);
+  });
+}
 
 function view(traceFile) {
   const out = join(work, basename(traceFile, '.jsonl') + '.html');
@@ -57,12 +71,12 @@ async function checkViewer(traceFile) {
     const first = await page.evaluate(() => window.viewer.currentPositions());
     const start = expected.header.kind === 'grid' ? expected.header.start
       : readFileSync(traceFile, 'utf8').split('\n').filter((l) => l.includes('"t"')).map((l) => JSON.parse(l))[0].pos;
-    assert.deepEqual(sortCells(first), sortCells(start));
+    assertSamePositions(first, start, 'first frame');
     // Scrub with the range slider to the last frame: the final arrangement.
     await page.locator('#scrub').fill(String(expected.frames - 1));
     assert.equal(await page.getAttribute('body', 'data-frame'), String(expected.frames - 1));
     const last = await page.evaluate(() => window.viewer.currentPositions());
-    assert.deepEqual(sortCells(last), sortCells(expected.final), 'last frame shows the final arrangement');
+    assertSamePositions(last, expected.final, 'last frame shows the final arrangement');
     assert.match(await page.textContent('#outcome'), new RegExp('end: ' + expected.end.end));
     // Step buttons move one frame; goTo goes back to the start and replays correctly.
     await page.click('#step-back');
@@ -70,13 +84,15 @@ async function checkViewer(traceFile) {
     await page.click('#step-forward');
     assert.equal(await page.evaluate(() => window.viewer.frame()), expected.frames - 1);
     await page.evaluate(() => window.viewer.goTo(0));
-    assert.deepEqual(sortCells(await page.evaluate(() => window.viewer.currentPositions())), sortCells(start));
-    // Play at the highest speed runs to the end and stops.
+    assertSamePositions(await page.evaluate(() => window.viewer.currentPositions()), start, 'back at the start');
+    // Play at the highest speed runs to the end and stops (long traces: play a moment from the
+    // end, so the test stays fast).
     await page.selectOption('#speed', '1000');
+    if (expected.frames > 3000) await page.evaluate((n) => window.viewer.goTo(n - 1000), expected.frames);
     await page.click('#play');
     await page.waitForFunction((n) => window.viewer.frame() === n - 1 && !window.viewer.isPlaying(), expected.frames,
                                { timeout: 20000 });
-    assert.deepEqual(sortCells(await page.evaluate(() => window.viewer.currentPositions())), sortCells(expected.final));
+    assertSamePositions(await page.evaluate(() => window.viewer.currentPositions()), expected.final, 'after playing');
     // A screenshot that is not blank: many colours and a real spread of brightness.
     const png = await page.screenshot();
     const stats = await pngVariance(chrome.browser, png);
@@ -133,6 +149,24 @@ test('a trace of a real swarmform grid run', async (t) => {
   const files = readdirSync(traceDir).filter((f) => f.endsWith('.jsonl')).sort();
   assert.ok(files.length >= 1);
   const { page } = await checkViewer(join(traceDir, files[0]));
+  await page.close();
+});
+
+test('a trace of a real swarmform sim run', async (t) => {
+  if (!hasSubcommand(bin, 'sim')) {
+    t.skip('swarmform sim is not in this build');
+    return;
+  }
+  const run = join(work, 'sim-run');
+  runSwarmform(bin, ['sim', 'triangle4', '--trials', '1', '--seed', '1', '--trace', '--out', run]);
+  const file = join(run, 'traces', 'trial-0.jsonl');
+  assert.ok(existsSync(file), 'sim --trace wrote traces/trial-0.jsonl');
+  const { page, expected } = await checkViewer(file);
+  assert.equal(await page.evaluate(() => window.viewer.kind), 'continuous');
+  // The classes of the last frame follow the state ids the simulator recorded.
+  const lastStates = readFileSync(file, 'utf8').split('\n').filter((l) => l.includes('"t"')).map((l) => JSON.parse(l)).pop().state;
+  const classes = await page.evaluate(() => window.viewer.currentClasses());
+  if (expected.end.end === 'formed') assert.deepEqual(classes, lastStates.map(() => 'desired'));
   await page.close();
 });
 
