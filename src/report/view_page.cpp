@@ -94,7 +94,10 @@ json view_data(const Trace& t, const TraceClasses& classes) {
       acting.push_back(a);
     }
     d["continuous"] = {{"t", times}, {"pos", pos}, {"acting", acting},
-                       {"frameInterval", t.header.value("frame_interval_s", json(nullptr))}};
+                       {"frameInterval", t.header.value("frame_interval_s", json(nullptr))},
+                       {"rhoSensor", t.header.contains("config") && t.header["config"].is_object()
+                                         ? t.header["config"].value("rho_sensor", json(nullptr))
+                                         : json(nullptr)}};
   }
   d["bounds"] = {minx, miny, maxx, maxy};
   d["extent"] = {extent_x, extent_y};

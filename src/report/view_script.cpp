@@ -47,6 +47,9 @@ constexpr const char* kViewScript = R"js(
   var frame = el('rect', { fill: '#fbfbfb', stroke: '#999' }, svg);
   var gridLines = el('g', { stroke: '#e3e3e3' }, svg);
   var axes = el('g', { fill: '#444' }, svg);
+  // Continuous traces: the sensing graph (pairs within rho_sensor) as thin lines.
+  var rho = grid ? null : D.continuous.rhoSensor;
+  var links = rho && N <= 200 ? el('g', { id: 'links', stroke: '#9bb3d6', 'stroke-width': 1.5 }, svg) : null;
   var robotsG = el('g', { id: 'robots' }, svg);
 
   function drawBackground() {
@@ -143,6 +146,15 @@ constexpr const char* kViewScript = R"js(
     } else if (x0 !== full[0] || y0 !== full[1] || x1 !== full[2] || y1 !== full[3]) {
       setCamera(full);
     }
+    if (links) {
+      while (links.firstChild) links.removeChild(links.firstChild);
+      for (var a = 0; a < N; a++)
+        for (var c2 = a + 1; c2 < N; c2++) {
+          var dx = pos[2 * a] - pos[2 * c2], dy = pos[2 * a + 1] - pos[2 * c2 + 1];
+          if (dx * dx + dy * dy <= rho * rho)
+            el('line', { x1: sx(pos[2 * a]), y1: sy(pos[2 * a + 1]), x2: sx(pos[2 * c2]), y2: sy(pos[2 * c2 + 1]) }, links);
+        }
+    }
     var cls = D.classes[cur], acting = grid ? null : D.continuous.acting[cur];
     var counts = { d: 0, b: 0, a: 0, n: 0 };
     for (var i = 0; i < N; i++) {
@@ -167,6 +179,7 @@ constexpr const char* kViewScript = R"js(
                  counts[k] + '</span>');
     });
     if (!grid) parts.push('<span><i style="background:#fff;border:3px solid #1a4fd6;box-sizing:border-box"></i>acting</span>');
+    if (links) parts.push('<span><i style="background:#9bb3d6;border-radius:0;height:0.2em"></i>within sensing range (' + rho + ' m)</span>');
     legend.innerHTML = parts.join('');
     document.body.setAttribute('data-frame', String(cur));
     outcome.classList.toggle('shown', cur === F - 1);
