@@ -1,15 +1,35 @@
 #!/usr/bin/env bash
 # The main job behind `make run`: every analysis swarmform has, on one pattern, with the
-# results written under OUT. Later parts of the tool add their step here.
+# results written under OUT. Steps that report a failed check (exit 1) do not stop the job.
 set -euo pipefail
 bin=${1:-build/swarmform}
 pattern=${2:-patterns/triangle9.txt}
 out=${3:-out}
+threads=$(nproc)
 mkdir -p "$out"
 
 echo "== swarmform rules $pattern"
 "$bin" rules "$pattern" --table-limit 20 | tee "$out/rules.txt"
 "$bin" rules "$pattern" --format json > "$out/rules.json"
 "$bin" rules "$pattern" --format swarmulator > "$out/rules-swarmulator.txt"
+
+echo "== swarmform unique $pattern (every preset)"
+for v in baseline alt1 alt2 alt3 alt4; do
+  "$bin" unique "$pattern" --variant "$v" --time-limit 30 -q | tee "$out/unique-$v.txt" || true
+  "$bin" unique "$pattern" --variant "$v" --time-limit 30 -q --format json --max-listed 1000 > "$out/unique-$v.json" || true
+done
+"$bin" unique "$pattern" --matrices -q > "$out/unique-matrices.txt" || true
+
+echo "== swarmform grid $pattern (every preset, 100 trials each)"
+for v in baseline alt1 alt2 alt3 alt4; do
+  rm -rf "$out/grid-$v"
+  "$bin" grid "$pattern" --variant "$v" --trials 100 --seed 1 --threads "$threads" \
+      --max-steps 1000000 --quiet --out "$out/grid-$v" | tee "$out/grid-$v.txt"
+done
+
+echo "== swarmform sim $pattern (alt4 rules, 50 trials)"
+rm -rf "$out/sim"
+"$bin" sim "$pattern" --trials 50 --seed 1 --threads "$threads" --trace --quiet --out "$out/sim" | tee "$out/sim.txt"
+
 echo
 echo "main job done: results in $out/"
