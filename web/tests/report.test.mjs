@@ -106,6 +106,30 @@ test('uniqueness section: the counter-examples of swarmform unique, drawn', asyn
   await base.page.close();
 });
 
+test('proof section: the verdicts and witnesses of swarmform prove, drawn', async (t) => {
+  if (!hasSubcommand(bin, 'prove')) {
+    t.skip('swarmform prove is not in this build');
+    return;
+  }
+  for (const variant of ['baseline', 'alt3']) {
+    const proof = JSON.parse(runCheck(bin, ['prove', 'triangle9', '--variant', variant, '--format', 'json']));
+    const { page } = await loadReport(['triangle9', '--variant', variant], 'proof-' + variant);
+    assert.equal(await page.locator('#proof-table tr[data-condition]').count(), proof.conditions.length);
+    for (const c of proof.conditions) {
+      const row = `#proof-table tr[data-condition="${c.id}"]`;
+      assert.equal(await page.getAttribute(row, 'data-status'), c.verdict, c.id);
+      // Every witness's states are drawn, in order.
+      const drawn = await page.$$eval(`${row} .witness`, (ws) => ws.map((w) =>
+        Array.from(w.querySelectorAll(':scope > .figures svg.state')).map((s) => Number(s.dataset.state))));
+      assert.deepEqual(drawn, c.witnesses.map((w) => w.states), `witness states of ${c.id}`);
+      if (c.witnesses.some((w) => w.drawing))
+        assert.ok(await page.locator(`${row} svg.charmap`).count() >= 1, `character map of ${c.id}`);
+    }
+    assert.equal(await page.getAttribute('#proof-verdict', 'class'), proof.proven ? 'holds' : 'fails');
+    await page.close();
+  }
+});
+
 function writeSyntheticRun(dir) {
   mkdirSync(dir, { recursive: true });
   writeFileSync(join(dir, 'manifest.json'), JSON.stringify({ tool: 'swarmform', version: 'test', command: 'grid',
