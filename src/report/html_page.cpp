@@ -27,6 +27,8 @@ pre { background: #f7f7f7; padding: 0.5em; overflow-x: auto; }
 details { margin: 0.5em 0; }
 summary { cursor: pointer; }
 code { background: #f3f3f3; padding: 0 0.2em; }
+nav#contents { display: flex; flex-wrap: wrap; gap: 0.4em 1.2em; margin: 0.5em 0 1em; }
+nav#contents a { color: #1a4fd6; text-decoration: none; }
 )css";
 
 }  // namespace

@@ -50,6 +50,16 @@ std::string report_html(const ReportInput& input) {
   if (pattern_report)
     for (const auto& s : sections) body += s;
   body += guarded(run_section, input, "run");
+  // A table of contents from the sections drawn (in-page links only).
+  std::string nav;
+  for (std::size_t p = body.find("<section id=\""); p != std::string::npos; p = body.find("<section id=\"", p + 1)) {
+    const auto id_start = p + 13, id_end = body.find('"', id_start);
+    const auto h = body.find("<h2>", id_end), h_end = body.find("</h2>", h);
+    if (id_end == std::string::npos || h == std::string::npos || h_end == std::string::npos) break;
+    nav += fmt::format("<a href=\"#{}\">{}</a> ", body.substr(id_start, id_end - id_start), body.substr(h + 4, h_end - h - 4));
+  }
+  if (const auto title_end = body.find("</h1>\n"); !nav.empty() && title_end != std::string::npos)
+    body.insert(title_end + 6, "<nav id=\"contents\">" + nav + "</nav>\n");
 
   json data = {{"kind", "report"}, {"title", input.title}, {"source", input.source}};
   if (pattern_report) {
