@@ -1,0 +1,82 @@
+// swarmform global: the whole pattern graph G_P of a small swarm, checked, with reachability
+// and the exact expected steps to form the pattern (SPEC 11).
+#include <fmt/format.h>
+
+#include "cli/command.hpp"
+#include "cli/rule_options.hpp"
+#include "global/global_analysis.hpp"
+
+namespace swarmform::cli {
+
+namespace {
+
+struct GlobalArgs {
+  std::string pattern;
+  RuleOptions rules;
+  std::string start;
+  std::string format = "text";
+  int threads = 1;
+  bool no_expected = false;
+  double tolerance = 1e-9;
+  int max_iterations = 5000;
+  std::size_t show = 5;
+};
+
+void run_global(const GlobalArgs& args, CommandContext& context) {
+  const Layout layout = args.rules.build_layout();
+  const auto pattern = load_pattern(args.pattern, layout);
+  const RuleSet rules = args.rules.build_rules(pattern.pattern);
+  GlobalOptions options;
+  options.threads = args.threads;
+  options.expected_steps = !args.no_expected;
+  options.solver.tolerance = args.tolerance;
+  options.solver.max_iterations = args.max_iterations;
+  options.show = args.show;
+  if (!args.start.empty()) {
+    const auto start = load_pattern(args.start, layout);
+    options.start = start.pattern;
+    options.start_source = start.source;
+  }
+  const auto result = run_global_analysis(rules, pattern.pattern, options);
+  if (args.format == "json") {
+    auto j = global_report_json(result, rules, pattern.pattern, options);
+    j["pattern_file"] = pattern.source;
+    fmt::print("{}\n", j.dump(2));
+  } else {
+    fmt::print("pattern    {}\n{}", pattern.source, global_report_text(result, rules, pattern.pattern, options));
+  }
+  const bool solved = !result.steps || result.steps->converged;
+  context.exit_code =
+      result.all_edges_safe() && result.pattern_only_static() && result.all_reach() && solved ? 0 : 1;
+}
+
+}  // namespace
+
+void register_global_command(CLI::App& app, CommandContext& context) {
+  auto args = std::make_shared<GlobalArgs>();
+  auto* cmd = app.add_subcommand(
+      "global",
+      "Build G_P (every connected arrangement of the pattern's robots, every safe action an edge), check it, and "
+      "compute reachability and the exact expected steps to form the pattern. Exit 1 when an edge is unsafe, "
+      "another arrangement has no active robot, some arrangement cannot reach the pattern, or the solve fails.");
+  add_pattern_argument(*cmd, args->pattern);
+  args->rules.add_to(*cmd);
+  cmd->add_option("--start", args->start, "A start arrangement (pattern file) for the expected steps");
+  cmd->add_option("--format", args->format, "Output: text or json")
+      ->check(CLI::IsMember({"text", "json"}))
+      ->capture_default_str();
+  cmd->add_option("--threads", args->threads, "Worker threads (results do not depend on it)")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  cmd->add_flag("--no-expected", args->no_expected, "Skip the expected-steps solve");
+  cmd->add_option("--tolerance", args->tolerance, "Relative residual the solve must reach")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--max-iterations", args->max_iterations, "Most solver iterations")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--show", args->show, "Most arrangements drawn per list")->capture_default_str();
+  cmd->callback([args, &context] { run_global(*args, context); });
+}
+
+}  // namespace swarmform::cli

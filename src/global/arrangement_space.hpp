@@ -1,0 +1,63 @@
+#pragma once
+// Every connected arrangement of N robots up to translation (SPEC 11: the nodes of G_P),
+// under a layout's link relation: fixed polyplets. Each arrangement is translated so its
+// smallest x and y are 0 and packed into a 128-bit key (bit y*B + x for a B x B box that
+// holds any connected arrangement of N robots). Nodes are numbered in key order; a hash
+// table finds a key's node.
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "core/cell.hpp"
+#include "core/layout.hpp"
+
+namespace swarmform {
+
+__extension__ typedef unsigned __int128 ArrangementKey;
+
+class ArrangementSpace {
+ public:
+  // Enumerates every connected arrangement of `robots` robots (Redelmeier's method: each
+  // arrangement is produced once). Throws InputError when the box does not fit 128 bits.
+  static ArrangementSpace enumerate(const Layout& layout, int robots);
+  // From a given sorted, duplicate-free key list (the brute-force test path).
+  static ArrangementSpace from_keys(const Layout& layout, int robots, std::vector<ArrangementKey> keys);
+  // The side of the box every arrangement of `robots` robots fits in: reach*(N-1)+1.
+  static int box_side_for(const Layout& layout, int robots);
+  static int max_robots(const Layout& layout);
+
+  int robots() const { return robots_; }
+  int box_side() const { return box_; }
+  std::size_t size() const { return keys_.size(); }
+  ArrangementKey key(std::size_t node) const { return keys_[node]; }
+  const std::vector<ArrangementKey>& keys() const { return keys_; }
+
+  // The node of a key, or nullopt.
+  std::optional<std::uint32_t> find(ArrangementKey key) const;
+  // Translates the cells to smallest x and y 0 and packs them; nullopt when they do not fit
+  // the box (then they cannot be a connected arrangement of this size).
+  std::optional<ArrangementKey> encode(const Cell* cells, int count) const;
+  std::optional<ArrangementKey> encode(const std::vector<Cell>& cells) const {
+    return encode(cells.data(), static_cast<int>(cells.size()));
+  }
+  // The cells of a key in bit order (y ascending, then x ascending); `out` holds robots().
+  void decode(ArrangementKey key, Cell* out) const;
+  std::vector<Cell> cells(std::size_t node) const;
+
+  std::size_t memory_bytes() const;
+
+ private:
+  ArrangementSpace(int robots, int box, std::vector<ArrangementKey> keys);
+  void build_index();
+
+  int robots_ = 0;
+  int box_ = 0;
+  std::vector<ArrangementKey> keys_;
+  std::vector<std::uint32_t> table_;  // open addressing: node + 1, 0 = empty
+  std::uint64_t mask_ = 0;
+};
+
+// The symmetric neighbour offsets of the link relation (O and -O, without duplicates).
+std::vector<Offset> link_neighbour_offsets(const Layout& layout);
+
+}  // namespace swarmform

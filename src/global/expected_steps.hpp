@@ -1,0 +1,52 @@
+#pragma once
+// The exact expected number of steps to form the pattern (SPEC 8 and 11) under the
+// behaviour's random choices: each step a uniformly random eligible mover, then a uniformly
+// random action of it. Without no-repeat the chain state is the arrangement; with no-repeat
+// it is (arrangement, the last mover's robot number), and eligible_movers decides who may
+// move. The hitting times solve (I - P) h = 1 on the states that form the pattern with
+// probability 1 (BiCGSTAB, preconditioned by a Gauss-Seidel sweep ordered by distance to
+// the pattern); every other state has infinite expected time.
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "global/pattern_graph.hpp"
+#include "global/reachability.hpp"
+#include "rules/behaviour.hpp"
+
+namespace swarmform {
+
+struct ExpectedStepsOptions {
+  double tolerance = 1e-9;  // relative residual ||1 - (I-P)h|| / ||1|| on the transient states
+  int max_iterations = 5000;
+  int threads = 1;
+};
+
+struct ExpectedSteps {
+  static constexpr double kInfinite = std::numeric_limits<double>::infinity();
+  bool no_repeat = false;
+  int slots = 1;                  // chain states per arrangement (1, or the robot count)
+  std::uint32_t pattern_node = 0;
+  std::vector<double> h;          // per chain state (node * slots + last mover); inf when infinite
+  std::uint64_t chain_states = 0;      // nodes * slots
+  std::uint64_t transient_states = 0;  // unknowns of the linear system
+  std::uint64_t infinite_states = 0;   // chain states that may never form the pattern
+  std::uint64_t unreaching_states = 0; // chain states with no path at all to the pattern
+  int iterations = 0;
+  double residual = 0;  // relative, recomputed from scratch at the end
+  bool converged = false;
+  double seconds = 0;
+  std::size_t memory_bytes = 0;
+
+  // The expected steps from an arrangement before any robot has moved (no last mover).
+  double from_start(const PatternGraph& graph, std::uint32_t node) const;
+};
+
+ExpectedSteps solve_expected_steps(const PatternGraph& graph, const Reachability& reach, const Behaviour& behaviour,
+                                   const ExpectedStepsOptions& options);
+
+// Probability of each arrangement under the growth process of SPEC 8 (start with one robot,
+// add one at a uniformly random empty cell linked to the group until N), exact.
+std::vector<double> growth_distribution(const Layout& layout, const ArrangementSpace& space);
+
+}  // namespace swarmform

@@ -1,0 +1,60 @@
+#pragma once
+// `swarmform global` as a library call: enumerate, build G_P, check it, analyse
+// reachability and (optionally) solve for the exact expected steps; text and JSON reports.
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "core/pattern.hpp"
+#include "global/expected_steps.hpp"
+#include "global/pattern_graph.hpp"
+#include "global/reachability.hpp"
+
+namespace swarmform {
+
+struct GlobalOptions {
+  bool expected_steps = true;
+  ExpectedStepsOptions solver;
+  int threads = 1;
+  std::optional<Pattern> start;  // a start arrangement for the expected steps
+  std::string start_source;
+  std::size_t show = 5;          // most arrangements drawn per list
+};
+
+struct GlobalTimings {
+  double enumerate = 0, build = 0, reachability = 0, growth = 0;
+};
+
+struct GlobalResult {
+  std::unique_ptr<ArrangementSpace> space;  // on the heap: the graph points at it
+  std::unique_ptr<PatternGraph> graph;
+  Reachability reach;
+  std::optional<ExpectedSteps> steps;
+  std::optional<std::uint32_t> start_node;
+  // Averages of the expected steps over start distributions (no last mover yet), over the
+  // arrangements other than the desired pattern.
+  struct Average {
+    double mean = 0;                  // infinite when some start has positive weight and is infinite
+    double finite_mean = 0;           // over the starts with finite expected steps
+    std::uint64_t starts = 0;         // starts with positive weight
+    std::uint64_t infinite_starts = 0;
+    double infinite_weight = 0;       // probability of an infinite start
+  };
+  std::optional<Average> uniform, growth;
+  GlobalTimings timings;
+  bool all_edges_safe() const { return graph->violation_count() == 0; }
+  bool pattern_only_static() const { return reach.static_nodes.size() == 1; }
+  bool all_reach() const { return reach.unreachable == 0; }
+};
+
+// Throws InputError when the start is not an arrangement of the pattern's size.
+GlobalResult run_global_analysis(const RuleSet& rules, const Pattern& pattern, const GlobalOptions& options);
+
+std::string global_report_text(const GlobalResult& result, const RuleSet& rules, const Pattern& pattern,
+                               const GlobalOptions& options);
+nlohmann::json global_report_json(const GlobalResult& result, const RuleSet& rules, const Pattern& pattern,
+                                  const GlobalOptions& options);
+
+}  // namespace swarmform

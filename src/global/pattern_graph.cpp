@@ -1,0 +1,220 @@
+#include "global/pattern_graph.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cstdlib>
+#include <stdexcept>
+
+#include "global/parallel.hpp"
+
+namespace swarmform {
+
+namespace {
+
+constexpr std::size_t kChunk = 2048;
+constexpr std::size_t kMaxViolationsKept = 10;
+
+int popcount_below(ArrangementKey key, int bit) {
+  const ArrangementKey below = key & ((ArrangementKey{1} << bit) - 1);
+  return std::popcount(static_cast<std::uint64_t>(below)) + std::popcount(static_cast<std::uint64_t>(below >> 64));
+}
+
+// Builds the edges of a range of nodes; one per worker chunk.
+class EdgeBuilder {
+ public:
+  EdgeBuilder(const ArrangementSpace& space, const RuleSet& rules) : space_(space), rules_(rules) {
+    const Layout& L = rules.layout();
+    int reach = 0, move = 0;
+    for (auto o : L.offsets()) reach = std::max({reach, std::abs(o.x), std::abs(o.y)});
+    for (auto m : rules.actions().moves()) move = std::max({move, std::abs(m.x), std::abs(m.y)});
+    margin_ = reach + move;
+    side_ = space.box_side() + 2 * margin_;
+    occupant_.assign(static_cast<std::size_t>(side_) * side_, 0);
+    for (int k = 0; k < L.size(); ++k) link_steps_.push_back(step(L.offset(k)));
+    for (auto o : link_neighbour_offsets(L)) neighbour_steps_.push_back(step(o));
+    for (int a = 0; a < rules.actions().size(); ++a) action_steps_.push_back(step(rules.actions().move(a)));
+    cells_.resize(static_cast<std::size_t>(space.robots()));
+    moved_.resize(cells_.size());
+    index_.resize(cells_.size());
+    component_.resize(cells_.size());
+  }
+
+  struct Result {
+    std::vector<GraphEdge> edges;
+    std::vector<std::uint32_t> degree;
+    std::vector<std::uint8_t> active;
+    std::vector<EdgeViolation> violations;
+    std::uint64_t violation_count = 0;
+  };
+
+  void build(std::size_t begin, std::size_t end, Result& out) {
+    const int n = space_.robots();
+    const ActionSpace& A = rules_.actions();
+    const Layout& L = rules_.layout();
+    for (std::size_t node = begin; node < end; ++node) {
+      const std::size_t before = out.edges.size();
+      space_.decode(space_.key(node), cells_.data());
+      for (int i = 0; i < n; ++i) {
+        index_[i] = grid(cells_[i]);
+        occupant_[index_[i]] = static_cast<std::int16_t>(i + 1);
+      }
+      int active = 0;
+      for (int r = 0; r < n; ++r) {
+        State s = 0;
+        for (int k = 0; k < L.size(); ++k)
+          if (occupant_[index_[r] + link_steps_[k]]) s |= L.bit(k);
+        const ActionMask mask = rules_.actions_of(s);
+        if (!mask) continue;
+        ++active;
+        const int components = label_components_without(r);
+        for (int a = 0; a < A.size(); ++a) {
+          if (!(mask >> a & 1)) continue;
+          const int target = index_[r] + action_steps_[a];
+          const char* problem = nullptr;
+          if (occupant_[target]) {
+            problem = "target occupied";
+          } else if (!touches_all_components(target, r, components)) {
+            problem = "swarm disconnected";
+          }
+          if (problem) {
+            if (out.violations.size() < kMaxViolationsKept)
+              out.violations.push_back({static_cast<std::uint32_t>(node), r, a, problem});
+            ++out.violation_count;
+            continue;
+          }
+          for (int i = 0; i < n; ++i) moved_[i] = cells_[i];
+          moved_[r] = cells_[r] + A.move(a);
+          const auto key = space_.encode(moved_.data(), n);
+          const auto found = key ? space_.find(*key) : std::nullopt;
+          if (!found) throw std::logic_error("G_P: a connected arrangement is missing from the node index");
+          int min_x = moved_[0].x, min_y = moved_[0].y;
+          for (int i = 1; i < n; ++i) {
+            min_x = std::min(min_x, moved_[i].x);
+            min_y = std::min(min_y, moved_[i].y);
+          }
+          const int bit = (moved_[r].y - min_y) * space_.box_side() + (moved_[r].x - min_x);
+          out.edges.push_back({*found, static_cast<std::uint8_t>(r),
+                               static_cast<std::uint8_t>(popcount_below(*key, bit)), static_cast<std::uint8_t>(a)});
+        }
+      }
+      for (int i = 0; i < n; ++i) occupant_[index_[i]] = 0;
+      out.degree.push_back(static_cast<std::uint32_t>(out.edges.size() - before));
+      out.active.push_back(static_cast<std::uint8_t>(active));
+    }
+  }
+
+ private:
+  int step(Offset o) const { return o.y * side_ + o.x; }
+  int grid(Cell c) const { return (c.y + margin_) * side_ + (c.x + margin_); }
+
+  // Labels the connected components of the swarm without robot `removed`; returns how many.
+  int label_components_without(int removed) {
+    const int n = space_.robots();
+    std::fill(component_.begin(), component_.end(), -1);
+    int count = 0;
+    stack_.clear();
+    for (int start = 0; start < n; ++start) {
+      if (start == removed || component_[start] >= 0) continue;
+      component_[start] = count;
+      stack_.push_back(start);
+      while (!stack_.empty()) {
+        const int i = stack_.back();
+        stack_.pop_back();
+        for (int d : neighbour_steps_) {
+          const int j = occupant_[index_[i] + d] - 1;
+          if (j >= 0 && j != removed && component_[j] < 0) {
+            component_[j] = count;
+            stack_.push_back(j);
+          }
+        }
+      }
+      ++count;
+    }
+    return count;
+  }
+
+  // Whether a robot at grid index `target` is linked to every component of the rest.
+  bool touches_all_components(int target, int removed, int components) const {
+    std::uint64_t seen = 0;
+    for (int d : neighbour_steps_) {
+      const int j = occupant_[target + d] - 1;
+      if (j >= 0 && j != removed) seen |= std::uint64_t{1} << component_[j];
+    }
+    return std::popcount(seen) == components;
+  }
+
+  const ArrangementSpace& space_;
+  const RuleSet& rules_;
+  int margin_ = 0, side_ = 0;
+  std::vector<std::int16_t> occupant_;  // robot + 1 at a grid index, 0 empty
+  std::vector<int> link_steps_, neighbour_steps_, action_steps_;
+  std::vector<Cell> cells_, moved_;
+  std::vector<int> index_, component_, stack_;
+};
+
+}  // namespace
+
+PatternGraph::PatternGraph(const ArrangementSpace& space, const RuleSet& rules, int threads) : space_(&space) {
+  const std::size_t n = space.size();
+  const std::size_t chunks = (n + kChunk - 1) / kChunk;
+  std::vector<EdgeBuilder::Result> results(chunks);
+  for_each_chunk(n, kChunk, threads, [&](std::size_t c, std::size_t begin, std::size_t end) {
+    EdgeBuilder builder(space, rules);
+    builder.build(begin, end, results[c]);
+  });
+  std::size_t total = 0;
+  for (auto& r : results) total += r.edges.size();
+  edges_.reserve(total);
+  offsets_.reserve(n + 1);
+  active_.reserve(n);
+  offsets_.push_back(0);
+  for (auto& r : results) {
+    edges_.insert(edges_.end(), r.edges.begin(), r.edges.end());
+    for (auto d : r.degree) offsets_.push_back(offsets_.back() + d);
+    active_.insert(active_.end(), r.active.begin(), r.active.end());
+    for (auto& v : r.violations)
+      if (violations_.size() < kMaxViolationsKept) violations_.push_back(v);
+    violation_count_ += r.violation_count;
+    r = {};
+  }
+}
+
+std::vector<State> PatternGraph::states(std::size_t node, const Layout& layout) const {
+  const auto cells = space_->cells(node);
+  std::vector<State> out;
+  for (auto c : cells) {
+    State s = 0;
+    for (int k = 0; k < layout.size(); ++k)
+      if (std::find(cells.begin(), cells.end(), c + layout.offset(k)) != cells.end()) s |= layout.bit(k);
+    out.push_back(s);
+  }
+  return out;
+}
+
+const PatternGraph::Incoming& PatternGraph::incoming() const {
+  if (incoming_built_) return incoming_;
+  const std::size_t n = node_count();
+  incoming_.offsets.assign(n + 1, 0);
+  for (const auto& e : edges_) ++incoming_.offsets[e.target + 1];
+  for (std::size_t i = 0; i < n; ++i) incoming_.offsets[i + 1] += incoming_.offsets[i];
+  incoming_.source.resize(edges_.size());
+  incoming_.edge.resize(edges_.size());
+  std::vector<std::uint64_t> fill(incoming_.offsets.begin(), incoming_.offsets.end() - 1);
+  for (std::size_t x = 0; x < n; ++x)
+    for (auto e = offsets_[x]; e < offsets_[x + 1]; ++e) {
+      const auto at = fill[edges_[e].target]++;
+      incoming_.source[at] = static_cast<std::uint32_t>(x);
+      incoming_.edge[at] = static_cast<std::uint32_t>(e);
+    }
+  incoming_built_ = true;
+  return incoming_;
+}
+
+std::size_t PatternGraph::memory_bytes() const {
+  std::size_t bytes = offsets_.capacity() * 8 + edges_.capacity() * sizeof(GraphEdge) + active_.capacity();
+  if (incoming_built_)
+    bytes += incoming_.offsets.capacity() * 8 + incoming_.source.capacity() * 4 + incoming_.edge.capacity() * 4;
+  return bytes;
+}
+
+}  // namespace swarmform

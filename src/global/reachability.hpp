@@ -1,0 +1,37 @@
+#pragma once
+// What G_P says about forming the pattern: the nodes with no active robot, which nodes can
+// reach the desired pattern (reverse BFS), and where the others end up: the bottom strongly
+// connected components of the nodes that cannot reach it (a deadlock is a single node with
+// no active robot; a livelock class is a closed set of nodes with moves).
+#include <cstdint>
+#include <vector>
+
+#include "global/pattern_graph.hpp"
+
+namespace swarmform {
+
+struct BottomClass {
+  std::uint32_t representative = 0;  // its smallest node
+  std::uint64_t size = 0;            // nodes
+  std::uint64_t edges = 0;           // edges inside the class
+  bool deadlock() const { return edges == 0; }
+};
+
+struct Reachability {
+  std::uint32_t pattern_node = 0;
+  std::vector<std::uint32_t> static_nodes;  // no active robot (the pattern among them)
+  // Edges on a shortest path to the pattern; kUnreachable when there is none.
+  static constexpr std::uint32_t kUnreachable = 0xFFFFFFFFu;
+  std::vector<std::uint32_t> distance;
+  std::uint64_t reaching = 0;      // nodes with a path to the pattern (the pattern included)
+  std::uint64_t unreachable = 0;   // nodes without
+  // Nodes from which some path leads to a node that cannot reach the pattern: under any
+  // behaviour that gives every edge a positive probability these may fail to form it.
+  std::uint64_t may_fail = 0;
+  std::vector<BottomClass> bottom_classes;  // of the nodes that cannot reach the pattern
+  std::uint32_t max_distance = 0;
+};
+
+Reachability analyse_reachability(const PatternGraph& graph, std::uint32_t pattern_node);
+
+}  // namespace swarmform
