@@ -157,6 +157,29 @@ std::optional<std::uint32_t> ArrangementSpace::find(ArrangementKey key) const {
   }
 }
 
+void ArrangementSpace::find_many(const ArrangementKey* keys, std::size_t count, std::uint32_t* nodes) const {
+  constexpr std::size_t kBatch = 32;
+  std::uint64_t slot[kBatch];
+  for (std::size_t start = 0; start < count; start += kBatch) {
+    const std::size_t n = std::min(kBatch, count - start);
+    for (std::size_t i = 0; i < n; ++i) {
+      slot[i] = hash_key(keys[start + i]) & mask_;
+      __builtin_prefetch(&table_[slot[i]]);
+    }
+    for (std::size_t i = 0; i < n; ++i)
+      if (table_[slot[i]]) __builtin_prefetch(&keys_[table_[slot[i]] - 1]);
+    for (std::size_t i = 0; i < n; ++i) {
+      std::uint64_t h = slot[i];
+      nodes[start + i] = kMissing;
+      for (std::uint32_t v; (v = table_[h]) != 0; h = (h + 1) & mask_)
+        if (keys_[v - 1] == keys[start + i]) {
+          nodes[start + i] = v - 1;
+          break;
+        }
+    }
+  }
+}
+
 std::optional<ArrangementKey> ArrangementSpace::encode(const Cell* cells, int count) const {
   int min_x = std::numeric_limits<int>::max(), min_y = min_x, max_x = std::numeric_limits<int>::min(),
       max_y = max_x;

@@ -34,6 +34,9 @@ class ArrangementSpace {
 
   // The node of a key, or nullopt.
   std::optional<std::uint32_t> find(ArrangementKey key) const;
+  // Finds many keys at once, overlapping their memory accesses; kMissing for a key not found.
+  static constexpr std::uint32_t kMissing = 0xFFFFFFFFu;
+  void find_many(const ArrangementKey* keys, std::size_t count, std::uint32_t* nodes) const;
   // Translates the cells to smallest x and y 0 and packs them; nullopt when they do not fit
   // the box (then they cannot be a connected arrangement of this size).
   std::optional<ArrangementKey> encode(const Cell* cells, int count) const;

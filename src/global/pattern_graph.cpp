@@ -37,6 +37,7 @@ class EdgeBuilder {
     moved_.resize(cells_.size());
     index_.resize(cells_.size());
     component_.resize(cells_.size());
+    adjacency_.resize(cells_.size());
   }
 
   struct Result {
@@ -58,6 +59,7 @@ class EdgeBuilder {
         index_[i] = grid(cells_[i]);
         occupant_[index_[i]] = static_cast<std::int16_t>(i + 1);
       }
+      compute_adjacency();
       int active = 0;
       for (int r = 0; r < n; ++r) {
         State s = 0;
@@ -66,7 +68,7 @@ class EdgeBuilder {
         const ActionMask mask = rules_.actions_of(s);
         if (!mask) continue;
         ++active;
-        const int components = label_components_without(r);
+        const int components = components_without(r);
         for (int a = 0; a < A.size(); ++a) {
           if (!(mask >> a & 1)) continue;
           const int target = index_[r] + action_steps_[a];
@@ -85,19 +87,29 @@ class EdgeBuilder {
           for (int i = 0; i < n; ++i) moved_[i] = cells_[i];
           moved_[r] = cells_[r] + A.move(a);
           const auto key = space_.encode(moved_.data(), n);
-          const auto found = key ? space_.find(*key) : std::nullopt;
-          if (!found) throw std::logic_error("G_P: a connected arrangement is missing from the node index");
+          if (!key) throw std::logic_error("G_P: a connected arrangement does not fit the node box");
           int min_x = moved_[0].x, min_y = moved_[0].y;
           for (int i = 1; i < n; ++i) {
             min_x = std::min(min_x, moved_[i].x);
             min_y = std::min(min_y, moved_[i].y);
           }
           const int bit = (moved_[r].y - min_y) * space_.box_side() + (moved_[r].x - min_x);
-          out.edges.push_back({*found, static_cast<std::uint8_t>(r),
-                               static_cast<std::uint8_t>(popcount_below(*key, bit)), static_cast<std::uint8_t>(a)});
+          keys_.push_back(*key);
+          out.edges.push_back({0, static_cast<std::uint8_t>(r), static_cast<std::uint8_t>(popcount_below(*key, bit)),
+                               static_cast<std::uint8_t>(a)});
         }
       }
       for (int i = 0; i < n; ++i) occupant_[index_[i]] = 0;
+      if (!keys_.empty()) {
+        found_.resize(keys_.size());
+        space_.find_many(keys_.data(), keys_.size(), found_.data());
+        for (std::size_t k = 0; k < keys_.size(); ++k) {
+          if (found_[k] == ArrangementSpace::kMissing)
+            throw std::logic_error("G_P: a connected arrangement is missing from the node index");
+          out.edges[before + k].target = found_[k];
+        }
+        keys_.clear();
+      }
       out.degree.push_back(static_cast<std::uint32_t>(out.edges.size() - before));
       out.active.push_back(static_cast<std::uint8_t>(active));
     }
@@ -107,40 +119,50 @@ class EdgeBuilder {
   int step(Offset o) const { return o.y * side_ + o.x; }
   int grid(Cell c) const { return (c.y + margin_) * side_ + (c.x + margin_); }
 
-  // Labels the connected components of the swarm without robot `removed`; returns how many.
-  int label_components_without(int removed) {
+  // The robots linked to each robot, as bit masks (once per node).
+  void compute_adjacency() {
     const int n = space_.robots();
-    std::fill(component_.begin(), component_.end(), -1);
-    int count = 0;
-    stack_.clear();
-    for (int start = 0; start < n; ++start) {
-      if (start == removed || component_[start] >= 0) continue;
-      component_[start] = count;
-      stack_.push_back(start);
-      while (!stack_.empty()) {
-        const int i = stack_.back();
-        stack_.pop_back();
-        for (int d : neighbour_steps_) {
-          const int j = occupant_[index_[i] + d] - 1;
-          if (j >= 0 && j != removed && component_[j] < 0) {
-            component_[j] = count;
-            stack_.push_back(j);
-          }
-        }
+    for (int i = 0; i < n; ++i) {
+      std::uint32_t mask = 0;
+      for (int d : neighbour_steps_) {
+        const int j = occupant_[index_[i] + d];
+        if (j) mask |= 1u << (j - 1);
       }
-      ++count;
+      adjacency_[i] = mask;
+    }
+  }
+
+  // The connected components of the swarm without robot `removed`, as masks; returns how many.
+  int components_without(int removed) {
+    const int n = space_.robots();
+    std::uint32_t rest = ((1u << n) - 1) & ~(1u << removed);
+    int count = 0;
+    while (rest) {
+      std::uint32_t component = rest & (~rest + 1), frontier = component;
+      while (frontier) {
+        std::uint32_t grown = 0;
+        for (std::uint32_t f = frontier; f; f &= f - 1) grown |= adjacency_[std::countr_zero(f)];
+        grown &= rest & ~component;
+        component |= grown;
+        frontier = grown;
+      }
+      component_[count++] = component;
+      rest &= ~component;
     }
     return count;
   }
 
   // Whether a robot at grid index `target` is linked to every component of the rest.
   bool touches_all_components(int target, int removed, int components) const {
-    std::uint64_t seen = 0;
+    std::uint32_t linked = 0;
     for (int d : neighbour_steps_) {
-      const int j = occupant_[target + d] - 1;
-      if (j >= 0 && j != removed) seen |= std::uint64_t{1} << component_[j];
+      const int j = occupant_[target + d];
+      if (j) linked |= 1u << (j - 1);
     }
-    return std::popcount(seen) == components;
+    linked &= ~(1u << removed);
+    for (int c = 0; c < components; ++c)
+      if (!(component_[c] & linked)) return false;
+    return true;
   }
 
   const ArrangementSpace& space_;
@@ -149,7 +171,10 @@ class EdgeBuilder {
   std::vector<std::int16_t> occupant_;  // robot + 1 at a grid index, 0 empty
   std::vector<int> link_steps_, neighbour_steps_, action_steps_;
   std::vector<Cell> cells_, moved_;
-  std::vector<int> index_, component_, stack_;
+  std::vector<int> index_;
+  std::vector<std::uint32_t> adjacency_, component_;
+  std::vector<ArrangementKey> keys_;  // of this node's edges, looked up together
+  std::vector<std::uint32_t> found_;
 };
 
 }  // namespace
