@@ -25,20 +25,18 @@ class Chain {
       : g_(g), slots_(behaviour.no_repeat ? g.space().robots() : 1), threads_(threads) {
     const std::size_t n = g.node_count();
     eligible_.assign(n * slots_, 0);
-    start_eligible_.assign(n, 0);
     for_each_chunk(n, kNodeChunk, threads, [&](std::size_t, std::size_t begin, std::size_t end) {
       std::vector<int> active;
       for (std::size_t x = begin; x < end; ++x) {
         active.clear();
         for (auto e = g.edge_begin(x); e < g.edge_end(x); ++e)
           if (active.empty() || active.back() != g.edge(e).mover) active.push_back(g.edge(e).mover);
-        auto mask_of = [&](int last) {
+        for (int m = 0; m < slots_; ++m) {
           std::uint16_t mask = 0;
-          for (int r : eligible_movers(active, last, behaviour)) mask |= static_cast<std::uint16_t>(1u << r);
-          return mask;
-        };
-        start_eligible_[x] = mask_of(-1);
-        for (int m = 0; m < slots_; ++m) eligible_[x * slots_ + m] = slots_ == 1 ? mask_of(-1) : mask_of(m);
+          for (int r : eligible_movers(active, slots_ == 1 ? -1 : m, behaviour))
+            mask |= static_cast<std::uint16_t>(1u << r);
+          eligible_[x * slots_ + m] = mask;
+        }
       }
     });
   }
@@ -46,72 +44,101 @@ class Chain {
   int slots() const { return slots_; }
   std::size_t states() const { return eligible_.size(); }
   std::uint16_t eligible(std::size_t state) const { return eligible_[state]; }
-  std::uint16_t start_eligible(std::size_t node) const { return start_eligible_[node]; }
   std::size_t successor(const GraphEdge& e) const {
     return static_cast<std::size_t>(e.target) * slots_ + (slots_ == 1 ? 0 : e.moved_to);
   }
 
-  // mean[r] = average of v over robot r's actions in node x; returns the movers' mask.
-  std::uint16_t mover_means(std::size_t x, const double* v, double* mean) const {
-    std::uint16_t movers = 0;
-    auto e = g_.edge_begin(x);
-    const auto end = g_.edge_end(x);
-    while (e < end) {
-      const int r = g_.edge(e).mover;
-      double sum = 0;
-      int count = 0;
-      for (; e < end && g_.edge(e).mover == r; ++e, ++count) sum += v[successor(g_.edge(e))];
-      mean[r] = sum / count;
-      movers |= static_cast<std::uint16_t>(1u << r);
-    }
-    return movers;
-  }
-
-  static double eligible_mean(std::uint16_t mask, const double* mean) {
-    double sum = 0;
-    for (std::uint16_t m = mask; m; m &= m - 1) sum += mean[std::countr_zero(m)];
-    return sum / std::popcount(mask);
-  }
-
-  // out = (I - P) v on the unknown states, 0 elsewhere.
-  void apply(const std::vector<std::uint8_t>& unknown, const std::vector<double>& v, std::vector<double>& out) const {
-    for_each_chunk(g_.node_count(), kNodeChunk, threads_, [&](std::size_t, std::size_t begin, std::size_t end) {
-      double mean[kMaxRobots];
-      for (std::size_t x = begin; x < end; ++x) {
-        const std::size_t base = x * slots_;
-        bool any = false;
-        for (int m = 0; m < slots_; ++m) {
-          out[base + m] = 0;
-          any |= unknown[base + m] != 0;
+  // Splits every node's edges into those to nodes earlier in `order` (the lower part L of P
+  // in the Gauss-Seidel order) and the rest (U), keeping each mover's action count.
+  void split(const std::vector<std::uint32_t>& order) {
+    const std::size_t n = g_.node_count();
+    order_ = order;
+    std::vector<std::uint32_t> position(n, 0xFFFFFFFFu);
+    for (std::size_t i = 0; i < order.size(); ++i) position[order[i]] = static_cast<std::uint32_t>(i);
+    begin_.assign(n + 1, 0);
+    middle_.assign(n, 0);
+    edges_.clear();
+    edges_.reserve(g_.edge_count());
+    for (std::size_t x = 0; x < n; ++x) {
+      begin_[x] = edges_.size();
+      if (position[x] == 0xFFFFFFFFu) continue;  // no unknown state: never evaluated
+      std::uint8_t count[kMaxRobots] = {};
+      for (auto e = g_.edge_begin(x); e < g_.edge_end(x); ++e) ++count[g_.edge(e).mover];
+      for (int pass = 0; pass < 2; ++pass) {
+        if (pass == 1) middle_[x] = edges_.size();
+        for (auto e = g_.edge_begin(x); e < g_.edge_end(x); ++e) {
+          const GraphEdge& ge = g_.edge(e);
+          const bool lower = position[ge.target] != 0xFFFFFFFFu && position[ge.target] < position[x];
+          if (lower == (pass == 0))
+            edges_.push_back({static_cast<std::uint32_t>(successor(ge)), ge.mover, count[ge.mover]});
         }
-        if (!any) continue;
-        mover_means(x, v.data(), mean);
+      }
+    }
+    begin_[n] = edges_.size();
+  }
+
+  // part = 0: L v, 1: U v, 2: P v, for the slots of node x (added into out[slot]).
+  void rows(std::size_t x, int part, const double* v, double* out) const {
+    double sum[kMaxRobots] = {};
+    const std::uint64_t from = part == 1 ? middle_[x] : begin_[x];
+    const std::uint64_t to = part == 0 ? middle_[x] : begin_[x + 1];
+    for (auto e = from; e < to; ++e) sum[edges_[e].mover] += v[edges_[e].successor] / edges_[e].actions;
+    const std::size_t base = x * slots_;
+    for (int m = 0; m < slots_; ++m) {
+      const std::uint16_t mask = eligible_[base + m];
+      double total = 0;
+      for (std::uint16_t k = mask; k; k &= k - 1) total += sum[std::countr_zero(k)];
+      out[m] = mask ? total / std::popcount(mask) : 0.0;
+    }
+  }
+
+  // out = v - part(v) on the unknown states, 0 elsewhere (part 2: (I - P) v; part 1: v - U v).
+  void apply(int part, const std::vector<std::uint8_t>& unknown, const std::vector<double>& v,
+             std::vector<double>& out) const {
+    std::fill(out.begin(), out.end(), 0.0);
+    for_each_chunk(order_.size(), kNodeChunk, threads_, [&](std::size_t, std::size_t begin, std::size_t end) {
+      double row[kMaxRobots];
+      for (std::size_t i = begin; i < end; ++i) {
+        const std::size_t x = order_[i], base = x * slots_;
+        rows(x, part, v.data(), row);
         for (int m = 0; m < slots_; ++m)
-          if (unknown[base + m]) out[base + m] = v[base + m] - eligible_mean(eligible_[base + m], mean);
+          if (unknown[base + m]) out[base + m] = v[base + m] - row[m];
       }
     });
   }
 
-  // Solves (I - L) z = r, L the part of P on states earlier in `order`: one Gauss-Seidel
-  // sweep from z = 0. Sequential, so it does not depend on the thread count.
-  void forward_sweep(const std::vector<std::uint32_t>& order, const std::vector<std::uint8_t>& unknown,
-                     const std::vector<double>& r, std::vector<double>& z) const {
+  // Solves (I - L) z = r: one Gauss-Seidel sweep from z = 0 in `order`, touching only the
+  // L edges. Sequential, so it does not depend on the thread count.
+  void forward_sweep(const std::vector<std::uint8_t>& unknown, const std::vector<double>& r,
+                     std::vector<double>& z) const {
     std::fill(z.begin(), z.end(), 0.0);
-    double mean[kMaxRobots];
-    for (auto x : order) {
+    double row[kMaxRobots];
+    for (auto x : order_) {
       const std::size_t base = static_cast<std::size_t>(x) * slots_;
-      mover_means(x, z.data(), mean);
+      rows(x, 0, z.data(), row);
       for (int m = 0; m < slots_; ++m)
-        if (unknown[base + m]) z[base + m] = r[base + m] + eligible_mean(eligible_[base + m], mean);
+        if (unknown[base + m]) z[base + m] = r[base + m] + row[m];
     }
   }
 
+  std::size_t memory_bytes() const {
+    return eligible_.capacity() * 2 + edges_.capacity() * sizeof(ChainEdge) + begin_.capacity() * 8 +
+           middle_.capacity() * 8 + order_.capacity() * 4;
+  }
+
  private:
+  struct ChainEdge {
+    std::uint32_t successor;
+    std::uint8_t mover;
+    std::uint8_t actions;  // of that mover in this node
+  };
   const PatternGraph& g_;
   int slots_;
   int threads_;
   std::vector<std::uint16_t> eligible_;
-  std::vector<std::uint16_t> start_eligible_;
+  std::vector<std::uint32_t> order_;
+  std::vector<ChainEdge> edges_;
+  std::vector<std::uint64_t> begin_, middle_;
 };
 
 // Sum of a[i] * b[i] in fixed chunks added in order: the same whatever the thread count.
@@ -192,15 +219,16 @@ ExpectedSteps solve_expected_steps(const PatternGraph& g, const Reachability& re
   std::stable_sort(order.begin(), order.end(),
                    [&](std::uint32_t a, std::uint32_t b) { return reach.distance[a] < reach.distance[b]; });
 
+  chain.split(order);
   std::vector<double> b(states, 0.0);
   for (std::size_t s = 0; s < states; ++s) b[s] = unknown[s] ? 1.0 : 0.0;
   const double b_norm = std::sqrt(dot(b, b, threads));
   std::vector<double> x(states, 0.0), r(states), rhat(states), p(states, 0.0), v(states, 0.0), y(states),
       z(states), t(states), s_vec(states);
-  result.memory_bytes = 10 * states * sizeof(double) + states * 4 + order.size() * 4;
+  result.memory_bytes = 10 * states * sizeof(double) + chain.memory_bytes();
 
   auto true_residual = [&] {
-    chain.apply(unknown, x, t);
+    chain.apply(2, unknown, x, t);
     for (std::size_t i = 0; i < states; ++i) r[i] = b[i] - t[i];
     return std::sqrt(dot(r, r, threads)) / b_norm;
   };
@@ -209,7 +237,7 @@ ExpectedSteps solve_expected_steps(const PatternGraph& g, const Reachability& re
     result.converged = true;
   } else {
     // Start from one Gauss-Seidel sweep of b.
-    chain.forward_sweep(order, unknown, b, x);
+    chain.forward_sweep(unknown, b, x);
     double rel = true_residual();
     int it = 0;
     while (rel >= options.tolerance && it < options.max_iterations) {
@@ -226,8 +254,10 @@ ExpectedSteps solve_expected_steps(const PatternGraph& g, const Reachability& re
         const double beta = (rho_new / rho) * (alpha / omega);
         rho = rho_new;
         for (std::size_t i = 0; i < states; ++i) p[i] = r[i] + beta * (p[i] - omega * v[i]);
-        chain.forward_sweep(order, unknown, p, y);
-        chain.apply(unknown, y, v);
+        // A M^-1 p = (M - U) y = p - U y for y = M^-1 p (Eisenstat's trick: one edge pass).
+        chain.forward_sweep(unknown, p, y);
+        chain.apply(1, unknown, y, v);
+        for (std::size_t i = 0; i < states; ++i) v[i] += p[i] - y[i];
         const double rv = dot(rhat, v, threads);
         if (rv == 0 || !std::isfinite(rv)) break;
         alpha = rho / rv;
@@ -238,8 +268,9 @@ ExpectedSteps solve_expected_steps(const PatternGraph& g, const Reachability& re
           restart = true;
           break;
         }
-        chain.forward_sweep(order, unknown, s_vec, z);
-        chain.apply(unknown, z, t);
+        chain.forward_sweep(unknown, s_vec, z);
+        chain.apply(1, unknown, z, t);
+        for (std::size_t i = 0; i < states; ++i) t[i] += s_vec[i] - z[i];
         const double tt = dot(t, t, threads);
         if (tt == 0) break;
         omega = dot(t, s_vec, threads) / tt;
@@ -278,7 +309,9 @@ double ExpectedSteps::from_start(const PatternGraph& g, std::uint32_t node) cons
     mean[r] = sum / count;
     movers |= static_cast<std::uint16_t>(1u << r);
   }
-  return 1 + Chain::eligible_mean(movers, mean);
+  double total = 0;
+  for (std::uint16_t k = movers; k; k &= k - 1) total += mean[std::countr_zero(k)];
+  return 1 + total / std::popcount(movers);
 }
 
 std::vector<double> growth_distribution(const Layout& layout, const ArrangementSpace& space) {
