@@ -1,0 +1,405 @@
+// swarmform global: G_P against slower, obviously correct constructions.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <random>
+#include <set>
+
+#include "core/pattern.hpp"
+#include "global/arrangement_space.hpp"
+#include "global/expected_steps.hpp"
+#include "global/global_analysis.hpp"
+#include "global/pattern_graph.hpp"
+#include "global/reachability.hpp"
+#include "rules/movers.hpp"
+#include "rules/rule_set.hpp"
+
+using namespace swarmform;
+
+namespace {
+
+Pattern parse_rows(const std::vector<std::string>& rows) {
+  std::vector<Cell> cells;
+  const int h = static_cast<int>(rows.size());
+  for (int r = 0; r < h; ++r)
+    for (int c = 0; c < static_cast<int>(rows[r].size()); ++c)
+      if (rows[r][c] == '#') cells.push_back({c, h - 1 - r});
+  return Pattern(cells);
+}
+
+const Pattern& triangle4() {
+  static const Pattern p = parse_rows({".#.", "###"});
+  return p;
+}
+
+RuleSet rules_for(const Pattern& p, const std::string& preset, const Layout& layout = Layout::moore()) {
+  return RuleSet(layout, ActionSpace::for_layout(layout), p.desired_states(layout), Behaviour::from_preset(preset));
+}
+
+// Brute force: grow every arrangement of n-1 robots by every free linked cell, normalise
+// with Pattern, deduplicate with a std::set.
+std::set<std::vector<Cell>> brute_force_arrangements(const Layout& layout, int n) {
+  std::set<std::vector<Cell>> level{{Cell{0, 0}}};
+  for (int size = 1; size < n; ++size) {
+    std::set<std::vector<Cell>> next;
+    for (const auto& cells : level)
+      for (auto c : cells)
+        for (auto o : layout.offsets())
+          for (auto d : {c + o, c - o}) {
+            if (std::find(cells.begin(), cells.end(), d) != cells.end()) continue;
+            auto grown = cells;
+            grown.push_back(d);
+            next.insert(Pattern(grown).cells());
+          }
+    level = std::move(next);
+  }
+  return level;
+}
+
+std::set<std::vector<Cell>> space_arrangements(const ArrangementSpace& space) {
+  std::set<std::vector<Cell>> out;
+  for (std::size_t x = 0; x < space.size(); ++x) out.insert(Pattern(space.cells(x)).cells());
+  return out;
+}
+
+struct Move {
+  std::vector<Cell> from;
+  Cell mover;
+  int action;
+  std::vector<Cell> to;
+  Cell arrived;  // the mover's cell in `to`
+  auto operator<=>(const Move&) const = default;
+};
+
+// Brute-force edges of G_P: every robot's state from the cell list, every action of
+// actions_of, the result normalised; also checks safety independently.
+std::multiset<Move> brute_force_moves(const RuleSet& rules, int n, int& unsafe) {
+  std::multiset<Move> moves;
+  unsafe = 0;
+  for (const auto& cells : brute_force_arrangements(rules.layout(), n)) {
+    const Pattern p(cells);
+    const auto states = p.states(rules.layout());
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      const ActionMask mask = rules.actions_of(states[i]);
+      for (int a = 0; a < rules.actions().size(); ++a) {
+        if (!(mask >> a & 1)) continue;
+        auto moved = cells;
+        moved[i] = cells[i] + rules.actions().move(a);
+        if (std::find(cells.begin(), cells.end(), moved[i]) != cells.end()) {
+          ++unsafe;
+          continue;
+        }
+        const Pattern q(moved);
+        if (!q.is_connected(rules.layout())) {
+          ++unsafe;
+          continue;
+        }
+        int min_x = moved[0].x, min_y = moved[0].y;
+        for (auto c : moved) {
+          min_x = std::min(min_x, c.x);
+          min_y = std::min(min_y, c.y);
+        }
+        moves.insert({cells, cells[i], a, q.cells(), Cell{moved[i].x - min_x, moved[i].y - min_y}});
+      }
+    }
+  }
+  return moves;
+}
+
+std::multiset<Move> graph_moves(const PatternGraph& g) {
+  std::multiset<Move> moves;
+  for (std::size_t x = 0; x < g.node_count(); ++x) {
+    const auto from = g.space().cells(x);
+    for (auto e = g.edge_begin(x); e < g.edge_end(x); ++e) {
+      const auto& edge = g.edge(e);
+      const auto to = g.space().cells(edge.target);
+      moves.insert({Pattern(from).cells(), from[edge.mover], edge.action, Pattern(to).cells(), to[edge.moved_to]});
+    }
+  }
+  return moves;
+}
+
+// Dense chain built from cell lists (no G_P): states (arrangement, last mover's cell or none),
+// solved by Gaussian elimination with partial pivoting. Returns h per start arrangement
+// (no last mover), keyed by the normalised cells. Assumes every state forms the pattern
+// with probability 1 (the cases below).
+std::map<std::vector<Cell>, double> dense_expected_steps(const RuleSet& rules, const Pattern& pattern) {
+  const int n = static_cast<int>(pattern.size());
+  const auto all = brute_force_arrangements(rules.layout(), n);
+  const bool no_repeat = rules.behaviour().no_repeat;
+  // State: (arrangement, last mover index in Pattern order, -1 = none).
+  std::map<std::pair<std::vector<Cell>, int>, int> index;
+  std::vector<std::pair<std::vector<Cell>, int>> states;
+  for (const auto& cells : all)
+    for (int m = -1; m < (no_repeat ? n : 0); ++m) {
+      index[{cells, m}] = static_cast<int>(states.size());
+      states.push_back({cells, m});
+    }
+  const int size = static_cast<int>(states.size());
+  std::vector<std::vector<double>> a(size, std::vector<double>(size + 1, 0.0));
+  for (int s = 0; s < size; ++s) {
+    a[s][s] = 1;
+    const auto& [cells, last] = states[s];
+    if (cells == pattern.cells()) continue;  // h = 0
+    a[s][size] = 1;
+    const auto st = Pattern(cells).states(rules.layout());
+    std::vector<int> active;
+    for (int i = 0; i < n; ++i)
+      if (rules.is_active(st[i])) active.push_back(i);
+    const auto movers = eligible_movers(active, last, rules.behaviour());
+    for (int r : movers) {
+      const ActionMask mask = rules.actions_of(st[r]);
+      const int count = std::popcount(mask);
+      for (int act = 0; act < rules.actions().size(); ++act) {
+        if (!(mask >> act & 1)) continue;
+        auto moved = cells;
+        moved[r] = cells[r] + rules.actions().move(act);
+        const Pattern q(moved);
+        int arrived = -1;
+        if (no_repeat) {
+          int min_x = moved[0].x, min_y = moved[0].y;
+          for (auto c : moved) {
+            min_x = std::min(min_x, c.x);
+            min_y = std::min(min_y, c.y);
+          }
+          const Cell at{moved[r].x - min_x, moved[r].y - min_y};
+          arrived = static_cast<int>(std::find(q.cells().begin(), q.cells().end(), at) - q.cells().begin());
+        }
+        a[s][index.at({q.cells(), arrived})] -= 1.0 / static_cast<double>(movers.size()) / count;
+      }
+    }
+  }
+  for (int col = 0; col < size; ++col) {
+    int pivot = col;
+    for (int r = col + 1; r < size; ++r)
+      if (std::abs(a[r][col]) > std::abs(a[pivot][col])) pivot = r;
+    std::swap(a[col], a[pivot]);
+    for (int r = 0; r < size; ++r) {
+      if (r == col || a[r][col] == 0) continue;
+      const double f = a[r][col] / a[col][col];
+      for (int c = col; c <= size; ++c) a[r][c] -= f * a[col][c];
+    }
+  }
+  std::map<std::vector<Cell>, double> h;
+  for (int s = 0; s < size; ++s)
+    if (states[s].second == -1) h[states[s].first] = a[s][size] / a[s][s];
+  return h;
+}
+
+}  // namespace
+
+TEST(GlobalEnumeration, FixedPolypletCountsMoore) {
+  const std::vector<std::size_t> expected{4, 20, 110, 638, 3832, 23592, 147941};
+  for (int n = 2; n <= 8; ++n)
+    EXPECT_EQ(ArrangementSpace::enumerate(Layout::moore(), n).size(), expected[n - 2]) << n << " robots";
+}
+
+TEST(GlobalEnumeration, FixedPolyominoCountsVonNeumann) {
+  const std::vector<std::size_t> expected{2, 6, 19, 63, 216, 760, 2725};
+  for (int n = 2; n <= 8; ++n)
+    EXPECT_EQ(ArrangementSpace::enumerate(Layout::von_neumann(), n).size(), expected[n - 2]) << n << " robots";
+}
+
+TEST(GlobalEnumeration, SameArrangementsAsBruteForce) {
+  for (const auto& layout : {Layout::moore(), Layout::von_neumann(), Layout::parse("offsets:0,1;1,0;1,1")})
+    for (int n = 2; n <= 5; ++n) {
+      const auto space = ArrangementSpace::enumerate(layout, n);
+      const auto brute = brute_force_arrangements(layout, n);
+      EXPECT_EQ(space.size(), brute.size()) << layout.name() << " " << n;
+      EXPECT_EQ(space_arrangements(space), brute) << layout.name() << " " << n;
+    }
+}
+
+TEST(GlobalEnumeration, IndexFindsEveryKeyAndRejectsOthers) {
+  const auto space = ArrangementSpace::enumerate(Layout::moore(), 6);
+  for (std::uint32_t x = 0; x < space.size(); ++x) ASSERT_EQ(space.find(space.key(x)), x);
+  // Two robots far apart: fits the box but is not connected.
+  const auto key = space.encode(std::vector<Cell>{{0, 0}, {5, 0}, {0, 1}, {0, 2}, {0, 3}, {0, 4}});
+  ASSERT_TRUE(key.has_value());
+  EXPECT_FALSE(space.find(*key).has_value());
+  EXPECT_FALSE(space.encode(std::vector<Cell>{{0, 0}, {6, 0}}).has_value());
+}
+
+TEST(GlobalGraph, EdgesEqualBruteForceConstruction) {
+  const Pattern line3 = parse_rows({"###"});
+  struct Case {
+    Pattern pattern;
+    std::string preset;
+    Layout layout;
+  };
+  const std::vector<Case> cases{{triangle4(), "baseline", Layout::moore()},
+                                {triangle4(), "alt3", Layout::moore()},
+                                {triangle4(), "alt4", Layout::moore()},
+                                {line3, "baseline", Layout::moore()},
+                                {parse_rows({"##", "##"}), "baseline", Layout::von_neumann()}};
+  for (const auto& c : cases) {
+    const auto rules = rules_for(c.pattern, c.preset, c.layout);
+    const int n = static_cast<int>(c.pattern.size());
+    const auto space = ArrangementSpace::enumerate(c.layout, n);
+    const PatternGraph g(space, rules, 2);
+    int unsafe = 0;
+    const auto brute = brute_force_moves(rules, n, unsafe);
+    EXPECT_EQ(unsafe, 0);
+    EXPECT_EQ(g.violation_count(), 0u);
+    EXPECT_EQ(g.edge_count(), brute.size()) << c.preset;
+    EXPECT_TRUE(graph_moves(g) == brute) << c.preset << " " << c.layout.name();
+  }
+}
+
+TEST(GlobalGraph, UnsafeRulesAreCaught) {
+  // A rule table that lets every state take every action, collisions and separations included.
+  const Layout L = Layout::moore();
+  std::vector<std::pair<State, ActionMask>> table;
+  for (State s = 1; s <= L.full_mask(); ++s) table.push_back({s, ActionSpace::moore().all()});
+  const auto rules = RuleSet::from_table(L, ActionSpace::moore(), {}, table);
+  const auto space = ArrangementSpace::enumerate(L, 3);
+  const PatternGraph g(space, rules, 1);
+  EXPECT_GT(g.violation_count(), 0u);
+  bool collision = false, separation = false;
+  for (const auto& v : g.violations()) {
+    collision |= v.reason == "target occupied";
+    separation |= v.reason == "swarm disconnected";
+  }
+  EXPECT_TRUE(collision || separation);
+  // Brute force count of unsafe state-action pairs over all arrangements.
+  int unsafe = 0;
+  brute_force_moves(rules, 3, unsafe);
+  EXPECT_EQ(g.violation_count(), static_cast<std::uint64_t>(unsafe));
+}
+
+TEST(GlobalReachability, StaticNodesEqualBruteForce) {
+  const Pattern hexagon = parse_rows({".#.", "#.#", "#.#", ".#."});
+  for (const auto* pattern : {&triangle4(), &hexagon})
+    for (const auto& preset : Behaviour::preset_names()) {
+      const auto rules = rules_for(*pattern, preset);
+      const int n = static_cast<int>(pattern->size());
+      const auto space = ArrangementSpace::enumerate(rules.layout(), n);
+      const PatternGraph g(space, rules, 1);
+      const auto node = space.find(*space.encode(pattern->cells()));
+      ASSERT_TRUE(node.has_value());
+      const auto reach = analyse_reachability(g, *node);
+      std::set<std::vector<Cell>> brute, found;
+      for (const auto& cells : brute_force_arrangements(rules.layout(), n)) {
+        const auto st = Pattern(cells).states(rules.layout());
+        if (std::all_of(st.begin(), st.end(), [&](State s) { return rules.is_static(s); })) brute.insert(cells);
+      }
+      for (auto x : reach.static_nodes) found.insert(Pattern(space.cells(x)).cells());
+      EXPECT_EQ(found, brute) << preset;
+      EXPECT_TRUE(found.count(pattern->cells())) << preset;
+    }
+}
+
+TEST(GlobalReachability, HandCheckedOutcomes) {
+  // Triangle of 4 under baseline: every arrangement reaches it (the paper's claim).
+  {
+    const auto rules = rules_for(triangle4(), "baseline");
+    const auto space = ArrangementSpace::enumerate(rules.layout(), 4);
+    const PatternGraph g(space, rules, 1);
+    const auto reach = analyse_reachability(g, *space.find(*space.encode(triangle4().cells())));
+    EXPECT_EQ(reach.unreachable, 0u);
+    EXPECT_EQ(reach.static_nodes.size(), 1u);
+    EXPECT_TRUE(reach.bottom_classes.empty());
+  }
+  // Hexagon under alt3 (the paper saw it never form): the nodes that can reach it equal a
+  // brute-force fixpoint over the brute-force moves.
+  {
+    const Pattern hexagon = parse_rows({".#.", "#.#", "#.#", ".#."});
+    const auto rules = rules_for(hexagon, "alt3");
+    const auto space = ArrangementSpace::enumerate(rules.layout(), 6);
+    const PatternGraph g(space, rules, 1);
+    const auto reach = analyse_reachability(g, *space.find(*space.encode(hexagon.cells())));
+    int unsafe = 0;
+    const auto moves = brute_force_moves(rules, 6, unsafe);
+    std::set<std::vector<Cell>> good{hexagon.cells()};
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (const auto& m : moves)
+        if (good.count(m.to) && good.insert(m.from).second) changed = true;
+    }
+    std::set<std::vector<Cell>> found;
+    for (std::uint32_t x = 0; x < space.size(); ++x)
+      if (reach.distance[x] != Reachability::kUnreachable) found.insert(Pattern(space.cells(x)).cells());
+    EXPECT_EQ(found, good);
+    EXPECT_EQ(reach.reaching + reach.unreachable, space.size());
+    EXPECT_GT(reach.unreachable, 0u);
+    ASSERT_FALSE(reach.bottom_classes.empty());
+    std::uint64_t in_classes = 0;
+    for (const auto& c : reach.bottom_classes) {
+      in_classes += c.size;
+      EXPECT_EQ(reach.distance[c.representative], Reachability::kUnreachable);
+      if (c.deadlock()) {
+        EXPECT_EQ(g.active_robots(c.representative), 0);
+      }
+    }
+    EXPECT_LE(in_classes, reach.unreachable);
+  }
+}
+
+TEST(GlobalExpectedSteps, AgreesWithDenseSolve) {
+  const Pattern line3 = parse_rows({"###"});
+  for (const auto* pattern : {&triangle4(), &line3})
+    for (const std::string preset : {"baseline", "alt1"}) {
+      const auto rules = rules_for(*pattern, preset);
+      const int n = static_cast<int>(pattern->size());
+      const auto space = ArrangementSpace::enumerate(rules.layout(), n);
+      const PatternGraph g(space, rules, 1);
+      const auto reach = analyse_reachability(g, *space.find(*space.encode(pattern->cells())));
+      ASSERT_EQ(reach.may_fail, 0u);
+      ExpectedStepsOptions options;
+      options.tolerance = 1e-12;
+      const auto steps = solve_expected_steps(g, reach, rules.behaviour(), options);
+      ASSERT_TRUE(steps.converged);
+      EXPECT_LT(steps.residual, 1e-12);
+      const auto dense = dense_expected_steps(rules, *pattern);
+      ASSERT_EQ(dense.size(), space.size());
+      for (std::uint32_t x = 0; x < space.size(); ++x) {
+        const double expect = dense.at(Pattern(space.cells(x)).cells());
+        EXPECT_NEAR(steps.from_start(g, x), expect, 1e-8 * std::max(1.0, expect)) << preset << " node " << x;
+      }
+    }
+}
+
+TEST(GlobalExpectedSteps, ThreadCountDoesNotChangeResults) {
+  const Pattern p = parse_rows({".#.", "###", "..#"});
+  const auto rules = rules_for(p, "alt1");
+  const auto space = ArrangementSpace::enumerate(rules.layout(), 5);
+  const PatternGraph g1(space, rules, 1), g3(space, rules, 3);
+  ASSERT_EQ(g1.edge_count(), g3.edge_count());
+  const auto node = *space.find(*space.encode(p.cells()));
+  const auto r1 = analyse_reachability(g1, node), r3 = analyse_reachability(g3, node);
+  ExpectedStepsOptions o1, o3;
+  o3.threads = 3;
+  const auto s1 = solve_expected_steps(g1, r1, rules.behaviour(), o1);
+  const auto s3 = solve_expected_steps(g3, r3, rules.behaviour(), o3);
+  EXPECT_EQ(s1.iterations, s3.iterations);
+  EXPECT_EQ(s1.h, s3.h);
+}
+
+TEST(GlobalExpectedSteps, GrowthDistributionMatchesExactSequences) {
+  // Independent: follow every growth sequence on real cells with its exact probability.
+  const Layout L = Layout::moore();
+  for (int n = 2; n <= 4; ++n) {
+    std::map<std::vector<Cell>, double> brute;
+    std::function<void(std::vector<Cell>, double)> grow = [&](std::vector<Cell> cells, double p) {
+      if (static_cast<int>(cells.size()) == n) {
+        brute[Pattern(cells).cells()] += p;
+        return;
+      }
+      std::set<Cell> free;
+      for (auto c : cells)
+        for (auto o : L.offsets())
+          if (std::find(cells.begin(), cells.end(), c + o) == cells.end()) free.insert(c + o);
+      for (auto d : free) {
+        auto grown = cells;
+        grown.push_back(d);
+        grow(grown, p / static_cast<double>(free.size()));
+      }
+    };
+    grow({Cell{0, 0}}, 1.0);
+    const auto space = ArrangementSpace::enumerate(L, n);
+    const auto p = growth_distribution(L, space);
+    ASSERT_EQ(p.size(), brute.size());
+    for (std::uint32_t x = 0; x < space.size(); ++x)
+      EXPECT_NEAR(p[x], brute.at(Pattern(space.cells(x)).cells()), 1e-14);
+  }
+}
