@@ -403,3 +403,68 @@ TEST(GlobalExpectedSteps, GrowthDistributionMatchesExactSequences) {
       EXPECT_NEAR(p[x], brute.at(Pattern(space.cells(x)).cells()), 1e-14);
   }
 }
+
+namespace {
+
+// Independent Monte Carlo of SPEC 8 on cell lists: uniform eligible mover, uniform action.
+std::pair<double, double> monte_carlo_steps(const RuleSet& rules, const Pattern& pattern, const Pattern& start,
+                                            int trials, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  double sum = 0, sum2 = 0;
+  for (int t = 0; t < trials; ++t) {
+    std::vector<Cell> cells = start.cells();
+    int last = -1;
+    long steps = 0;
+    while (Pattern(cells) != pattern) {
+      const auto st = Pattern(cells).states(rules.layout());
+      // Pattern(cells).states follows Pattern's sorted order; keep cells in that order.
+      cells = Pattern(cells).cells();
+      std::vector<int> active;
+      for (int i = 0; i < static_cast<int>(cells.size()); ++i)
+        if (rules.is_active(st[i])) active.push_back(i);
+      if (active.empty()) ADD_FAILURE() << "stuck";
+      const auto movers = eligible_movers(active, last, rules.behaviour());
+      const int r = movers[std::uniform_int_distribution<std::size_t>(0, movers.size() - 1)(rng)];
+      std::vector<int> acts;
+      const ActionMask mask = rules.actions_of(st[r]);
+      for (int a = 0; a < rules.actions().size(); ++a)
+        if (mask >> a & 1) acts.push_back(a);
+      const int a = acts[std::uniform_int_distribution<std::size_t>(0, acts.size() - 1)(rng)];
+      const Cell moved = cells[r] + rules.actions().move(a);
+      cells[r] = moved;
+      // Renumber: the mover's index in the sorted, normalised order.
+      const Pattern q(cells);
+      int min_x = cells[0].x, min_y = cells[0].y;
+      for (auto c : cells) {
+        min_x = std::min(min_x, c.x);
+        min_y = std::min(min_y, c.y);
+      }
+      const Cell at{moved.x - min_x, moved.y - min_y};
+      cells = q.cells();
+      last = static_cast<int>(std::find(cells.begin(), cells.end(), at) - cells.begin());
+      ++steps;
+    }
+    sum += static_cast<double>(steps);
+    sum2 += static_cast<double>(steps) * static_cast<double>(steps);
+  }
+  const double mean = sum / trials;
+  const double var = (sum2 - trials * mean * mean) / (trials - 1);
+  return {mean, std::sqrt(var / trials)};
+}
+
+}  // namespace
+
+TEST(GlobalExpectedSteps, AgreesWithMonteCarloWithinThreeStandardErrors) {
+  const Pattern start = parse_rows({"####"});
+  for (const std::string preset : {"baseline", "alt1", "alt4"}) {
+    const auto rules = rules_for(triangle4(), preset);
+    const auto space = ArrangementSpace::enumerate(rules.layout(), 4);
+    const PatternGraph g(space, rules, 1);
+    const auto reach = analyse_reachability(g, *space.find(*space.encode(triangle4().cells())));
+    const auto steps = solve_expected_steps(g, reach, rules.behaviour(), {});
+    ASSERT_TRUE(steps.converged);
+    const double exact = steps.from_start(g, *space.find(*space.encode(start.cells())));
+    const auto [mean, se] = monte_carlo_steps(rules, triangle4(), start, 4000, 12345);
+    EXPECT_NEAR(mean, exact, 3 * se) << preset << ": exact " << exact << ", Monte Carlo " << mean << " +- " << se;
+  }
+}

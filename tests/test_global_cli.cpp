@@ -1,0 +1,79 @@
+// `swarmform global` through the real binary.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_runner.hpp"
+
+using swarmform::testing::run_cli;
+using swarmform::testing::temp_dir;
+
+namespace {
+
+std::string write_file(const std::filesystem::path& dir, const std::string& name, const std::string& text) {
+  const auto path = dir / name;
+  std::ofstream(path, std::ios::binary) << text;
+  return path.string();
+}
+
+nlohmann::json without_timings(nlohmann::json j) {
+  j.erase("seconds");
+  if (j.contains("expected_steps")) j["expected_steps"].erase("seconds");
+  return j;
+}
+
+}  // namespace
+
+TEST(GlobalCli, Triangle4JsonSummary) {
+  const auto dir = temp_dir("global-cli");
+  const auto start = write_file(dir, "line4.txt", "####\n");
+  const auto r = run_cli("global triangle4 --format json --start " + start);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["nodes"], 110);
+  EXPECT_EQ(j["unsafe_edges"]["count"], 0);
+  EXPECT_EQ(j["static"]["count"], 1);
+  EXPECT_TRUE(j["reachability"]["all_reach"]);
+  const auto& s = j["expected_steps"];
+  EXPECT_TRUE(s["converged"]);
+  EXPECT_LT(s["relative_residual"].get<double>(), 1e-9);
+  EXPECT_GT(s["start"]["steps"].get<double>(), 1.0);
+  EXPECT_EQ(s["uniform"]["starts"], 109);
+}
+
+TEST(GlobalCli, ThreadsDoNotChangeTheAnswer) {
+  const auto a = run_cli("global triangle4 --variant alt1 --format json --threads 1");
+  const auto b = run_cli("global triangle4 --variant alt1 --format json --threads 3");
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  EXPECT_EQ(without_timings(nlohmann::json::parse(a.out)), without_timings(nlohmann::json::parse(b.out)));
+}
+
+TEST(GlobalCli, HexagonUnderAlt3FailsReachabilityWithExit1) {
+  const auto r = run_cli("global hexagon --variant alt3");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.out.find("reach      FAIL"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("infinite"), std::string::npos) << r.out;
+}
+
+TEST(GlobalCli, BadStartIsInputError) {
+  const auto dir = temp_dir("global-cli-bad");
+  const auto three = write_file(dir, "three.txt", "###\n");
+  auto r = run_cli("global triangle4 --start " + three);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("has 3 robots, the pattern has 4"), std::string::npos) << r.err;
+  const auto split = write_file(dir, "split.txt", "##..##\n");
+  r = run_cli("global triangle4 --start " + split);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("split.txt"), std::string::npos) << r.err;
+  r = run_cli("global triangle4 --format yaml");
+  EXPECT_EQ(r.exit_code, 2);
+}
+
+TEST(GlobalCli, VonNeumannWorks) {
+  const auto r = run_cli("global square4 --layout vonneumann --format json");
+  ASSERT_LE(r.exit_code, 1) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["nodes"], 19);
+  EXPECT_EQ(j["unsafe_edges"]["count"], 0);
+}
