@@ -48,44 +48,64 @@ class Chain {
     return static_cast<std::size_t>(e.target) * slots_ + (slots_ == 1 ? 0 : e.moved_to);
   }
 
-  // Splits every node's edges into those to nodes earlier in `order` (the lower part L of P
-  // in the Gauss-Seidel order) and the rest (U), keeping each mover's action count.
-  void split(const std::vector<std::uint32_t>& order) {
+  // Lays the unknowns out in `order` (position-major, so a sweep walks memory in order and
+  // nodes near each other in a breadth-first order sit near each other) and splits every
+  // node's edges into those to earlier positions (the lower part L of P in the Gauss-Seidel
+  // order) and the rest (U). Edges to states that are not unknown (the pattern, value 0) are
+  // dropped; each edge keeps its mover's action count.
+  void split(const std::vector<std::uint32_t>& order, const std::vector<std::uint8_t>& unknown_by_node) {
     const std::size_t n = g_.node_count();
     order_ = order;
-    std::vector<std::uint32_t> position(n, 0xFFFFFFFFu);
-    for (std::size_t i = 0; i < order.size(); ++i) position[order[i]] = static_cast<std::uint32_t>(i);
-    begin_.assign(n + 1, 0);
-    middle_.assign(n, 0);
+    const std::size_t P = order.size();
+    position_.assign(n, kNoPosition);
+    for (std::size_t i = 0; i < P; ++i) position_[order[i]] = static_cast<std::uint32_t>(i);
+    unknown_.assign(P * slots_, 0);
+    compact_eligible_.assign(P * slots_, 0);
+    begin_.assign(P + 1, 0);
+    middle_.assign(P, 0);
     edges_.clear();
     edges_.reserve(g_.edge_count());
-    for (std::size_t x = 0; x < n; ++x) {
-      begin_[x] = edges_.size();
-      if (position[x] == 0xFFFFFFFFu) continue;  // no unknown state: never evaluated
+    for (std::size_t i = 0; i < P; ++i) {
+      const std::size_t x = order[i];
+      for (int m = 0; m < slots_; ++m) {
+        unknown_[i * slots_ + m] = unknown_by_node[x * slots_ + m];
+        compact_eligible_[i * slots_ + m] = eligible_[x * slots_ + m];
+      }
+      begin_[i] = edges_.size();
       std::uint8_t count[kMaxRobots] = {};
       for (auto e = g_.edge_begin(x); e < g_.edge_end(x); ++e) ++count[g_.edge(e).mover];
       for (int pass = 0; pass < 2; ++pass) {
-        if (pass == 1) middle_[x] = edges_.size();
+        if (pass == 1) middle_[i] = edges_.size();
         for (auto e = g_.edge_begin(x); e < g_.edge_end(x); ++e) {
           const GraphEdge& ge = g_.edge(e);
-          const bool lower = position[ge.target] != 0xFFFFFFFFu && position[ge.target] < position[x];
-          if (lower == (pass == 0))
-            edges_.push_back({static_cast<std::uint32_t>(successor(ge)), ge.mover, count[ge.mover]});
+          const std::uint32_t to = position_[ge.target];
+          if (to == kNoPosition) continue;
+          const std::size_t succ = static_cast<std::size_t>(to) * slots_ + (slots_ == 1 ? 0 : ge.moved_to);
+          if (!unknown_by_node[successor(ge)]) continue;
+          if ((to < i) == (pass == 0)) edges_.push_back({static_cast<std::uint32_t>(succ), ge.mover, count[ge.mover]});
         }
       }
     }
-    begin_[n] = edges_.size();
+    begin_[P] = edges_.size();
   }
 
-  // part = 0: L v, 1: U v, 2: P v, for the slots of node x (added into out[slot]).
-  void rows(std::size_t x, int part, const double* v, double* out) const {
+  std::size_t compact_states() const { return unknown_.size(); }
+  const std::vector<std::uint8_t>& unknown() const { return unknown_; }
+  // The compact index of a chain state (node * slots + m), or kNoPosition.
+  std::size_t compact_index(std::size_t state) const {
+    const std::uint32_t p = position_[state / slots_];
+    return p == kNoPosition ? kNoPosition : static_cast<std::size_t>(p) * slots_ + state % slots_;
+  }
+
+  // part = 0: L v, 1: U v, 2: P v, for the slots of position i (compact vectors).
+  void rows(std::size_t i, int part, const double* v, double* out) const {
     double sum[kMaxRobots] = {};
-    const std::uint64_t from = part == 1 ? middle_[x] : begin_[x];
-    const std::uint64_t to = part == 0 ? middle_[x] : begin_[x + 1];
+    const std::uint64_t from = part == 1 ? middle_[i] : begin_[i];
+    const std::uint64_t to = part == 0 ? middle_[i] : begin_[i + 1];
     for (auto e = from; e < to; ++e) sum[edges_[e].mover] += v[edges_[e].successor] / edges_[e].actions;
-    const std::size_t base = x * slots_;
+    const std::size_t base = i * slots_;
     for (int m = 0; m < slots_; ++m) {
-      const std::uint16_t mask = eligible_[base + m];
+      const std::uint16_t mask = compact_eligible_[base + m];
       double total = 0;
       for (std::uint16_t k = mask; k; k &= k - 1) total += sum[std::countr_zero(k)];
       out[m] = mask ? total / std::popcount(mask) : 0.0;
@@ -93,38 +113,35 @@ class Chain {
   }
 
   // out = v - part(v) on the unknown states, 0 elsewhere (part 2: (I - P) v; part 1: v - U v).
-  void apply(int part, const std::vector<std::uint8_t>& unknown, const std::vector<double>& v,
-             std::vector<double>& out) const {
-    std::fill(out.begin(), out.end(), 0.0);
+  void apply(int part, const std::vector<double>& v, std::vector<double>& out) const {
     for_each_chunk(order_.size(), kNodeChunk, threads_, [&](std::size_t, std::size_t begin, std::size_t end) {
       double row[kMaxRobots];
       for (std::size_t i = begin; i < end; ++i) {
-        const std::size_t x = order_[i], base = x * slots_;
-        rows(x, part, v.data(), row);
-        for (int m = 0; m < slots_; ++m)
-          if (unknown[base + m]) out[base + m] = v[base + m] - row[m];
+        const std::size_t base = i * slots_;
+        rows(i, part, v.data(), row);
+        for (int m = 0; m < slots_; ++m) out[base + m] = unknown_[base + m] ? v[base + m] - row[m] : 0.0;
       }
     });
   }
 
-  // Solves (I - L) z = r: one Gauss-Seidel sweep from z = 0 in `order`, touching only the
-  // L edges. Sequential, so it does not depend on the thread count.
-  void forward_sweep(const std::vector<std::uint8_t>& unknown, const std::vector<double>& r,
-                     std::vector<double>& z) const {
-    std::fill(z.begin(), z.end(), 0.0);
+  // Solves (I - L) z = r: one Gauss-Seidel sweep from z = 0 in order, touching only the L
+  // edges. Sequential, so it does not depend on the thread count.
+  void forward_sweep(const std::vector<double>& r, std::vector<double>& z) const {
     double row[kMaxRobots];
-    for (auto x : order_) {
-      const std::size_t base = static_cast<std::size_t>(x) * slots_;
-      rows(x, 0, z.data(), row);
-      for (int m = 0; m < slots_; ++m)
-        if (unknown[base + m]) z[base + m] = r[base + m] + row[m];
+    for (std::size_t i = 0; i < order_.size(); ++i) {
+      const std::size_t base = i * slots_;
+      rows(i, 0, z.data(), row);
+      for (int m = 0; m < slots_; ++m) z[base + m] = unknown_[base + m] ? r[base + m] + row[m] : 0.0;
     }
   }
 
   std::size_t memory_bytes() const {
-    return eligible_.capacity() * 2 + edges_.capacity() * sizeof(ChainEdge) + begin_.capacity() * 8 +
-           middle_.capacity() * 8 + order_.capacity() * 4;
+    return eligible_.capacity() * 2 + compact_eligible_.capacity() * 2 + unknown_.capacity() +
+           edges_.capacity() * sizeof(ChainEdge) + begin_.capacity() * 8 + middle_.capacity() * 8 +
+           order_.capacity() * 4 + position_.capacity() * 4;
   }
+
+  static constexpr std::uint32_t kNoPosition = 0xFFFFFFFFu;
 
  private:
   struct ChainEdge {
@@ -136,7 +153,9 @@ class Chain {
   int slots_;
   int threads_;
   std::vector<std::uint16_t> eligible_;
-  std::vector<std::uint32_t> order_;
+  std::vector<std::uint32_t> order_, position_;
+  std::vector<std::uint8_t> unknown_;
+  std::vector<std::uint16_t> compact_eligible_;
   std::vector<ChainEdge> edges_;
   std::vector<std::uint64_t> begin_, middle_;
 };
@@ -209,27 +228,27 @@ ExpectedSteps solve_expected_steps(const PatternGraph& g, const Reachability& re
     result.transient_states += unknown[s];
   }
 
-  // Gauss-Seidel order: nodes nearest the pattern first.
+  // Gauss-Seidel order: breadth-first from the pattern (nearest first, and the nodes found
+  // from one node next to each other).
   std::vector<std::uint32_t> order;
-  for (std::uint32_t x = 0; x < g.node_count(); ++x) {
+  for (auto x : reach.bfs_order) {
     bool any = false;
     for (int m = 0; m < slots; ++m) any |= unknown[static_cast<std::size_t>(x) * slots + m] != 0;
     if (any) order.push_back(x);
   }
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::uint32_t a, std::uint32_t b) { return reach.distance[a] < reach.distance[b]; });
-
-  chain.split(order);
-  std::vector<double> b(states, 0.0);
-  for (std::size_t s = 0; s < states; ++s) b[s] = unknown[s] ? 1.0 : 0.0;
+  chain.split(order, unknown);
+  const std::size_t size = chain.compact_states();
+  const auto& known = chain.unknown();
+  std::vector<double> b(size, 0.0);
+  for (std::size_t i = 0; i < size; ++i) b[i] = known[i] ? 1.0 : 0.0;
   const double b_norm = std::sqrt(dot(b, b, threads));
-  std::vector<double> x(states, 0.0), r(states), rhat(states), p(states, 0.0), v(states, 0.0), y(states),
-      z(states), t(states), s_vec(states);
-  result.memory_bytes = 10 * states * sizeof(double) + chain.memory_bytes();
+  std::vector<double> x(size, 0.0), r(size), rhat(size), p(size, 0.0), v(size, 0.0), y(size), z(size), t(size),
+      s_vec(size);
+  result.memory_bytes = 10 * size * sizeof(double) + chain.memory_bytes();
 
   auto true_residual = [&] {
-    chain.apply(2, unknown, x, t);
-    for (std::size_t i = 0; i < states; ++i) r[i] = b[i] - t[i];
+    chain.apply(2, x, t);
+    for (std::size_t i = 0; i < size; ++i) r[i] = b[i] - t[i];
     return std::sqrt(dot(r, r, threads)) / b_norm;
   };
 
@@ -237,7 +256,7 @@ ExpectedSteps solve_expected_steps(const PatternGraph& g, const Reachability& re
     result.converged = true;
   } else {
     // Start from one Gauss-Seidel sweep of b.
-    chain.forward_sweep(unknown, b, x);
+    chain.forward_sweep(b, x);
     double rel = true_residual();
     int it = 0;
     while (rel >= options.tolerance && it < options.max_iterations) {
@@ -253,29 +272,29 @@ ExpectedSteps solve_expected_steps(const PatternGraph& g, const Reachability& re
         if (rho_new == 0 || !std::isfinite(rho_new)) break;
         const double beta = (rho_new / rho) * (alpha / omega);
         rho = rho_new;
-        for (std::size_t i = 0; i < states; ++i) p[i] = r[i] + beta * (p[i] - omega * v[i]);
+        for (std::size_t i = 0; i < size; ++i) p[i] = r[i] + beta * (p[i] - omega * v[i]);
         // A M^-1 p = (M - U) y = p - U y for y = M^-1 p (Eisenstat's trick: one edge pass).
-        chain.forward_sweep(unknown, p, y);
-        chain.apply(1, unknown, y, v);
-        for (std::size_t i = 0; i < states; ++i) v[i] += p[i] - y[i];
+        chain.forward_sweep(p, y);
+        chain.apply(1, y, v);
+        for (std::size_t i = 0; i < size; ++i) v[i] += p[i] - y[i];
         const double rv = dot(rhat, v, threads);
         if (rv == 0 || !std::isfinite(rv)) break;
         alpha = rho / rv;
-        for (std::size_t i = 0; i < states; ++i) s_vec[i] = r[i] - alpha * v[i];
-        for (std::size_t i = 0; i < states; ++i) x[i] += alpha * y[i];
+        for (std::size_t i = 0; i < size; ++i) s_vec[i] = r[i] - alpha * v[i];
+        for (std::size_t i = 0; i < size; ++i) x[i] += alpha * y[i];
         if (std::sqrt(dot(s_vec, s_vec, threads)) / b_norm < options.tolerance) {
           r = s_vec;
           restart = true;
           break;
         }
-        chain.forward_sweep(unknown, s_vec, z);
-        chain.apply(1, unknown, z, t);
-        for (std::size_t i = 0; i < states; ++i) t[i] += s_vec[i] - z[i];
+        chain.forward_sweep(s_vec, z);
+        chain.apply(1, z, t);
+        for (std::size_t i = 0; i < size; ++i) t[i] += s_vec[i] - z[i];
         const double tt = dot(t, t, threads);
         if (tt == 0) break;
         omega = dot(t, s_vec, threads) / tt;
-        for (std::size_t i = 0; i < states; ++i) x[i] += omega * z[i];
-        for (std::size_t i = 0; i < states; ++i) r[i] = s_vec[i] - omega * t[i];
+        for (std::size_t i = 0; i < size; ++i) x[i] += omega * z[i];
+        for (std::size_t i = 0; i < size; ++i) r[i] = s_vec[i] - omega * t[i];
         if (std::sqrt(dot(r, r, threads)) / b_norm < options.tolerance || omega == 0) restart = true;
       }
       rel = true_residual();
@@ -286,7 +305,8 @@ ExpectedSteps solve_expected_steps(const PatternGraph& g, const Reachability& re
   }
 
   result.h.assign(states, 0.0);
-  for (std::size_t s = 0; s < states; ++s) result.h[s] = infinite[s] ? ExpectedSteps::kInfinite : (unknown[s] ? x[s] : 0.0);
+  for (std::size_t s = 0; s < states; ++s)
+    result.h[s] = infinite[s] ? ExpectedSteps::kInfinite : (unknown[s] ? x[chain.compact_index(s)] : 0.0);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;
 }

@@ -142,8 +142,8 @@ std::string global_report_text(const GlobalResult& r, const RuleSet& rules, cons
         livelock_nodes += c.size;
       }
     }
-    out += fmt::format("reach      FAIL: {} of {} arrangements cannot reach the desired pattern; {} can reach one of "
-                       "those\n",
+    out += fmt::format("reach      FAIL: {} of {} arrangements cannot reach the desired pattern; {} (those included) "
+                       "can reach one of them\n",
                        r.reach.unreachable, g.node_count(), r.reach.may_fail);
     out += fmt::format("           they end in {} deadlocks (no active robot) and {} livelock classes ({} nodes)\n",
                        deadlocks, livelocks, livelock_nodes);
@@ -174,8 +174,9 @@ std::string global_report_text(const GlobalResult& r, const RuleSet& rules, cons
     auto line = [&](const char* what, const GlobalResult::Average& a) {
       out += fmt::format("mean       {}: {}", what, number(a.mean));
       if (a.infinite_starts)
-        out += fmt::format(" ({} of {} starts, weight {:.6g}, may never form it; over the others {})",
-                           a.infinite_starts, a.starts, a.infinite_weight, number(a.finite_mean));
+        out += fmt::format(" ({} of {} starts, weight {:.6g}, may never form it{})", a.infinite_starts, a.starts,
+                           a.infinite_weight,
+                           a.infinite_starts < a.starts ? "; over the others " + number(a.finite_mean) : "");
       out += "\n";
     };
     line("uniform over the arrangements other than the pattern", *r.uniform);

@@ -85,6 +85,7 @@ Reachability analyse_reachability(const PatternGraph& g, std::uint32_t pattern_n
     }
   }
   r.reaching = queue.size();
+  r.bfs_order = queue;
   r.unreachable = n - queue.size();
   if (r.unreachable == 0) return r;
 

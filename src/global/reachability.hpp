@@ -23,6 +23,8 @@ struct Reachability {
   // Edges on a shortest path to the pattern; kUnreachable when there is none.
   static constexpr std::uint32_t kUnreachable = 0xFFFFFFFFu;
   std::vector<std::uint32_t> distance;
+  // The nodes that reach the pattern in breadth-first order from it (the pattern first).
+  std::vector<std::uint32_t> bfs_order;
   std::uint64_t reaching = 0;      // nodes with a path to the pattern (the pattern included)
   std::uint64_t unreachable = 0;   // nodes without
   // Nodes from which some path leads to a node that cannot reach the pattern: under any

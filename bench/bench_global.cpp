@@ -1,0 +1,66 @@
+// Speed goals of `swarmform global` (issue 8): triangle9 baseline build + reachability
+// < 5 s and < 2 GiB; exact expected steps for triangle9 under baseline and alt1 < 60 s and
+// < 4 GiB each. Peak memory: run under /usr/bin/time -v.
+#include <benchmark/benchmark.h>
+
+#include "core/pattern_file.hpp"
+#include "global/expected_steps.hpp"
+#include "global/pattern_graph.hpp"
+#include "global/reachability.hpp"
+
+using namespace swarmform;
+
+namespace {
+
+struct Setup {
+  RuleSet rules;
+  Pattern pattern;
+};
+
+Setup setup(const std::string& name, const std::string& preset) {
+  const Layout layout = Layout::moore();
+  auto file = load_pattern_file(std::string(SWARMFORM_SOURCE_DIR) + "/patterns/" + name + ".txt", layout);
+  RuleSet rules(layout, ActionSpace::for_layout(layout), file.pattern.desired_states(layout),
+                Behaviour::from_preset(preset));
+  return {std::move(rules), file.pattern};
+}
+
+int threads_from(const benchmark::State& state) { return static_cast<int>(state.range(0)); }
+
+void BM_BuildAndReachability(benchmark::State& state, const std::string& name, const std::string& preset) {
+  const auto s = setup(name, preset);
+  for (auto _ : state) {
+    const auto space = ArrangementSpace::enumerate(s.rules.layout(), static_cast<int>(s.pattern.size()));
+    const PatternGraph g(space, s.rules, threads_from(state));
+    const auto reach = analyse_reachability(g, *space.find(*space.encode(s.pattern.cells())));
+    benchmark::DoNotOptimize(reach.reaching);
+    state.counters["nodes"] = static_cast<double>(space.size());
+    state.counters["edges"] = static_cast<double>(g.edge_count());
+    state.counters["MiB"] = static_cast<double>(space.memory_bytes() + g.memory_bytes()) / 1048576.0;
+  }
+}
+
+void BM_ExpectedSteps(benchmark::State& state, const std::string& name, const std::string& preset) {
+  const auto s = setup(name, preset);
+  const auto space = ArrangementSpace::enumerate(s.rules.layout(), static_cast<int>(s.pattern.size()));
+  const PatternGraph g(space, s.rules, threads_from(state));
+  const auto reach = analyse_reachability(g, *space.find(*space.encode(s.pattern.cells())));
+  for (auto _ : state) {
+    ExpectedStepsOptions options;
+    options.threads = threads_from(state);
+    const auto steps = solve_expected_steps(g, reach, s.rules.behaviour(), options);
+    state.counters["chain_states"] = static_cast<double>(steps.chain_states);
+    state.counters["iterations"] = steps.iterations;
+    state.counters["residual"] = steps.residual;
+    state.counters["solver_MiB"] = static_cast<double>(steps.memory_bytes) / 1048576.0;
+  }
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(BM_BuildAndReachability, triangle9_baseline, std::string("triangle9"), std::string("baseline"))
+    ->Arg(1)->Arg(2)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_ExpectedSteps, triangle9_baseline, std::string("triangle9"), std::string("baseline"))
+    ->Arg(1)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_ExpectedSteps, triangle9_alt1, std::string("triangle9"), std::string("alt1"))
+    ->Arg(1)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
