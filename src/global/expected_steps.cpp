@@ -100,9 +100,15 @@ class Chain {
   // part = 0: L v, 1: U v, 2: P v, for the slots of position i (compact vectors).
   void rows(std::size_t i, int part, const double* v, double* out) const {
     double sum[kMaxRobots] = {};
+    double count[kMaxRobots];
+    std::fill(count, count + kMaxRobots, 1.0);
     const std::uint64_t from = part == 1 ? middle_[i] : begin_[i];
     const std::uint64_t to = part == 0 ? middle_[i] : begin_[i + 1];
-    for (auto e = from; e < to; ++e) sum[edges_[e].mover] += v[edges_[e].successor] / edges_[e].actions;
+    for (auto e = from; e < to; ++e) {
+      sum[edges_[e].mover] += v[edges_[e].successor];
+      count[edges_[e].mover] = edges_[e].actions;
+    }
+    for (int r = 0; r < kMaxRobots; ++r) sum[r] /= count[r];
     const std::size_t base = i * slots_;
     for (int m = 0; m < slots_; ++m) {
       const std::uint16_t mask = compact_eligible_[base + m];
@@ -112,14 +118,15 @@ class Chain {
     }
   }
 
-  // out = v - part(v) on the unknown states, 0 elsewhere (part 2: (I - P) v; part 1: v - U v).
-  void apply(int part, const std::vector<double>& v, std::vector<double>& out) const {
+  // out = w - part(v) on the unknown states, 0 elsewhere (part 2, w = v: (I - P) v;
+  // part 1: w - U v).
+  void apply(int part, const std::vector<double>& w, const std::vector<double>& v, std::vector<double>& out) const {
     for_each_chunk(order_.size(), kNodeChunk, threads_, [&](std::size_t, std::size_t begin, std::size_t end) {
       double row[kMaxRobots];
       for (std::size_t i = begin; i < end; ++i) {
         const std::size_t base = i * slots_;
         rows(i, part, v.data(), row);
-        for (int m = 0; m < slots_; ++m) out[base + m] = unknown_[base + m] ? v[base + m] - row[m] : 0.0;
+        for (int m = 0; m < slots_; ++m) out[base + m] = unknown_[base + m] ? w[base + m] - row[m] : 0.0;
       }
     });
   }
@@ -247,7 +254,7 @@ ExpectedSteps solve_expected_steps(const PatternGraph& g, const Reachability& re
   result.memory_bytes = 10 * size * sizeof(double) + chain.memory_bytes();
 
   auto true_residual = [&] {
-    chain.apply(2, x, t);
+    chain.apply(2, x, x, t);
     for (std::size_t i = 0; i < size; ++i) r[i] = b[i] - t[i];
     return std::sqrt(dot(r, r, threads)) / b_norm;
   };
@@ -266,36 +273,49 @@ ExpectedSteps solve_expected_steps(const PatternGraph& g, const Reachability& re
       std::fill(p.begin(), p.end(), 0.0);
       std::fill(v.begin(), v.end(), 0.0);
       bool restart = false;
+      double next_rho = dot(rhat, r, threads);
       while (!restart && it < options.max_iterations) {
         ++it;
-        const double rho_new = dot(rhat, r, threads);
+        const double rho_new = next_rho;
         if (rho_new == 0 || !std::isfinite(rho_new)) break;
         const double beta = (rho_new / rho) * (alpha / omega);
         rho = rho_new;
         for (std::size_t i = 0; i < size; ++i) p[i] = r[i] + beta * (p[i] - omega * v[i]);
         // A M^-1 p = (M - U) y = p - U y for y = M^-1 p (Eisenstat's trick: one edge pass).
         chain.forward_sweep(p, y);
-        chain.apply(1, y, v);
-        for (std::size_t i = 0; i < size; ++i) v[i] += p[i] - y[i];
+        chain.apply(1, p, y, v);
         const double rv = dot(rhat, v, threads);
         if (rv == 0 || !std::isfinite(rv)) break;
         alpha = rho / rv;
-        for (std::size_t i = 0; i < size; ++i) s_vec[i] = r[i] - alpha * v[i];
-        for (std::size_t i = 0; i < size; ++i) x[i] += alpha * y[i];
-        if (std::sqrt(dot(s_vec, s_vec, threads)) / b_norm < options.tolerance) {
+        double ss = 0;
+        for (std::size_t i = 0; i < size; ++i) {
+          s_vec[i] = r[i] - alpha * v[i];
+          x[i] += alpha * y[i];
+          ss += s_vec[i] * s_vec[i];
+        }
+        if (std::sqrt(ss) / b_norm < options.tolerance) {
           r = s_vec;
           restart = true;
           break;
         }
         chain.forward_sweep(s_vec, z);
-        chain.apply(1, z, t);
-        for (std::size_t i = 0; i < size; ++i) t[i] += s_vec[i] - z[i];
-        const double tt = dot(t, t, threads);
+        chain.apply(1, s_vec, z, t);
+        double tt = 0, ts = 0;
+        for (std::size_t i = 0; i < size; ++i) {
+          tt += t[i] * t[i];
+          ts += t[i] * s_vec[i];
+        }
         if (tt == 0) break;
-        omega = dot(t, s_vec, threads) / tt;
-        for (std::size_t i = 0; i < size; ++i) x[i] += omega * z[i];
-        for (std::size_t i = 0; i < size; ++i) r[i] = s_vec[i] - omega * t[i];
-        if (std::sqrt(dot(r, r, threads)) / b_norm < options.tolerance || omega == 0) restart = true;
+        omega = ts / tt;
+        double rr = 0, rhat_r = 0;
+        for (std::size_t i = 0; i < size; ++i) {
+          x[i] += omega * z[i];
+          r[i] = s_vec[i] - omega * t[i];
+          rr += r[i] * r[i];
+          rhat_r += rhat[i] * r[i];
+        }
+        next_rho = rhat_r;
+        if (std::sqrt(rr) / b_norm < options.tolerance || omega == 0) restart = true;
       }
       rel = true_residual();
     }
