@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "core/error.hpp"
 #include "global/parallel.hpp"
 #include "rules/movers.hpp"
 
@@ -80,6 +81,7 @@ class Chain {
           const GraphEdge& ge = g_.edge(e);
           const std::uint32_t to = position_[ge.target];
           if (to == kNoPosition) continue;
+          if (to == i) self_loops_ = true;
           const std::size_t succ = static_cast<std::size_t>(to) * slots_ + (slots_ == 1 ? 0 : ge.moved_to);
           if (!unknown_by_node[successor(ge)]) continue;
           if ((to < i) == (pass == 0)) edges_.push_back({static_cast<std::uint32_t>(succ), ge.mover, count[ge.mover]});
@@ -142,6 +144,31 @@ class Chain {
     }
   }
 
+  // Solves (I - U) z = r: one backward Gauss-Seidel sweep (last position first), touching
+  // only the U edges.
+  void backward_sweep(const std::vector<double>& r, std::vector<double>& z) const {
+    double row[kMaxRobots];
+    for (std::size_t i = order_.size(); i-- > 0;) {
+      const std::size_t base = i * slots_;
+      rows(i, 1, z.data(), row);
+      for (int m = 0; m < slots_; ++m) z[base + m] = unknown_[base + m] ? r[base + m] + row[m] : 0.0;
+    }
+  }
+
+  // z = (I - L)^-1 (w - t): the forward sweep of a difference.
+  void forward_sweep_of_difference(const std::vector<double>& w, const std::vector<double>& t,
+                                   std::vector<double>& z) const {
+    double row[kMaxRobots];
+    for (std::size_t i = 0; i < order_.size(); ++i) {
+      const std::size_t base = i * slots_;
+      rows(i, 0, z.data(), row);
+      for (int m = 0; m < slots_; ++m)
+        z[base + m] = unknown_[base + m] ? w[base + m] - t[base + m] + row[m] : 0.0;
+    }
+  }
+
+  bool has_self_loops() const { return self_loops_; }
+
   std::size_t memory_bytes() const {
     return eligible_.capacity() * 2 + compact_eligible_.capacity() * 2 + unknown_.capacity() +
            edges_.capacity() * sizeof(ChainEdge) + begin_.capacity() * 8 + middle_.capacity() * 8 +
@@ -165,6 +192,7 @@ class Chain {
   std::vector<std::uint16_t> compact_eligible_;
   std::vector<ChainEdge> edges_;
   std::vector<std::uint64_t> begin_, middle_;
+  bool self_loops_ = false;
 };
 
 // Sum of a[i] * b[i] in fixed chunks added in order: the same whatever the thread count.
@@ -249,57 +277,69 @@ ExpectedSteps solve_expected_steps(const PatternGraph& g, const Reachability& re
   std::vector<double> b(size, 0.0);
   for (std::size_t i = 0; i < size; ++i) b[i] = known[i] ? 1.0 : 0.0;
   const double b_norm = std::sqrt(dot(b, b, threads));
-  std::vector<double> x(size, 0.0), r(size), rhat(size), p(size, 0.0), v(size, 0.0), y(size), z(size), t(size),
-      s_vec(size);
-  result.memory_bytes = 10 * size * sizeof(double) + chain.memory_bytes();
+  if (chain.has_self_loops())
+    throw InputError(
+        "global: an action moves the swarm onto a translate of itself (a move as long as the swarm); the "
+        "expected-steps solver does not handle such self-loops (use --no-expected)");
 
+  // Symmetric Gauss-Seidel split preconditioning with Eisenstat's trick: with P = L + U
+  // (L: edges to earlier positions, U: to later ones), A = I - P = (I-L) + (I-U) - I, so
+  //   (I-L)^-1 A (I-U)^-1 w = t + (I-L)^-1 (w - t),  t = (I-U)^-1 w,
+  // one backward and one forward sweep: one pass over the edges per product. BiCGSTAB solves
+  // that system for u; h = (I-U)^-1 u; the residual reported is that of (I - P) h = 1.
+  std::vector<double> x(size, 0.0), u(size, 0.0), bhat(size), r(size), rhat(size), p(size, 0.0), v(size, 0.0),
+      s_vec(size), t(size), back(size), fwd(size);
+  result.memory_bytes = 11 * size * sizeof(double) + chain.memory_bytes();
+  auto product = [&](const std::vector<double>& w, std::vector<double>& out) {
+    chain.backward_sweep(w, back);
+    chain.forward_sweep_of_difference(w, back, fwd);
+    for (std::size_t i = 0; i < size; ++i) out[i] = back[i] + fwd[i];
+  };
   auto true_residual = [&] {
+    chain.backward_sweep(u, x);
     chain.apply(2, x, x, t);
-    for (std::size_t i = 0; i < size; ++i) r[i] = b[i] - t[i];
-    return std::sqrt(dot(r, r, threads)) / b_norm;
+    double rr = 0;
+    for (std::size_t i = 0; i < size; ++i) rr += (b[i] - t[i]) * (b[i] - t[i]);
+    return std::sqrt(rr) / b_norm;
   };
 
   if (result.transient_states == 0) {
     result.converged = true;
   } else {
-    // Start from one Gauss-Seidel sweep of b.
-    chain.forward_sweep(b, x);
+    chain.forward_sweep(b, bhat);
+    const double bhat_norm = std::sqrt(dot(bhat, bhat, threads));
+    u = bhat;  // h = one symmetric Gauss-Seidel sweep of b
     double rel = true_residual();
+    double inner_tolerance = options.tolerance * 0.5;
     int it = 0;
     while (rel >= options.tolerance && it < options.max_iterations) {
-      // (Re)start BiCGSTAB from the current x with right preconditioning M^-1 = forward sweep.
+      // (Re)start BiCGSTAB from the current u.
+      product(u, t);
+      for (std::size_t i = 0; i < size; ++i) r[i] = bhat[i] - t[i];
       rhat = r;
       double rho = 1, alpha = 1, omega = 1;
       std::fill(p.begin(), p.end(), 0.0);
       std::fill(v.begin(), v.end(), 0.0);
-      bool restart = false;
       double next_rho = dot(rhat, r, threads);
-      while (!restart && it < options.max_iterations) {
+      while (it < options.max_iterations) {
         ++it;
         const double rho_new = next_rho;
         if (rho_new == 0 || !std::isfinite(rho_new)) break;
         const double beta = (rho_new / rho) * (alpha / omega);
         rho = rho_new;
         for (std::size_t i = 0; i < size; ++i) p[i] = r[i] + beta * (p[i] - omega * v[i]);
-        // A M^-1 p = (M - U) y = p - U y for y = M^-1 p (Eisenstat's trick: one edge pass).
-        chain.forward_sweep(p, y);
-        chain.apply(1, p, y, v);
+        product(p, v);
         const double rv = dot(rhat, v, threads);
         if (rv == 0 || !std::isfinite(rv)) break;
         alpha = rho / rv;
         double ss = 0;
         for (std::size_t i = 0; i < size; ++i) {
           s_vec[i] = r[i] - alpha * v[i];
-          x[i] += alpha * y[i];
+          u[i] += alpha * p[i];
           ss += s_vec[i] * s_vec[i];
         }
-        if (std::sqrt(ss) / b_norm < options.tolerance) {
-          r = s_vec;
-          restart = true;
-          break;
-        }
-        chain.forward_sweep(s_vec, z);
-        chain.apply(1, s_vec, z, t);
+        if (std::sqrt(ss) / bhat_norm < inner_tolerance) break;
+        product(s_vec, t);
         double tt = 0, ts = 0;
         for (std::size_t i = 0; i < size; ++i) {
           tt += t[i] * t[i];
@@ -309,15 +349,19 @@ ExpectedSteps solve_expected_steps(const PatternGraph& g, const Reachability& re
         omega = ts / tt;
         double rr = 0, rhat_r = 0;
         for (std::size_t i = 0; i < size; ++i) {
-          x[i] += omega * z[i];
+          u[i] += omega * s_vec[i];
           r[i] = s_vec[i] - omega * t[i];
           rr += r[i] * r[i];
           rhat_r += rhat[i] * r[i];
         }
         next_rho = rhat_r;
-        if (std::sqrt(rr) / b_norm < options.tolerance || omega == 0) restart = true;
+        if (std::sqrt(rr) / bhat_norm < inner_tolerance || omega == 0) break;
       }
+      const double previous = rel;
       rel = true_residual();
+      // The true residual is (I - L) times the inner one: tighten the inner target if needed.
+      if (rel >= options.tolerance) inner_tolerance *= std::max(0.01, std::min(0.5, options.tolerance / rel));
+      if (rel >= previous && it >= options.max_iterations) break;
     }
     result.iterations = it;
     result.residual = rel;
