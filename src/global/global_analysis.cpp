@@ -164,7 +164,7 @@ std::string global_report_text(const GlobalResult& r, const RuleSet& rules, cons
     out += fmt::format("chain      {} ({} states), {} transient, {} with infinite expected time\n",
                        s.no_repeat ? "arrangement x last mover (no-repeat rule)" : "arrangement", s.chain_states,
                        s.transient_states, s.infinite_states);
-    out += fmt::format("solve      BiCGSTAB + Gauss-Seidel sweep: {} iterations, relative residual {:.2e}{}, {:.2f} s, "
+    out += fmt::format("solve      BiCGSTAB, symmetric Gauss-Seidel split preconditioner: {} iterations, relative residual {:.2e}{}, {:.2f} s, "
                        "{}\n",
                        s.iterations, s.residual, s.converged ? "" : " (NOT CONVERGED)", s.seconds,
                        mib(s.memory_bytes));
