@@ -4,8 +4,8 @@
 // random action of it. Without no-repeat the chain state is the arrangement; with no-repeat
 // it is (arrangement, the last mover's robot number), and eligible_movers decides who may
 // move. The hitting times solve (I - P) h = 1 on the states that form the pattern with
-// probability 1 (BiCGSTAB, preconditioned by a Gauss-Seidel sweep ordered by distance to
-// the pattern); every other state has infinite expected time.
+// probability 1 (BiCGSTAB with a symmetric Gauss-Seidel split preconditioner, states in
+// breadth-first order from the pattern); every other state has infinite expected time.
 #include <cstdint>
 #include <limits>
 #include <vector>

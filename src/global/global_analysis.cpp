@@ -161,9 +161,10 @@ std::string global_report_text(const GlobalResult& r, const RuleSet& rules, cons
   }
   if (r.steps) {
     const auto& s = *r.steps;
-    out += fmt::format("chain      {} ({} states), {} transient, {} with infinite expected time\n",
+    out += fmt::format("chain      {} ({} states), {} transient, {} with infinite expected time ({} with no path to "
+                       "the pattern at all)\n",
                        s.no_repeat ? "arrangement x last mover (no-repeat rule)" : "arrangement", s.chain_states,
-                       s.transient_states, s.infinite_states);
+                       s.transient_states, s.infinite_states, s.unreaching_states);
     out += fmt::format("solve      BiCGSTAB, symmetric Gauss-Seidel split preconditioner: {} iterations, relative residual {:.2e}{}, {:.2f} s, "
                        "{}\n",
                        s.iterations, s.residual, s.converged ? "" : " (NOT CONVERGED)", s.seconds,
@@ -232,6 +233,7 @@ nlohmann::json global_report_json(const GlobalResult& r, const RuleSet& rules, c
                            {"chain_states", s.chain_states},
                            {"transient_states", s.transient_states},
                            {"infinite_states", s.infinite_states},
+                           {"unreaching_states", s.unreaching_states},
                            {"iterations", s.iterations},
                            {"relative_residual", s.residual},
                            {"converged", s.converged},
