@@ -240,6 +240,7 @@ ExpectedSteps solve_expected_steps(const PatternGraph& g, const Reachability& re
   Chain chain(g, behaviour, threads);
   ExpectedSteps result;
   result.no_repeat = behaviour.no_repeat;
+  result.behaviour = behaviour;
   result.slots = chain.slots();
   result.pattern_node = reach.pattern_node;
   const std::size_t states = chain.states();
@@ -379,9 +380,9 @@ double ExpectedSteps::from_start(const PatternGraph& g, std::uint32_t node) cons
   if (node == pattern_node) return 0;
   if (g.active_robots(node) == 0) return kInfinite;
   if (slots == 1) return h[node];
-  // The first mover is any active robot (no last mover yet).
+  // The first mover: eligible_movers with no last mover yet.
   double mean[kMaxRobots];
-  std::uint16_t movers = 0;
+  std::vector<int> active;
   auto e = g.edge_begin(node);
   const auto end = g.edge_end(node);
   while (e < end) {
@@ -391,11 +392,12 @@ double ExpectedSteps::from_start(const PatternGraph& g, std::uint32_t node) cons
     for (; e < end && g.edge(e).mover == r; ++e, ++count)
       sum += h[static_cast<std::size_t>(g.edge(e).target) * slots + g.edge(e).moved_to];
     mean[r] = sum / count;
-    movers |= static_cast<std::uint16_t>(1u << r);
+    active.push_back(r);
   }
+  const auto movers = eligible_movers(active, -1, behaviour);
   double total = 0;
-  for (std::uint16_t k = movers; k; k &= k - 1) total += mean[std::countr_zero(k)];
-  return 1 + total / std::popcount(movers);
+  for (int r : movers) total += mean[r];
+  return 1 + total / static_cast<double>(movers.size());
 }
 
 std::vector<double> growth_distribution(const Layout& layout, const ArrangementSpace& space) {

@@ -25,6 +25,7 @@ struct ExpectedStepsOptions {
 struct ExpectedSteps {
   static constexpr double kInfinite = std::numeric_limits<double>::infinity();
   bool no_repeat = false;
+  Behaviour behaviour;  // whose eligible_movers picks the first mover of a start
   int slots = 1;                  // chain states per arrangement (1, or the robot count)
   std::uint32_t pattern_node = 0;
   std::vector<double> h;          // per chain state (node * slots + last mover); inf when infinite
