@@ -73,9 +73,10 @@ struct Move {
 
 // Brute-force edges of G_P: every robot's state from the cell list, every action of
 // actions_of, the result normalised; also checks safety independently.
-std::multiset<Move> brute_force_moves(const RuleSet& rules, int n, int& unsafe) {
+std::multiset<Move> brute_force_moves(const RuleSet& rules, int n, int& unsafe, int* collisions = nullptr) {
   std::multiset<Move> moves;
   unsafe = 0;
+  if (collisions) *collisions = 0;
   for (const auto& cells : brute_force_arrangements(rules.layout(), n)) {
     const Pattern p(cells);
     const auto states = p.states(rules.layout());
@@ -87,6 +88,7 @@ std::multiset<Move> brute_force_moves(const RuleSet& rules, int n, int& unsafe) 
         moved[i] = cells[i] + rules.actions().move(a);
         if (std::find(cells.begin(), cells.end(), moved[i]) != cells.end()) {
           ++unsafe;
+          if (collisions) ++*collisions;
           continue;
         }
         const Pattern q(moved);
@@ -254,17 +256,14 @@ TEST(GlobalGraph, UnsafeRulesAreCaught) {
   const auto rules = RuleSet::from_table(L, ActionSpace::moore(), {}, table);
   const auto space = ArrangementSpace::enumerate(L, 3);
   const PatternGraph g(space, rules, 1);
-  EXPECT_GT(g.violation_count(), 0u);
-  bool collision = false, separation = false;
-  for (const auto& v : g.violations()) {
-    collision |= v.reason == "target occupied";
-    separation |= v.reason == "swarm disconnected";
-  }
-  EXPECT_TRUE(collision || separation);
+  EXPECT_GT(g.collision_count(), 0u);
+  EXPECT_GT(g.violation_count() - g.collision_count(), 0u);  // separations
+  ASSERT_FALSE(g.violations().empty());
   // Brute force count of unsafe state-action pairs over all arrangements.
-  int unsafe = 0;
-  brute_force_moves(rules, 3, unsafe);
+  int unsafe = 0, collisions = 0;
+  brute_force_moves(rules, 3, unsafe, &collisions);
   EXPECT_EQ(g.violation_count(), static_cast<std::uint64_t>(unsafe));
+  EXPECT_EQ(g.collision_count(), static_cast<std::uint64_t>(collisions));
 }
 
 TEST(GlobalReachability, StaticNodesEqualBruteForce) {

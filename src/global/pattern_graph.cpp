@@ -45,7 +45,7 @@ class EdgeBuilder {
     std::vector<std::uint32_t> degree;
     std::vector<std::uint8_t> active;
     std::vector<EdgeViolation> violations;
-    std::uint64_t violation_count = 0;
+    std::uint64_t violation_count = 0, collision_count = 0;
   };
 
   void build(std::size_t begin, std::size_t end, Result& out) {
@@ -75,6 +75,7 @@ class EdgeBuilder {
           const char* problem = nullptr;
           if (occupant_[target]) {
             problem = "target occupied";
+            ++out.collision_count;
           } else if (!touches_all_components(target, r, components)) {
             problem = "swarm disconnected";
           }
@@ -200,6 +201,7 @@ PatternGraph::PatternGraph(const ArrangementSpace& space, const RuleSet& rules, 
     for (auto& v : r.violations)
       if (violations_.size() < kMaxViolationsKept) violations_.push_back(v);
     violation_count_ += r.violation_count;
+    collision_count_ += r.collision_count;
     r = {};
   }
 }

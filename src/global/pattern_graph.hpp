@@ -40,6 +40,7 @@ class PatternGraph {
   int active_robots(std::size_t node) const { return active_[node]; }
   const std::vector<EdgeViolation>& violations() const { return violations_; }
   std::uint64_t violation_count() const { return violation_count_; }
+  std::uint64_t collision_count() const { return collision_count_; }  // of which: target occupied
   // Local states of a node's robots, in its numbering.
   std::vector<State> states(std::size_t node, const Layout& layout) const;
 
@@ -59,7 +60,7 @@ class PatternGraph {
   std::vector<GraphEdge> edges_;
   std::vector<std::uint8_t> active_;
   std::vector<EdgeViolation> violations_;  // the first few
-  std::uint64_t violation_count_ = 0;
+  std::uint64_t violation_count_ = 0, collision_count_ = 0;
   mutable Incoming incoming_;
   mutable bool incoming_built_ = false;
 };
