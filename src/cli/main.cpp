@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   cli::CommandContext context;
   cli::register_rules_command(app, context);
+  cli::register_unique_command(app, context);
+  cli::register_grid_command(app, context);
   cli::register_global_command(app, context);
 
   try {
