@@ -12,6 +12,7 @@ struct CommandContext {
 void register_rules_command(CLI::App& app, CommandContext& context);
 void register_unique_command(CLI::App& app, CommandContext& context);
 void register_grid_command(CLI::App& app, CommandContext& context);
+void register_sim_command(CLI::App& app, CommandContext& context);
 void register_global_command(CLI::App& app, CommandContext& context);
 
 }  // namespace swarmform::cli

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   cli::register_rules_command(app, context);
   cli::register_unique_command(app, context);
   cli::register_grid_command(app, context);
+  cli::register_sim_command(app, context);
   cli::register_global_command(app, context);
 
   try {
