@@ -13,6 +13,7 @@ void register_rules_command(CLI::App& app, CommandContext& context);
 void register_unique_command(CLI::App& app, CommandContext& context);
 void register_grid_command(CLI::App& app, CommandContext& context);
 void register_sim_command(CLI::App& app, CommandContext& context);
+void register_global_command(CLI::App& app, CommandContext& context);
 void register_report_command(CLI::App& app, CommandContext& context);
 void register_view_command(CLI::App& app, CommandContext& context);
 

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   cli::register_unique_command(app, context);
   cli::register_grid_command(app, context);
   cli::register_sim_command(app, context);
+  cli::register_global_command(app, context);
   cli::register_report_command(app, context);
   cli::register_view_command(app, context);
 

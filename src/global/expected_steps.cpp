@@ -1,0 +1,434 @@
+#include "global/expected_steps.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+
+#include "core/error.hpp"
+#include "global/parallel.hpp"
+#include "rules/movers.hpp"
+
+namespace swarmform {
+
+namespace {
+
+constexpr std::size_t kNodeChunk = 4096;
+constexpr std::size_t kVectorChunk = 1 << 16;
+constexpr int kMaxRobots = 16;
+
+// The chain's transition structure on top of G_P: for chain state (x, m) the eligible movers
+// (a bit mask over robot numbers, from eligible_movers) and the successor states.
+class Chain {
+ public:
+  Chain(const PatternGraph& g, const Behaviour& behaviour, int threads)
+      : g_(g), slots_(behaviour.no_repeat ? g.space().robots() : 1), threads_(threads) {
+    const std::size_t n = g.node_count();
+    eligible_.assign(n * slots_, 0);
+    for_each_chunk(n, kNodeChunk, threads, [&](std::size_t, std::size_t begin, std::size_t end) {
+      std::vector<int> active;
+      for (std::size_t x = begin; x < end; ++x) {
+        active.clear();
+        for (auto e = g.edge_begin(x); e < g.edge_end(x); ++e)
+          if (active.empty() || active.back() != g.edge(e).mover) active.push_back(g.edge(e).mover);
+        for (int m = 0; m < slots_; ++m) {
+          std::uint16_t mask = 0;
+          for (int r : eligible_movers(active, slots_ == 1 ? -1 : m, behaviour))
+            mask |= static_cast<std::uint16_t>(1u << r);
+          eligible_[x * slots_ + m] = mask;
+        }
+      }
+    });
+  }
+
+  int slots() const { return slots_; }
+  std::size_t states() const { return eligible_.size(); }
+  std::uint16_t eligible(std::size_t state) const { return eligible_[state]; }
+  std::size_t successor(const GraphEdge& e) const {
+    return static_cast<std::size_t>(e.target) * slots_ + (slots_ == 1 ? 0 : e.moved_to);
+  }
+
+  // Lays the unknowns out in `order` (position-major, so a sweep walks memory in order and
+  // nodes near each other in a breadth-first order sit near each other) and splits every
+  // node's edges into those to earlier positions (the lower part L of P in the Gauss-Seidel
+  // order) and the rest (U). Edges to states that are not unknown (the pattern, value 0) are
+  // dropped; each edge keeps its mover's action count.
+  void split(const std::vector<std::uint32_t>& order, const std::vector<std::uint8_t>& unknown_by_node) {
+    const std::size_t n = g_.node_count();
+    order_ = order;
+    const std::size_t P = order.size();
+    position_.assign(n, kNoPosition);
+    for (std::size_t i = 0; i < P; ++i) position_[order[i]] = static_cast<std::uint32_t>(i);
+    unknown_.assign(P * slots_, 0);
+    compact_eligible_.assign(P * slots_, 0);
+    begin_.assign(P + 1, 0);
+    middle_.assign(P, 0);
+    edges_.clear();
+    edges_.reserve(g_.edge_count());
+    for (std::size_t i = 0; i < P; ++i) {
+      const std::size_t x = order[i];
+      for (int m = 0; m < slots_; ++m) {
+        unknown_[i * slots_ + m] = unknown_by_node[x * slots_ + m];
+        compact_eligible_[i * slots_ + m] = eligible_[x * slots_ + m];
+      }
+      begin_[i] = edges_.size();
+      std::uint8_t count[kMaxRobots] = {};
+      for (auto e = g_.edge_begin(x); e < g_.edge_end(x); ++e) ++count[g_.edge(e).mover];
+      for (int pass = 0; pass < 2; ++pass) {
+        if (pass == 1) middle_[i] = edges_.size();
+        for (auto e = g_.edge_begin(x); e < g_.edge_end(x); ++e) {
+          const GraphEdge& ge = g_.edge(e);
+          const std::uint32_t to = position_[ge.target];
+          if (to == kNoPosition) continue;
+          if (to == i) self_loops_ = true;
+          const std::size_t succ = static_cast<std::size_t>(to) * slots_ + (slots_ == 1 ? 0 : ge.moved_to);
+          if (!unknown_by_node[successor(ge)]) continue;
+          if ((to < i) == (pass == 0)) edges_.push_back({static_cast<std::uint32_t>(succ), ge.mover, count[ge.mover]});
+        }
+      }
+    }
+    begin_[P] = edges_.size();
+  }
+
+  std::size_t compact_states() const { return unknown_.size(); }
+  const std::vector<std::uint8_t>& unknown() const { return unknown_; }
+  // The compact index of a chain state (node * slots + m), or kNoPosition.
+  std::size_t compact_index(std::size_t state) const {
+    const std::uint32_t p = position_[state / slots_];
+    return p == kNoPosition ? kNoPosition : static_cast<std::size_t>(p) * slots_ + state % slots_;
+  }
+
+  // part = 0: L v, 1: U v, 2: P v, for the slots of position i (compact vectors).
+  void rows(std::size_t i, int part, const double* v, double* out) const {
+    double sum[kMaxRobots] = {};
+    double count[kMaxRobots];
+    std::fill(count, count + kMaxRobots, 1.0);
+    const std::uint64_t from = part == 1 ? middle_[i] : begin_[i];
+    const std::uint64_t to = part == 0 ? middle_[i] : begin_[i + 1];
+    for (auto e = from; e < to; ++e) {
+      sum[edges_[e].mover] += v[edges_[e].successor];
+      count[edges_[e].mover] = edges_[e].actions;
+    }
+    for (int r = 0; r < kMaxRobots; ++r) sum[r] /= count[r];
+    const std::size_t base = i * slots_;
+    for (int m = 0; m < slots_; ++m) {
+      const std::uint16_t mask = compact_eligible_[base + m];
+      double total = 0;
+      for (std::uint16_t k = mask; k; k &= k - 1) total += sum[std::countr_zero(k)];
+      out[m] = mask ? total / std::popcount(mask) : 0.0;
+    }
+  }
+
+  // out = w - part(v) on the unknown states, 0 elsewhere (part 2, w = v: (I - P) v;
+  // part 1: w - U v).
+  void apply(int part, const std::vector<double>& w, const std::vector<double>& v, std::vector<double>& out) const {
+    for_each_chunk(order_.size(), kNodeChunk, threads_, [&](std::size_t, std::size_t begin, std::size_t end) {
+      double row[kMaxRobots];
+      for (std::size_t i = begin; i < end; ++i) {
+        const std::size_t base = i * slots_;
+        rows(i, part, v.data(), row);
+        for (int m = 0; m < slots_; ++m) out[base + m] = unknown_[base + m] ? w[base + m] - row[m] : 0.0;
+      }
+    });
+  }
+
+  // Solves (I - L) z = r: one Gauss-Seidel sweep from z = 0 in order, touching only the L
+  // edges. Sequential, so it does not depend on the thread count.
+  void forward_sweep(const std::vector<double>& r, std::vector<double>& z) const {
+    double row[kMaxRobots];
+    for (std::size_t i = 0; i < order_.size(); ++i) {
+      const std::size_t base = i * slots_;
+      rows(i, 0, z.data(), row);
+      for (int m = 0; m < slots_; ++m) z[base + m] = unknown_[base + m] ? r[base + m] + row[m] : 0.0;
+    }
+  }
+
+  // Solves (I - U) z = r: one backward Gauss-Seidel sweep (last position first), touching
+  // only the U edges.
+  void backward_sweep(const std::vector<double>& r, std::vector<double>& z) const {
+    double row[kMaxRobots];
+    for (std::size_t i = order_.size(); i-- > 0;) {
+      const std::size_t base = i * slots_;
+      rows(i, 1, z.data(), row);
+      for (int m = 0; m < slots_; ++m) z[base + m] = unknown_[base + m] ? r[base + m] + row[m] : 0.0;
+    }
+  }
+
+  // z = (I - L)^-1 (w - t): the forward sweep of a difference.
+  void forward_sweep_of_difference(const std::vector<double>& w, const std::vector<double>& t,
+                                   std::vector<double>& z) const {
+    double row[kMaxRobots];
+    for (std::size_t i = 0; i < order_.size(); ++i) {
+      const std::size_t base = i * slots_;
+      rows(i, 0, z.data(), row);
+      for (int m = 0; m < slots_; ++m)
+        z[base + m] = unknown_[base + m] ? w[base + m] - t[base + m] + row[m] : 0.0;
+    }
+  }
+
+  bool has_self_loops() const { return self_loops_; }
+
+  std::size_t memory_bytes() const {
+    return eligible_.capacity() * 2 + compact_eligible_.capacity() * 2 + unknown_.capacity() +
+           edges_.capacity() * sizeof(ChainEdge) + begin_.capacity() * 8 + middle_.capacity() * 8 +
+           order_.capacity() * 4 + position_.capacity() * 4;
+  }
+
+  static constexpr std::uint32_t kNoPosition = 0xFFFFFFFFu;
+
+ private:
+  struct ChainEdge {
+    std::uint32_t successor;
+    std::uint8_t mover;
+    std::uint8_t actions;  // of that mover in this node
+  };
+  const PatternGraph& g_;
+  int slots_;
+  int threads_;
+  std::vector<std::uint16_t> eligible_;
+  std::vector<std::uint32_t> order_, position_;
+  std::vector<std::uint8_t> unknown_;
+  std::vector<std::uint16_t> compact_eligible_;
+  std::vector<ChainEdge> edges_;
+  std::vector<std::uint64_t> begin_, middle_;
+  bool self_loops_ = false;
+};
+
+// Sum of a[i] * b[i] in fixed chunks added in order: the same whatever the thread count.
+double dot(const std::vector<double>& a, const std::vector<double>& b, int threads) {
+  const std::size_t chunks = (a.size() + kVectorChunk - 1) / kVectorChunk;
+  std::vector<double> partial(chunks, 0.0);
+  for_each_chunk(a.size(), kVectorChunk, threads, [&](std::size_t c, std::size_t begin, std::size_t end) {
+    double s = 0;
+    for (std::size_t i = begin; i < end; ++i) s += a[i] * b[i];
+    partial[c] = s;
+  });
+  return std::accumulate(partial.begin(), partial.end(), 0.0);
+}
+
+// Chain states that can reach `targets` (reverse search over the chain's transitions).
+std::vector<std::uint8_t> can_reach(const PatternGraph& g, const Chain& chain, std::vector<std::uint8_t> marked) {
+  const auto& in = g.incoming();
+  const int slots = chain.slots();
+  std::vector<std::size_t> queue;
+  for (std::size_t s = 0; s < marked.size(); ++s)
+    if (marked[s]) queue.push_back(s);
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const std::size_t y = queue[head] / slots;
+    const int j = static_cast<int>(queue[head] % slots);
+    for (auto k = in.offsets[y]; k < in.offsets[y + 1]; ++k) {
+      const GraphEdge& e = g.edge(in.edge[k]);
+      if (slots > 1 && e.moved_to != j) continue;
+      const std::size_t base = static_cast<std::size_t>(in.source[k]) * slots;
+      for (int m = 0; m < slots; ++m)
+        if (!marked[base + m] && (chain.eligible(base + m) >> e.mover & 1)) {
+          marked[base + m] = 1;
+          queue.push_back(base + m);
+        }
+    }
+  }
+  return marked;
+}
+
+}  // namespace
+
+ExpectedSteps solve_expected_steps(const PatternGraph& g, const Reachability& reach, const Behaviour& behaviour,
+                                   const ExpectedStepsOptions& options) {
+  const auto started = std::chrono::steady_clock::now();
+  const int threads = std::max(1, options.threads);
+  Chain chain(g, behaviour, threads);
+  ExpectedSteps result;
+  result.no_repeat = behaviour.no_repeat;
+  result.behaviour = behaviour;
+  result.slots = chain.slots();
+  result.pattern_node = reach.pattern_node;
+  const std::size_t states = chain.states();
+  result.chain_states = states;
+  const int slots = chain.slots();
+
+  // Finite expected time <=> no reachable chain state is cut off from the pattern.
+  std::vector<std::uint8_t> target(states, 0);
+  for (int m = 0; m < slots; ++m) target[static_cast<std::size_t>(reach.pattern_node) * slots + m] = 1;
+  const auto reaching = can_reach(g, chain, target);
+  std::vector<std::uint8_t> cut_off(states, 0);
+  for (std::size_t s = 0; s < states; ++s) {
+    cut_off[s] = !reaching[s];
+    result.unreaching_states += cut_off[s];
+  }
+  const auto infinite = can_reach(g, chain, std::move(cut_off));
+  std::vector<std::uint8_t> unknown(states, 0);
+  for (std::size_t s = 0; s < states; ++s) {
+    result.infinite_states += infinite[s];
+    unknown[s] = !infinite[s] && !target[s];
+    result.transient_states += unknown[s];
+  }
+
+  // Gauss-Seidel order: breadth-first from the pattern (nearest first, and the nodes found
+  // from one node next to each other).
+  std::vector<std::uint32_t> order;
+  for (auto x : reach.bfs_order) {
+    bool any = false;
+    for (int m = 0; m < slots; ++m) any |= unknown[static_cast<std::size_t>(x) * slots + m] != 0;
+    if (any) order.push_back(x);
+  }
+  chain.split(order, unknown);
+  const std::size_t size = chain.compact_states();
+  const auto& known = chain.unknown();
+  std::vector<double> b(size, 0.0);
+  for (std::size_t i = 0; i < size; ++i) b[i] = known[i] ? 1.0 : 0.0;
+  const double b_norm = std::sqrt(dot(b, b, threads));
+  if (chain.has_self_loops())
+    throw InputError(
+        "global: an action moves the swarm onto a translate of itself (a move as long as the swarm); the "
+        "expected-steps solver does not handle such self-loops (use --no-expected)");
+
+  // Symmetric Gauss-Seidel split preconditioning with Eisenstat's trick: with P = L + U
+  // (L: edges to earlier positions, U: to later ones), A = I - P = (I-L) + (I-U) - I, so
+  //   (I-L)^-1 A (I-U)^-1 w = t + (I-L)^-1 (w - t),  t = (I-U)^-1 w,
+  // one backward and one forward sweep: one pass over the edges per product. BiCGSTAB solves
+  // that system for u; h = (I-U)^-1 u; the residual reported is that of (I - P) h = 1.
+  std::vector<double> x(size, 0.0), u(size, 0.0), bhat(size), r(size), rhat(size), p(size, 0.0), v(size, 0.0),
+      s_vec(size), t(size), back(size), fwd(size);
+  result.memory_bytes = 11 * size * sizeof(double) + chain.memory_bytes();
+  auto product = [&](const std::vector<double>& w, std::vector<double>& out) {
+    chain.backward_sweep(w, back);
+    chain.forward_sweep_of_difference(w, back, fwd);
+    for (std::size_t i = 0; i < size; ++i) out[i] = back[i] + fwd[i];
+  };
+  auto true_residual = [&] {
+    chain.backward_sweep(u, x);
+    chain.apply(2, x, x, t);
+    double rr = 0;
+    for (std::size_t i = 0; i < size; ++i) rr += (b[i] - t[i]) * (b[i] - t[i]);
+    return std::sqrt(rr) / b_norm;
+  };
+
+  if (result.transient_states == 0) {
+    result.converged = true;
+  } else {
+    chain.forward_sweep(b, bhat);
+    const double bhat_norm = std::sqrt(dot(bhat, bhat, threads));
+    u = bhat;  // h = one symmetric Gauss-Seidel sweep of b
+    double rel = true_residual();
+    double inner_tolerance = options.tolerance * 0.5;
+    int it = 0;
+    while (rel >= options.tolerance && it < options.max_iterations) {
+      // (Re)start BiCGSTAB from the current u.
+      product(u, t);
+      for (std::size_t i = 0; i < size; ++i) r[i] = bhat[i] - t[i];
+      rhat = r;
+      double rho = 1, alpha = 1, omega = 1;
+      std::fill(p.begin(), p.end(), 0.0);
+      std::fill(v.begin(), v.end(), 0.0);
+      double next_rho = dot(rhat, r, threads);
+      while (it < options.max_iterations) {
+        ++it;
+        const double rho_new = next_rho;
+        if (rho_new == 0 || !std::isfinite(rho_new)) break;
+        const double beta = (rho_new / rho) * (alpha / omega);
+        rho = rho_new;
+        for (std::size_t i = 0; i < size; ++i) p[i] = r[i] + beta * (p[i] - omega * v[i]);
+        product(p, v);
+        const double rv = dot(rhat, v, threads);
+        if (rv == 0 || !std::isfinite(rv)) break;
+        alpha = rho / rv;
+        double ss = 0;
+        for (std::size_t i = 0; i < size; ++i) {
+          s_vec[i] = r[i] - alpha * v[i];
+          u[i] += alpha * p[i];
+          ss += s_vec[i] * s_vec[i];
+        }
+        if (std::sqrt(ss) / bhat_norm < inner_tolerance) break;
+        product(s_vec, t);
+        double tt = 0, ts = 0;
+        for (std::size_t i = 0; i < size; ++i) {
+          tt += t[i] * t[i];
+          ts += t[i] * s_vec[i];
+        }
+        if (tt == 0) break;
+        omega = ts / tt;
+        double rr = 0, rhat_r = 0;
+        for (std::size_t i = 0; i < size; ++i) {
+          u[i] += omega * s_vec[i];
+          r[i] = s_vec[i] - omega * t[i];
+          rr += r[i] * r[i];
+          rhat_r += rhat[i] * r[i];
+        }
+        next_rho = rhat_r;
+        if (std::sqrt(rr) / bhat_norm < inner_tolerance || omega == 0) break;
+      }
+      const double previous = rel;
+      rel = true_residual();
+      // The true residual is (I - L) times the inner one: tighten the inner target if needed.
+      if (rel >= options.tolerance) inner_tolerance *= std::max(0.01, std::min(0.5, options.tolerance / rel));
+      if (rel >= previous && it >= options.max_iterations) break;
+    }
+    result.iterations = it;
+    result.residual = rel;
+    result.converged = rel < options.tolerance;
+  }
+
+  result.h.assign(states, 0.0);
+  for (std::size_t s = 0; s < states; ++s)
+    result.h[s] = infinite[s] ? ExpectedSteps::kInfinite : (unknown[s] ? x[chain.compact_index(s)] : 0.0);
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return result;
+}
+
+double ExpectedSteps::from_start(const PatternGraph& g, std::uint32_t node) const {
+  if (node == pattern_node) return 0;
+  if (g.active_robots(node) == 0) return kInfinite;
+  if (slots == 1) return h[node];
+  // The first mover: eligible_movers with no last mover yet.
+  double mean[kMaxRobots];
+  std::vector<int> active;
+  auto e = g.edge_begin(node);
+  const auto end = g.edge_end(node);
+  while (e < end) {
+    const int r = g.edge(e).mover;
+    double sum = 0;
+    int count = 0;
+    for (; e < end && g.edge(e).mover == r; ++e, ++count)
+      sum += h[static_cast<std::size_t>(g.edge(e).target) * slots + g.edge(e).moved_to];
+    mean[r] = sum / count;
+    active.push_back(r);
+  }
+  const auto movers = eligible_movers(active, -1, behaviour);
+  double total = 0;
+  for (int r : movers) total += mean[r];
+  return 1 + total / static_cast<double>(movers.size());
+}
+
+std::vector<double> growth_distribution(const Layout& layout, const ArrangementSpace& space) {
+  const auto neighbours = link_neighbour_offsets(layout);
+  std::vector<double> p{1.0};
+  ArrangementSpace level = ArrangementSpace::enumerate(layout, 1);
+  for (int n = 1; n < space.robots(); ++n) {
+    ArrangementSpace next = n + 1 == space.robots() ? space : ArrangementSpace::enumerate(layout, n + 1);
+    std::vector<double> q(next.size(), 0.0);
+    std::vector<Cell> cells, grown;
+    std::vector<Cell> perimeter;
+    for (std::size_t x = 0; x < level.size(); ++x) {
+      cells = level.cells(x);
+      perimeter.clear();
+      for (auto c : cells)
+        for (auto o : neighbours) {
+          const Cell d = c + o;
+          if (std::find(cells.begin(), cells.end(), d) == cells.end()) perimeter.push_back(d);
+        }
+      std::sort(perimeter.begin(), perimeter.end());
+      perimeter.erase(std::unique(perimeter.begin(), perimeter.end()), perimeter.end());
+      for (auto d : perimeter) {
+        grown = cells;
+        grown.push_back(d);
+        q[*next.find(*next.encode(grown))] += p[x] / static_cast<double>(perimeter.size());
+      }
+    }
+    p = std::move(q);
+    level = std::move(next);
+  }
+  return p;
+}
+
+}  // namespace swarmform
