@@ -20,6 +20,12 @@ for v in baseline alt1 alt2 alt3 alt4; do
 done
 "$bin" unique "$pattern" --matrices -q > "$out/unique-matrices.txt" || true
 
+echo "== swarmform global $pattern (G_P, reachability, exact expected steps; every preset)"
+"$bin" global "$pattern" --no-expected --threads "$threads" | tee "$out/global.txt" || true
+for v in baseline alt1 alt2 alt3 alt4; do
+  "$bin" global "$pattern" --variant "$v" --threads "$threads" --format json > "$out/global-$v.json" || true
+done
+
 echo "== swarmform grid $pattern (every preset, 100 trials each)"
 for v in baseline alt1 alt2 alt3 alt4; do
   rm -rf "$out/grid-$v"
