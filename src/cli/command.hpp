@@ -10,5 +10,6 @@ struct CommandContext {
 };
 
 void register_rules_command(CLI::App& app, CommandContext& context);
+void register_prove_command(CLI::App& app, CommandContext& context);
 
 }  // namespace swarmform::cli

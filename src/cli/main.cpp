@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   cli::CommandContext context;
   cli::register_rules_command(app, context);
+  cli::register_prove_command(app, context);
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,86 @@
+#pragma once
+// The local proof of SPEC 6 (paper, section 4.5), each condition read literally:
+// Lemma 1, Lemma 2 (1) and (2), Theorem conditions 1-4. Each result says holds / fails /
+// not needed / not checked, and every failure carries witnesses a person can check by hand.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "proof/local_graphs.hpp"
+#include "rules/rule_set.hpp"
+
+namespace swarmform::proof {
+
+enum class Verdict : unsigned char { holds, fails, not_needed, not_checked };
+const char* to_string(Verdict v);
+
+// One thing that makes a condition fail: a sentence, the states involved, a drawing, and
+// the same facts as JSON.
+struct Witness {
+  std::string text;
+  std::vector<State> states;   // drawn side by side with state_picture
+  std::string drawing;         // an extra map (cells around the robot), may be empty
+  nlohmann::json detail;
+};
+
+struct ConditionResult {
+  std::string id;         // "lemma1", "lemma2.1", "lemma2.2", "theorem.1" .. "theorem.4"
+  std::string name;       // short title
+  std::string reading;    // the exact reading implemented
+  Verdict verdict = Verdict::holds;
+  // For not_needed: what evaluating it anyway gives (holds/fails).
+  std::optional<Verdict> evaluated;
+  std::string summary;
+  std::vector<State> failing_states;  // every failing state
+  std::vector<Witness> witnesses;     // the first few, explained
+};
+
+struct ProofOptions {
+  int max_witnesses = 3;
+};
+
+struct GraphSizes {
+  std::size_t g1 = 0, g2 = 0, g2r = 0, g3 = 0;
+};
+
+struct ProofReport {
+  std::vector<ConditionResult> conditions;  // lemma1, lemma2.1, lemma2.2, theorem.1-4
+  bool proven = false;
+  std::string conclusion;
+  bool lemma2_needed = false;
+  std::vector<State> active_not_simplicial;
+  std::optional<GraphSizes> graph_sizes;  // when whole graphs were built
+  const ConditionResult& get(const std::string& id) const;
+};
+
+// Each check on its own (the graphs they need are passed in or walked state by state).
+ConditionResult check_lemma1(const RuleSet& rules, const LocalGraphs& graphs, const ProofOptions& options);
+ConditionResult check_lemma2_cliques(const RuleSet& rules, const ProofOptions& options);
+ConditionResult check_lemma2_loops(const LocalGraphBuilder& builder, const ProofOptions& options);
+ConditionResult check_exploration(const RuleSet& rules, const ProofOptions& options);
+ConditionResult check_arrivals(const LocalGraphBuilder& builder, const ProofOptions& options);
+
+// Lemma 2 (1), the search itself: an assignment of states from `candidates` to the robots of
+// `clique` (links of `blocked`) consistent with the blocked state and with each other, or
+// nothing. Exposed for tests.
+std::optional<std::vector<State>> clique_assignment(const Layout& layout, State blocked, State clique,
+                                                    const std::vector<State>& candidates);
+// Theorem condition 3, for one state: the empty cells linked to a neighbour that the robot
+// cannot reach, and the cells it reaches (offsets from its start).
+struct Exploration {
+  std::vector<Offset> reached;
+  std::vector<Offset> targets;
+  std::vector<Offset> unreached;
+};
+Exploration explore(const RuleSet& rules, State s);
+
+// Everything: builds the graphs (layouts up to kMaxGraphLinks; beyond that Lemma 1 is
+// reported as not checked) and runs every check.
+ProofReport prove(const RuleSet& rules, const ProofOptions& options = {});
+
+std::string proof_text(const RuleSet& rules, const ProofReport& report);
+nlohmann::json proof_json(const RuleSet& rules, const ProofReport& report);
+
+}  // namespace swarmform::proof

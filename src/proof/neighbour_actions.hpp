@@ -1,0 +1,43 @@
+#pragma once
+// The existential part of G2 (SPEC 5): for an observer in state s and a neighbour j at
+// offset o, the actions j may take for SOME occupancy of the cells j sees and the
+// observer does not. j's state always holds the observer at -o (when j senses -o) and the
+// observer's other neighbours as j sees them; only the unseen cells are free.
+//
+// One table per neighbour link, built once by running over every state t of j: t fixes
+// the cells the observer also sees, so OR-ing actions_of(t) into the entry of those cells
+// gives the union over every completion of the unseen ones.
+#include <array>
+#include <vector>
+
+#include "rules/rule_set.hpp"
+
+namespace swarmform::proof {
+
+class NeighbourActions {
+ public:
+  explicit NeighbourActions(const RuleSet& rules);
+
+  // Union of actions_of(t) over every state t of the neighbour on observer link `link`
+  // that agrees with s on the shared cells (and holds the observer, when it senses it).
+  ActionMask actions(State s, int link) const;
+
+  // Observer links that the neighbour on `link` also senses (its other neighbours as j sees them).
+  State shared_links(int link) const { return views_[link].shared; }
+  // Cells (offsets from the neighbour) that the neighbour senses and the observer does not.
+  std::vector<Offset> unseen_cells(int link) const;
+
+ private:
+  struct View {
+    State shared = 0;             // observer-frame bits of the shared cells
+    State observer_bit = 0;       // j-frame bit of the observer's cell (0 when j does not sense it)
+    std::vector<int> shared_rank; // observer link -> index in the compressed key, or -1
+    // j-frame state bytes -> compressed key bits, one 256-entry table per byte of t.
+    std::vector<std::array<std::uint32_t, 256>> key_of_byte;
+    std::vector<ActionMask> table;  // indexed by the compressed key
+  };
+  const Layout& layout_;
+  std::vector<View> views_;
+};
+
+}  // namespace swarmform::proof
