@@ -1,6 +1,8 @@
 #include "core/local_state.hpp"
 
+#include <algorithm>
 #include <bit>
+#include <string>
 
 #include <fmt/format.h>
 
@@ -64,7 +66,10 @@ std::vector<std::string> state_picture(const Layout& layout, State s) {
 std::string pictures_side_by_side(const Layout& layout, const std::vector<State>& states, int per_row) {
   std::string out;
   const int width = 2 * layout.reach() + 1;
-  const int cell = std::max(width, 5) + 2;
+  // Wide enough for the longest id too (moore:2 ids have 8 digits).
+  std::size_t id_width = 1;
+  for (auto st : states) id_width = std::max(id_width, std::to_string(st).size());
+  const int cell = std::max(width, std::max(5, static_cast<int>(id_width))) + 2;
   for (std::size_t start = 0; start < states.size(); start += per_row) {
     const std::size_t end = std::min(states.size(), start + per_row);
     std::vector<std::vector<std::string>> pics;

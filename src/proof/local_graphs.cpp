@@ -66,6 +66,34 @@ void LocalGraphBuilder::g2_edges(State s, std::vector<Edge>& out, bool stay_in_v
   }
 }
 
+bool LocalGraphBuilder::has_g1_or_g2_edge(State s) const {
+  const Layout& L = rules_.layout();
+  for (ActionMask rest = rules_.actions_of(s); rest; rest &= rest - 1) {
+    const Offset m = rules_.actions().move(std::countr_zero(rest));
+    const int target = L.link_of(m);
+    if (target >= 0 && (s & L.bit(target))) continue;
+    // Some outcome is non-empty unless the new view holds neither old neighbours nor new cells.
+    for (int k = 0; k < L.size(); ++k) {
+      const Offset old_frame = m + L.offset(k);
+      if (old_frame == Offset{0, 0}) continue;
+      const int q = L.link_of(old_frame);
+      if (q < 0 || (s & L.bit(q))) return true;
+    }
+  }
+  for (State rest = s; rest; rest &= rest - 1) {
+    const int j = L.link_of_bit(std::countr_zero(rest));
+    const Offset o = L.offset(j);
+    for (ActionMask m = neighbours_.actions(s, j); m; m &= m - 1) {
+      const Offset dest = o + rules_.actions().move(std::countr_zero(m));
+      if (dest == Offset{0, 0}) continue;
+      const int q = L.link_of(dest);
+      if (q >= 0 && (s & L.bit(q))) continue;
+      if (q >= 0 || (s & ~L.bit(j))) return true;
+    }
+  }
+  return false;
+}
+
 void LocalGraphBuilder::g3_edges(State s, std::vector<Edge>& out) const {
   const Layout& L = rules_.layout();
   for (int c = 0; c < L.size(); ++c)

@@ -26,6 +26,8 @@ class LocalGraphBuilder {
   void g1_edges(State s, std::vector<Edge>& out) const;
   void g2_edges(State s, std::vector<Edge>& out, bool stay_in_view_only = false) const;
   void g3_edges(State s, std::vector<Edge>& out) const;
+  // True when s has at least one edge in G1 + G2 (cheap: no edge list is made).
+  bool has_g1_or_g2_edge(State s) const;
   // True when a robot outside the layout can step onto link `link` in one action.
   bool arrivable(int link) const { return arrivable_[link]; }
 

@@ -61,6 +61,11 @@ std::string states_text(const std::vector<State>& states, std::size_t limit = 20
   return out;
 }
 
+void note_failing(ConditionResult& r, State s) {
+  ++r.failing_count;
+  if (r.failing_states.size() < kMaxListedStates) r.failing_states.push_back(s);
+}
+
 ConditionResult make(const char* id, const char* name, const char* reading) {
   ConditionResult r;
   r.id = id;
@@ -149,12 +154,48 @@ ConditionResult check_lemma1(const RuleSet& rules, const LocalGraphs& graphs, co
     r.witnesses.push_back(std::move(w));
   }
   for (State s = 1; s <= n; ++s)
-    if (failing[s]) r.failing_states.push_back(s);
+    if (failing[s]) note_failing(r, s);
   r.verdict = unreachable_desired ? Verdict::fails : Verdict::holds;
   r.summary = unreachable_desired
                   ? fmt::format("{} of the {} desired states cannot be reached from every state ({} states fail)",
-                                unreachable_desired, rules.desired().size(), r.failing_states.size())
+                                unreachable_desired, rules.desired().size(), r.failing_count)
                   : fmt::format("every one of the {} states reaches all {} desired states", n, rules.desired().size());
+  return r;
+}
+
+ConditionResult check_lemma1_dead_ends(const LocalGraphBuilder& builder, const ProofOptions& options) {
+  auto r = make("lemma1", "Lemma 1 (achievable)", "In G1 + G2, every state of S has a path to every state of S_des.");
+  const RuleSet& rules = builder.rules();
+  const Layout& L = rules.layout();
+  std::uint64_t dead = 0;
+  for (State s = 1; s <= L.full_mask(); ++s) {
+    const bool lone_desired = rules.desired().size() == 1 && rules.desired()[0] == s;
+    if (rules.desired().empty() || lone_desired || builder.has_g1_or_g2_edge(s)) continue;
+    ++dead;
+    note_failing(r, s);
+    if (static_cast<int>(r.witnesses.size()) < options.max_witnesses) {
+      Witness w;
+      const State d = rules.desired()[0] == s ? rules.desired()[1] : rules.desired()[0];
+      w.text = fmt::format(
+          "state {} ({}) has no edge out of it in G1 + G2 (it has no action and no neighbour can act for any "
+          "occupancy of the cells it cannot see), so it cannot reach desired state {}.",
+          s, to_string(rules.state_class(s)), d);
+      w.states = {s, d};
+      w.detail = {{"state", s}, {"desired", d}, {"out_edges", 0}};
+      r.witnesses.push_back(std::move(w));
+    }
+  }
+  if (dead) {
+    r.verdict = Verdict::fails;
+    r.summary = fmt::format("{} states have no edge out of them in G1 + G2 (whole graphs are not built for {} links; "
+                            "dead ends found by a scan of every state{})",
+                            dead, L.size(), dead > kMaxListedStates ? fmt::format(", the first {} listed", kMaxListedStates) : "");
+  } else {
+    r.verdict = Verdict::not_checked;
+    r.summary = fmt::format("layout {} has {} links: whole graphs are built only up to {} links, and no state is a "
+                            "dead end, so reachability is not decided",
+                            L.name(), L.size(), kMaxGraphLinks);
+  }
   return r;
 }
 
@@ -231,15 +272,47 @@ ConditionResult check_lemma2_cliques(const RuleSet& rules, const ProofOptions& o
   for (State d : rules.desired())
     if (is_simplicial(L, d)) candidates.push_back(d);
   std::size_t blocked_count = 0;
+  // Prefilter: candidate c can sit on link k only if it sees the centre and agrees with the
+  // blocked state on the shared cells: (b & mask) == value. The exact search follows.
+  struct Fit {
+    State mask = 0, value = 0;
+    bool possible = false;
+  };
+  std::vector<std::vector<Fit>> fits(L.size(), std::vector<Fit>(candidates.size()));
+  for (int k = 0; k < L.size(); ++k)
+    for (std::size_t c = 0; c < candidates.size(); ++c) {
+      Fit& f = fits[k][c];
+      f.possible = true;
+      for (int l = 0; l < L.size(); ++l) {
+        const Offset cell = L.offset(k) + L.offset(l);
+        const bool has = (candidates[c] & L.bit(l)) != 0;
+        if (cell == Offset{0, 0}) {
+          f.possible = f.possible && has;
+        } else if (const int q = L.link_of(cell); q >= 0) {
+          f.mask |= L.bit(q);
+          if (has) f.value |= L.bit(q);
+        }
+      }
+    }
+  auto may_fit = [&](State b, State clique) {
+    for (State m = clique; m; m &= m - 1) {
+      const int k = L.link_of_bit(std::countr_zero(m));
+      bool any = false;
+      for (const Fit& f : fits[k]) any = any || (f.possible && (b & f.mask) == f.value);
+      if (!any) return false;
+    }
+    return true;
+  };
   if (!candidates.empty()) {
     for (State b = 1; b <= L.full_mask(); ++b) {
       if (rules.state_class(b) != StateClass::blocked) continue;
       ++blocked_count;
       bool failed = false;
       for (State clique : cliques(L, b)) {
+        if (!may_fit(b, clique)) continue;
         auto assignment = clique_assignment(L, b, clique, candidates);
         if (!assignment) continue;
-        if (!failed) r.failing_states.push_back(b);
+        if (!failed) note_failing(r, b);
         failed = true;
         if (static_cast<int>(r.witnesses.size()) >= options.max_witnesses) break;
         Witness w;
@@ -283,7 +356,7 @@ ConditionResult check_lemma2_cliques(const RuleSet& rules, const ProofOptions& o
                             blocked_count, states_text(candidates));
   else
     r.summary = fmt::format("{} of the {} blocked states have a clique that simplicial desired states ({}) can form",
-                            r.failing_states.size(), blocked_count, states_text(candidates));
+                            r.failing_count, blocked_count, states_text(candidates));
   return r;
 }
 
@@ -306,7 +379,7 @@ ConditionResult check_lemma2_loops(const LocalGraphBuilder& builder, const Proof
       bool freed = false;
       for (const auto& e : edges) freed = freed || rules.is_active(e.to);
       if (freed) continue;
-      r.failing_states.push_back(s);
+      note_failing(r, s);
       if (static_cast<int>(r.witnesses.size()) >= options.max_witnesses) continue;
       Witness w;
       std::vector<State> targets;
@@ -332,11 +405,11 @@ ConditionResult check_lemma2_loops(const LocalGraphBuilder& builder, const Proof
       r.witnesses.push_back(std::move(w));
     }
   std::sort(r.failing_states.begin(), r.failing_states.end());
-  r.verdict = r.failing_states.empty() ? Verdict::holds : Verdict::fails;
+  r.verdict = r.failing_count == 0 ? Verdict::holds : Verdict::fails;
   r.summary = r.failing_states.empty()
                   ? fmt::format("all {} static states with two neighbours have a G2r edge to an active state", checked)
                   : fmt::format("{} of the {} static states with two neighbours have no G2r edge to an active state",
-                                r.failing_states.size(), checked);
+                                r.failing_count, checked);
   return r;
 }
 
@@ -403,7 +476,7 @@ ConditionResult check_exploration(const RuleSet& rules, const ProofOptions& opti
     ++checked;
     const Exploration e = explore(rules, s);
     if (e.unreached.empty()) continue;
-    r.failing_states.push_back(s);
+    note_failing(r, s);
     if (static_cast<int>(r.witnesses.size()) >= options.max_witnesses) continue;
     CellMap map;
     for (auto c : e.targets) map.put(c, '+');
@@ -424,7 +497,7 @@ ConditionResult check_exploration(const RuleSet& rules, const ProofOptions& opti
   r.summary = r.failing_states.empty()
                   ? fmt::format("all {} active simplicial states reach every open cell around their neighbours", checked)
                   : fmt::format("{} of the {} active simplicial states cannot reach every open cell around their neighbours",
-                                r.failing_states.size(), checked);
+                                r.failing_count, checked);
   return r;
 }
 
@@ -446,7 +519,7 @@ ConditionResult check_arrivals(const LocalGraphBuilder& builder, const ProofOpti
     for (const auto& e : edges)
       if (e.to != L.full_mask() && !rules.is_active(e.to)) bad.push_back(&e);
     if (bad.empty()) continue;
-    r.failing_states.push_back(s);
+    note_failing(r, s);
     if (static_cast<int>(r.witnesses.size()) >= options.max_witnesses) continue;
     Witness w;
     json list = json::array();
@@ -466,7 +539,7 @@ ConditionResult check_arrivals(const LocalGraphBuilder& builder, const ProofOpti
   r.verdict = r.failing_states.empty() ? Verdict::holds : Verdict::fails;
   r.summary = r.failing_states.empty()
                   ? fmt::format("every arrival turns each of the {} static states active (or surrounds it)", checked)
-                  : fmt::format("{} of the {} static states can stay static after an arrival", r.failing_states.size(),
+                  : fmt::format("{} of the {} static states can stay static after an arrival", r.failing_count,
                                 checked);
   return r;
 }
@@ -484,10 +557,7 @@ ProofReport prove(const RuleSet& rules, const ProofOptions& options) {
                                     graphs.g3.edge_count()};
     lemma1 = check_lemma1(rules, graphs, options);
   } else {
-    lemma1 = make("lemma1", "Lemma 1 (achievable)", "In G1 + G2, every state of S has a path to every state of S_des.");
-    lemma1.verdict = Verdict::not_checked;
-    lemma1.summary = fmt::format("layout {} has {} links: whole graphs are built only up to {} links", L.name(),
-                                 L.size(), kMaxGraphLinks);
+    lemma1 = check_lemma1_dead_ends(builder, options);
   }
   for (State s = 1; s <= L.full_mask(); ++s)
     if (rules.is_active(s) && !is_simplicial(L, s)) report.active_not_simplicial.push_back(s);
@@ -560,6 +630,8 @@ std::string proof_text(const RuleSet& rules, const ProofReport& report) {
     out += fmt::format("  {}\n", c.summary);
     if (c.verdict == Verdict::fails && !c.failing_states.empty())
       out += fmt::format("  failing states: {}\n", states_text(c.failing_states, 40));
+    if (c.verdict == Verdict::fails && !c.failing_states_complete())
+      out += fmt::format("  (the list stops at {} of the {} failing states)\n", c.failing_states.size(), c.failing_count);
     if (c.verdict != Verdict::fails) {
       out += "\n";
       continue;
@@ -586,8 +658,8 @@ std::string proof_text(const RuleSet& rules, const ProofReport& report) {
         out += "\n";
       }
     }
-    if (c.failing_states.size() > c.witnesses.size() && c.id != "lemma1")
-      out += fmt::format("  ({} more failing states; --format json lists them all)\n", c.failing_states.size() - c.witnesses.size());
+    if (c.failing_count > c.witnesses.size() && c.id != "lemma1")
+      out += fmt::format("  ({} more failing states; --format json lists them)\n", c.failing_count - c.witnesses.size());
     out += "\n";
   }
   out += report.conclusion + "\n";
@@ -606,8 +678,14 @@ json proof_json(const RuleSet& rules, const ProofReport& report) {
       if (!w.drawing.empty()) wj["drawing"] = w.drawing;
       witnesses.push_back(wj);
     }
-    json cj = {{"id", c.id},           {"name", c.name},       {"reading", c.reading},
-               {"verdict", to_string(c.verdict)}, {"summary", c.summary}, {"failing_states", c.failing_states},
+    json cj = {{"id", c.id},
+               {"name", c.name},
+               {"reading", c.reading},
+               {"verdict", to_string(c.verdict)},
+               {"summary", c.summary},
+               {"failing_states", c.failing_states},
+               {"failing_count", c.failing_count},
+               {"failing_states_complete", c.failing_states_complete()},
                {"witnesses", witnesses}};
     if (c.evaluated) cj["evaluated"] = to_string(*c.evaluated);
     conditions.push_back(cj);

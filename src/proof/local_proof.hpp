@@ -33,9 +33,14 @@ struct ConditionResult {
   // For not_needed: what evaluating it anyway gives (holds/fails).
   std::optional<Verdict> evaluated;
   std::string summary;
-  std::vector<State> failing_states;  // every failing state
+  std::vector<State> failing_states;  // every failing state, up to kMaxListedStates
+  std::uint64_t failing_count = 0;    // all of them
+  bool failing_states_complete() const { return failing_count == failing_states.size(); }
   std::vector<Witness> witnesses;     // the first few, explained
 };
+
+// Larger layouts (moore:2) can have millions of failing states: the lists stop here.
+inline constexpr std::size_t kMaxListedStates = 100000;
 
 struct ProofOptions {
   int max_witnesses = 3;
@@ -57,6 +62,10 @@ struct ProofReport {
 
 // Each check on its own (the graphs they need are passed in or walked state by state).
 ConditionResult check_lemma1(const RuleSet& rules, const LocalGraphs& graphs, const ProofOptions& options);
+// Lemma 1 for layouts too large for whole graphs: a state with no edge out of it in G1 + G2
+// (other than a lone desired state) cannot reach the desired states, so finding one shows
+// that Lemma 1 fails; finding none leaves it not checked.
+ConditionResult check_lemma1_dead_ends(const LocalGraphBuilder& builder, const ProofOptions& options);
 ConditionResult check_lemma2_cliques(const RuleSet& rules, const ProofOptions& options);
 ConditionResult check_lemma2_loops(const LocalGraphBuilder& builder, const ProofOptions& options);
 ConditionResult check_exploration(const RuleSet& rules, const ProofOptions& options);

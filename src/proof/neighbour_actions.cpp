@@ -49,6 +49,18 @@ NeighbourActions::NeighbourActions(const RuleSet& rules) : layout_(rules.layout(
         }
         v.key_of_byte[byte][value] = key;
       }
+    v.key_of_observer_byte.assign(bytes, {});
+    for (int byte = 0; byte < bytes; ++byte)
+      for (int value = 0; value < 256; ++value) {
+        std::uint32_t key = 0;
+        for (int b = 0; b < 8; ++b) {
+          const int bit_index = byte * 8 + b;
+          if (bit_index >= n || !(value >> b & 1)) continue;
+          const int q = L.link_of_bit(bit_index);
+          if (v.shared_rank[q] >= 0) key |= std::uint32_t{1} << v.shared_rank[q];
+        }
+        v.key_of_observer_byte[byte][value] = key;
+      }
     v.table.assign(std::size_t{1} << rank, 0);
   }
   for (State t = 1; t <= L.full_mask(); ++t) {
@@ -66,7 +78,8 @@ NeighbourActions::NeighbourActions(const RuleSet& rules) : layout_(rules.layout(
 ActionMask NeighbourActions::actions(State s, int link) const {
   const View& v = views_[link];
   std::uint32_t key = 0;
-  for (State m = s & v.shared; m; m &= m - 1) key |= std::uint32_t{1} << v.shared_rank[layout_.link_of_bit(std::countr_zero(m))];
+  for (std::size_t byte = 0; byte < v.key_of_observer_byte.size(); ++byte)
+    key |= v.key_of_observer_byte[byte][(s >> (8 * byte)) & 0xff];
   return v.table[key];
 }
 

@@ -34,6 +34,8 @@ class NeighbourActions {
     std::vector<int> shared_rank; // observer link -> index in the compressed key, or -1
     // j-frame state bytes -> compressed key bits, one 256-entry table per byte of t.
     std::vector<std::array<std::uint32_t, 256>> key_of_byte;
+    // The same key from the observer's state s (bits outside `shared` ignored).
+    std::vector<std::array<std::uint32_t, 256>> key_of_observer_byte;
     std::vector<ActionMask> table;  // indexed by the compressed key
   };
   const Layout& layout_;
