@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "cli/command.hpp"
+#include "cli/imported_rules.hpp"
 #include "cli/rule_options.hpp"
 #include "core/error.hpp"
 #include "proof/dot_export.hpp"
@@ -21,6 +22,7 @@ struct ProveArgs {
   std::string format = "text";
   std::string dot_dir;
   std::string around;
+  std::string import_path;
   int witnesses = 3;
 };
 
@@ -44,7 +46,7 @@ void write_dot(const RuleSet& rules, const std::string& dir, const std::vector<S
 void run_prove(const ProveArgs& args, CommandContext& context) {
   const Layout layout = args.rules.build_layout();
   const PatternFile pattern = load_pattern(args.pattern, layout);
-  const RuleSet rules = args.rules.build_rules(pattern.pattern);
+  const RuleSet rules = rules_or_import(args.rules, args.import_path, pattern.pattern);
   std::vector<State> around;
   if (!args.around.empty()) {
     if (args.dot_dir.empty()) throw InputError("--around needs --dot DIR");
@@ -68,7 +70,10 @@ void run_prove(const ProveArgs& args, CommandContext& context) {
   } else {
     fmt::print("pattern    {} ({} robots)\n", pattern.source, pattern.pattern.size());
     fmt::print("layout     {}, actions {}\n", layout.name(), rules.actions().name());
-    fmt::print("behaviour  {}\n", rules.behaviour().describe(layout));
+    if (args.import_path.empty())
+      fmt::print("behaviour  {}\n", rules.behaviour().describe(layout));
+    else
+      fmt::print("rules      imported from {}\n", args.import_path);
     fmt::print("{}", proof::proof_text(rules, report));
   }
   context.exit_code = report.proven ? 0 : 1;
@@ -87,6 +92,8 @@ void register_prove_command(CLI::App& app, CommandContext& context) {
       ->capture_default_str();
   cmd->add_option("--dot", args->dot_dir, "Write g1.dot, g2.dot, g2r.dot, g3.dot (Graphviz) into this directory");
   cmd->add_option("--around", args->around, "With --dot: only the edges into or out of these states (ids, comma-separated)");
+  cmd->add_option("--import", args->import_path,
+                  "Prove a swarmulator rule table instead of derived rules (PATTERN names the desired states)");
   cmd->add_option("--witnesses", args->witnesses, "Witnesses explained per failing condition")->capture_default_str();
   cmd->footer("Exit code: 0 proven (all four theorem conditions hold), 1 not proven, 2 bad input.");
   cmd->callback([args, &context] { run_prove(*args, context); });
