@@ -11,5 +11,6 @@ struct CommandContext {
 
 void register_rules_command(CLI::App& app, CommandContext& context);
 void register_prove_command(CLI::App& app, CommandContext& context);
+void register_verify_command(CLI::App& app, CommandContext& context);
 
 }  // namespace swarmform::cli

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   cli::CommandContext context;
   cli::register_rules_command(app, context);
   cli::register_prove_command(app, context);
+  cli::register_verify_command(app, context);
 
   try {
     app.parse(argc, argv);

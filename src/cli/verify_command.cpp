@@ -1,0 +1,159 @@
+// swarmform verify: rules + local proof + uniqueness of the all-static pattern, one verdict.
+// Exit 0 when the local proof holds and the desired pattern is the unique all-static
+// arrangement of its size; 1 otherwise; 2 bad input.
+#include <fmt/format.h>
+
+#include "cli/command.hpp"
+#include "cli/imported_rules.hpp"
+#include "core/error.hpp"
+#include "proof/local_proof.hpp"
+#include "report/json_common.hpp"
+
+#if __has_include("unique/uniqueness.hpp")
+#include "unique/uniqueness.hpp"
+#define SWARMFORM_HAVE_UNIQUE 1
+#else
+#define SWARMFORM_HAVE_UNIQUE 0
+#endif
+
+namespace swarmform::cli {
+
+namespace {
+
+struct VerifyArgs {
+  std::string pattern;
+  RuleOptions rules;
+  std::string import_path;
+  std::string format = "text";
+  bool details = false;
+  int examples = 5;
+};
+
+struct Uniqueness {
+  bool available = false;
+  bool unique = false;
+  std::string outcome;
+  std::uint64_t count = 0;
+  bool desired_found = false;
+  std::vector<std::string> counter_examples;  // ASCII art of the other all-static arrangements
+};
+
+Uniqueness uniqueness_of(const RuleSet& rules, const Pattern& desired, int examples) {
+  Uniqueness u;
+#if SWARMFORM_HAVE_UNIQUE
+  const UniqueSearchOptions options{};
+  const UniqueSearchResult r = check_uniqueness(rules, desired, options);
+  u.available = true;
+  u.unique = r.outcome == UniqueOutcome::desired_unique;
+  u.outcome = to_string(r.outcome);
+  u.count = r.count;
+  u.desired_found = r.desired_found;
+  for (const auto& p : r.arrangements)
+    if (!(p == desired) && static_cast<int>(u.counter_examples.size()) < examples) u.counter_examples.push_back(p.ascii());
+#else
+  (void)rules, (void)desired, (void)examples;
+  u.outcome = "not checked: the uniqueness search (src/unique) is not part of this build";
+#endif
+  return u;
+}
+
+std::string indent(const std::string& text, const std::string& pad) {
+  std::string out;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    auto end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    out += pad + text.substr(start, end - start) + "\n";
+    start = end + 1;
+  }
+  return out;
+}
+
+void run_verify(const VerifyArgs& args, CommandContext& context) {
+  const Layout layout = args.rules.build_layout();
+  const PatternFile pattern = load_pattern(args.pattern, layout);
+  const RuleSet rules = rules_or_import(args.rules, args.import_path, pattern.pattern);
+  if (args.examples < 0) throw InputError("--examples: must be >= 0");
+  const proof::ProofReport report = proof::prove(rules);
+  const Uniqueness u = uniqueness_of(rules, pattern.pattern, args.examples);
+  const bool verified = report.proven && u.available && u.unique;
+
+  std::size_t active = 0, blocked = 0;
+  for (State s = 1; s <= layout.full_mask(); ++s) {
+    const auto c = rules.state_class(s);
+    active += c == StateClass::active;
+    blocked += c == StateClass::blocked;
+  }
+  std::string why;
+  if (!report.proven) why += "the local proof does not hold";
+  if (!u.available)
+    why += std::string(why.empty() ? "" : "; ") + "uniqueness not checked";
+  else if (!u.unique)
+    why += std::string(why.empty() ? "" : "; ") + "uniqueness: " + u.outcome;
+  const std::string verdict =
+      verified ? "VERIFIED: the pattern forms from every connected start of " + std::to_string(pattern.pattern.size()) +
+                     " robots, and it is the only arrangement in which every robot is static"
+               : "NOT VERIFIED: " + why;
+
+  if (args.format == "json") {
+    nlohmann::json uj = {{"available", u.available},
+                         {"outcome", u.outcome},
+                         {"unique", u.unique},
+                         {"count", u.count},
+                         {"desired_found", u.desired_found},
+                         {"counter_examples", u.counter_examples}};
+    nlohmann::json j = {{"pattern_file", pattern.source},
+                        {"pattern", pattern_json(pattern.pattern)},
+                        {"rules", rules_config_json(rules)},
+                        {"counts", {{"states", layout.state_count()},
+                                    {"desired", rules.desired().size()},
+                                    {"blocked", blocked},
+                                    {"active", active}}},
+                        {"proof", proof::proof_json(rules, report)},
+                        {"uniqueness", uj},
+                        {"verified", verified},
+                        {"verdict", verdict}};
+    fmt::print("{}\n", j.dump(2));
+  } else {
+    fmt::print("pattern    {} ({} robots)\n", pattern.source, pattern.pattern.size());
+    fmt::print("{}", indent(pattern.pattern.ascii(), "           "));
+    fmt::print("rules      {}; {} states: {} desired, {} blocked, {} active\n",
+               args.import_path.empty() ? rules.behaviour().describe(layout) : "imported from " + args.import_path,
+               layout.state_count(), rules.desired().size(), blocked, active);
+    if (args.details) {
+      fmt::print("\n{}\n", proof::proof_text(rules, report));
+    } else {
+      fmt::print("proof\n");
+      for (const auto& c : report.conditions)
+        fmt::print("  {:<10} {:<12} {}\n", c.id, proof::to_string(c.verdict), c.summary);
+      fmt::print("  {}\n", report.conclusion);
+    }
+    fmt::print("uniqueness {}", u.outcome);
+    if (u.available) fmt::print(" ({} all-static arrangements of {} robots)", u.count, pattern.pattern.size());
+    fmt::print("\n");
+    for (std::size_t i = 0; i < u.counter_examples.size(); ++i)
+      fmt::print("  counter-example {}:\n{}", i + 1, indent(u.counter_examples[i], "    "));
+    fmt::print("verdict    {}\n", verdict);
+  }
+  context.exit_code = verified ? 0 : 1;
+}
+
+}  // namespace
+
+void register_verify_command(CLI::App& app, CommandContext& context) {
+  auto args = std::make_shared<VerifyArgs>();
+  auto* cmd = app.add_subcommand("verify", "Rules + local proof + uniqueness of the pattern, in one verdict");
+  add_pattern_argument(*cmd, args->pattern);
+  args->rules.add_to(*cmd);
+  cmd->add_option("--import", args->import_path,
+                  "Verify a swarmulator rule table instead of derived rules (PATTERN names the desired states)");
+  cmd->add_option("--format", args->format, "Output: text or json")
+      ->check(CLI::IsMember({"text", "json"}))
+      ->capture_default_str();
+  cmd->add_flag("--details", args->details, "Print the whole proof with its witnesses (as `swarmform prove`)");
+  cmd->add_option("--examples", args->examples, "Counter-example arrangements shown")->capture_default_str();
+  cmd->footer("Exit code: 0 proven and unique, 1 not, 2 bad input.");
+  cmd->callback([args, &context] { run_verify(*args, context); });
+}
+
+}  // namespace swarmform::cli
