@@ -295,3 +295,61 @@ TEST(ProofConditions, TheoremConditionsFollowTheLemmas) {
 }
 
 }  // namespace
+
+namespace {
+
+// ------------------------------------------------------------------ weaker variants
+
+TEST(ProofConditions, WeakerExplorationLetsDesiredStatesBePassed) {
+  // The case above: every first step lands in a desired state. With desired states passable
+  // (acting as Q_safe would without S_des) the robot walks on and reaches the row above.
+  const std::vector<State> desired{1, 64, 2, 32};
+  const RuleSet rules = RuleSet(kMoore, ActionSpace::moore(), desired, Behaviour::from_preset("baseline"));
+  const RuleSet passable(kMoore, ActionSpace::moore(), {}, Behaviour::from_preset("baseline"));
+  EXPECT_FALSE(explore(rules, 128).unreached.empty());
+  EXPECT_TRUE(explore(rules, 128, &passable).unreached.empty());
+  const auto strict = check_exploration(rules, kOptions);
+  const auto weak = check_exploration(rules, kOptions, &passable);
+  EXPECT_EQ(strict.id, "theorem.3");
+  EXPECT_EQ(weak.id, "theorem.3+through-desired");
+  EXPECT_TRUE(contains(strict.failing_states, 128));
+  EXPECT_FALSE(contains(weak.failing_states, 128));
+  EXPECT_LE(weak.failing_count, strict.failing_count);
+}
+
+TEST(ProofConditions, Lemma1FailsForAFullySurroundedDesiredStateButNotWithArrivals) {
+  // A robot never becomes surrounded (255) through G1 (its old cell is in view and empty) or
+  // G2 (a neighbour moving in view leaves its old link empty): only an arrival (G3) can do it.
+  const Pattern p = parse_pattern_text("...#...\n..###..\n.#####.\n#######\n", "t", kMoore).pattern;
+  const RuleSet rules(kMoore, ActionSpace::moore(), p.desired_states(kMoore), Behaviour::from_preset("baseline"));
+  ASSERT_TRUE(rules.is_desired(255));
+  const LocalGraphBuilder builder(rules);
+  const auto graphs = build_local_graphs(builder);
+  const auto strict = check_lemma1(rules, graphs, kOptions);
+  EXPECT_EQ(strict.verdict, Verdict::fails);
+  ASSERT_EQ(strict.witnesses.size(), 1u);
+  EXPECT_EQ(strict.witnesses[0].detail["desired"], 255);
+  EXPECT_TRUE(strict.witnesses[0].detail["predecessors"].empty());
+  const auto weak = check_lemma1(rules, graphs, kOptions, true);
+  EXPECT_EQ(weak.id, "lemma1+arrivals");
+  EXPECT_EQ(weak.verdict, Verdict::holds);
+  // The weaker variant never changes the conclusion.
+  ProofOptions with{10, true, true};
+  const auto a = prove(rules, kOptions), b = prove(rules, with);
+  EXPECT_EQ(a.proven, b.proven);
+  EXPECT_EQ(b.weaker.size(), 2u);
+  EXPECT_EQ(b.get("lemma1").verdict, Verdict::fails);
+}
+
+TEST(ProofConditions, LargeLayoutLemma1FindsDeadEnds) {
+  // moore:2 under alt4: a robot whose only neighbour is at (-2,2) cannot move (no unit move
+  // puts it N/E/S/W of that neighbour), and the neighbour cannot move either: a dead end.
+  const Layout L = Layout::moore(2);
+  const RuleSet rules(L, ActionSpace::for_layout(L), {L.bit(0) | L.bit(2)}, Behaviour::from_preset("alt4"));
+  const LocalGraphBuilder builder(rules);
+  const State corner = L.bit(L.link_of({-2, 2}));
+  EXPECT_FALSE(builder.has_g1_or_g2_edge(corner));
+  EXPECT_TRUE(builder.has_g1_or_g2_edge(L.bit(L.link_of({0, 1}))));
+}
+
+}  // namespace

@@ -23,6 +23,7 @@ struct ProveArgs {
   std::string dot_dir;
   std::string around;
   std::string import_path;
+  std::vector<std::string> weaker;
   int witnesses = 3;
 };
 
@@ -59,6 +60,10 @@ void run_prove(const ProveArgs& args, CommandContext& context) {
   if (args.witnesses < 0) throw InputError("--witnesses: must be >= 0");
   proof::ProofOptions options;
   options.max_witnesses = args.witnesses;
+  for (const auto& w : args.weaker) {
+    if (w == "lemma1-with-arrivals" || w == "all") options.lemma1_with_arrivals = true;
+    if (w == "explore-through-desired" || w == "all") options.explore_through_desired = true;
+  }
   const auto report = proof::prove(rules, options);
   if (!args.dot_dir.empty()) write_dot(rules, args.dot_dir, around);
   if (args.format == "json") {
@@ -94,6 +99,11 @@ void register_prove_command(CLI::App& app, CommandContext& context) {
   cmd->add_option("--around", args->around, "With --dot: only the edges into or out of these states (ids, comma-separated)");
   cmd->add_option("--import", args->import_path,
                   "Prove a swarmulator rule table instead of derived rules (PATTERN names the desired states)");
+  cmd->add_option("--weaker", args->weaker,
+                  "Also report weaker variants (never used in the conclusion): lemma1-with-arrivals, "
+                  "explore-through-desired, all")
+      ->check(CLI::IsMember({"lemma1-with-arrivals", "explore-through-desired", "all"}))
+      ->delimiter(',');
   cmd->add_option("--witnesses", args->witnesses, "Witnesses explained per failing condition")->capture_default_str();
   cmd->footer("Exit code: 0 proven (all four theorem conditions hold), 1 not proven, 2 bad input.");
   cmd->callback([args, &context] { run_prove(*args, context); });

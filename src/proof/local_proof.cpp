@@ -86,12 +86,19 @@ std::vector<int> links_of(const Layout& L, State s) {
 
 // ---------------------------------------------------------------- Lemma 1
 
-ConditionResult check_lemma1(const RuleSet& rules, const LocalGraphs& graphs, const ProofOptions& options) {
-  auto r = make("lemma1", "Lemma 1 (achievable)",
-                "In G1 + G2, every state of S has a path to every state of S_des.");
+ConditionResult check_lemma1(const RuleSet& rules, const LocalGraphs& graphs, const ProofOptions& options,
+                             bool with_arrivals) {
+  auto r = with_arrivals
+               ? make("lemma1+arrivals", "Weaker: Lemma 1 with arrivals (G1 + G2 + G3)",
+                      "In G1 + G2 + G3, every state of S has a path to every state of S_des (a weaker variant: the "
+                      "paper leaves G3 out on purpose).")
+               : make("lemma1", "Lemma 1 (achievable)", "In G1 + G2, every state of S has a path to every state of S_des.");
+  const char* union_name = with_arrivals ? "G1 + G2 + G3" : "G1 + G2";
   const Layout& L = rules.layout();
   const std::uint64_t n = L.state_count();
-  const ReverseAdjacency reverse(n, {&graphs.g1, &graphs.g2});
+  std::vector<const StateGraph*> used{&graphs.g1, &graphs.g2};
+  if (with_arrivals) used.push_back(&graphs.g3);
+  const ReverseAdjacency reverse(n, used);
   std::vector<bool> failing(n + 1, false);
   int unreachable_desired = 0;
   for (State d : rules.desired()) {
@@ -128,7 +135,7 @@ ConditionResult check_lemma1(const RuleSet& rules, const LocalGraphs& graphs, co
       std::vector<bool> seen(n + 1, false);
       seen[example] = true;
       for (std::size_t i = 0; i < closure.size(); ++i)
-        for (const StateGraph* g : {&graphs.g1, &graphs.g2})
+        for (const StateGraph* g : used)
           for (const auto& e : g->out_edges(closure[i]))
             if (!seen[e.to]) {
               seen[e.to] = true;
@@ -140,7 +147,7 @@ ConditionResult check_lemma1(const RuleSet& rules, const LocalGraphs& graphs, co
     w.text = fmt::format("desired state {} cannot be reached from {} of the {} states, e.g. from {}.", d, cannot.size(),
                          n, example);
     if (preds.empty())
-      w.text += fmt::format(" No edge of G1 + G2 enters {} at all.", d);
+      w.text += fmt::format(" No edge of {} enters {} at all.", union_name, d);
     else
       w.text += fmt::format(" Edges into {} come only from {}; none of these is reachable from {} ({} can reach {} states: {}).",
                             d, states_text(preds), example, example, closure.size(), states_text(closure, 12));
@@ -415,7 +422,7 @@ ConditionResult check_lemma2_loops(const LocalGraphBuilder& builder, const Proof
 
 // ---------------------------------------------------------------- Theorem condition 3
 
-Exploration explore(const RuleSet& rules, State s) {
+Exploration explore(const RuleSet& rules, State s, const RuleSet* passable) {
   const Layout& L = rules.layout();
   const ActionSpace& A = rules.actions();
   const int box = 3 * L.reach() + 1;  // targets lie within 2*reach; a little room for odd rule tables
@@ -443,7 +450,8 @@ Exploration explore(const RuleSet& rules, State s) {
     const State t = state_at_cell(x);
     if (!t) continue;
     // A static state ends the path; an active one takes any of its actions.
-    for (ActionMask m = rules.actions_of(t); m; m &= m - 1) {
+    const ActionMask acts = passable && rules.is_desired(t) ? passable->actions_of(t) : rules.actions_of(t);
+    for (ActionMask m = acts; m; m &= m - 1) {
       const Offset y = x + A.move(std::countr_zero(m));
       if (!inside(y) || occupied[index(y)] || seen[index(y)]) continue;
       seen[index(y)] = 1;
@@ -464,17 +472,21 @@ Exploration explore(const RuleSet& rules, State s) {
   return out;
 }
 
-ConditionResult check_exploration(const RuleSet& rules, const ProofOptions& options) {
-  auto r = make("theorem.3", "Theorem condition 3 (active simplicial robots explore)",
-                "For every state in S_active n S_simplicial: with its neighbours fixed and no other robot anywhere, "
-                "the robot, taking only its allowed actions while its state is active (a static state ends a path), "
-                "can reach every empty cell linked to at least one of its neighbours.");
+ConditionResult check_exploration(const RuleSet& rules, const ProofOptions& options, const RuleSet* passable) {
+  auto r = passable
+               ? make("theorem.3+through-desired", "Weaker: condition 3 with desired states passable",
+                      "As Theorem condition 3, but a robot that reaches a desired state on its way moves on with the "
+                      "actions the same behaviour gives that state without S_des (only blocked states end a path).")
+               : make("theorem.3", "Theorem condition 3 (active simplicial robots explore)",
+                      "For every state in S_active n S_simplicial: with its neighbours fixed and no other robot "
+                      "anywhere, the robot, taking only its allowed actions while its state is active (a static state "
+                      "ends a path), can reach every empty cell linked to at least one of its neighbours.");
   const Layout& L = rules.layout();
   std::size_t checked = 0;
   for (State s = 1; s <= L.full_mask(); ++s) {
     if (!rules.is_active(s) || !is_simplicial(L, s)) continue;
     ++checked;
-    const Exploration e = explore(rules, s);
+    const Exploration e = explore(rules, s, passable);
     if (e.unreached.empty()) continue;
     note_failing(r, s);
     if (static_cast<int>(r.witnesses.size()) >= options.max_witnesses) continue;
@@ -589,6 +601,27 @@ ProofReport prove(const RuleSet& rules, const ProofOptions& options) {
   ConditionResult t4 = check_arrivals(builder, options);
 
   report.conditions = {lemma1, l21, l22, t1, t2, t3, t4};
+  if (options.lemma1_with_arrivals) {
+    if (L.size() <= kMaxGraphLinks) {
+      report.weaker.push_back(check_lemma1(rules, build_local_graphs(builder), options, true));
+    } else {
+      auto w = make("lemma1+arrivals", "Weaker: Lemma 1 with arrivals (G1 + G2 + G3)", "");
+      w.verdict = Verdict::not_checked;
+      w.summary = "whole graphs are not built for this layout";
+      report.weaker.push_back(w);
+    }
+  }
+  if (options.explore_through_desired) {
+    if (rules.imported()) {
+      auto w = make("theorem.3+through-desired", "Weaker: condition 3 with desired states passable", "");
+      w.verdict = Verdict::not_checked;
+      w.summary = "an imported rule table has no actions for desired states";
+      report.weaker.push_back(w);
+    } else {
+      const RuleSet without_desired(L, rules.actions(), {}, rules.behaviour());
+      report.weaker.push_back(check_exploration(rules, options, &without_desired));
+    }
+  }
   std::vector<std::string> missing;
   for (const auto* c : {&t1, &t2, &t3, &t4})
     if (c->verdict != Verdict::holds) missing.push_back(c->id + " " + to_string(c->verdict));
@@ -624,7 +657,12 @@ std::string proof_text(const RuleSet& rules, const ProofReport& report) {
     out += fmt::format("graphs     G1 {} edges, G2 {}, G2r {}, G3 {}\n", report.graph_sizes->g1, report.graph_sizes->g2,
                        report.graph_sizes->g2r, report.graph_sizes->g3);
   out += "\n";
-  for (const auto& c : report.conditions) {
+  std::vector<const ConditionResult*> shown;
+  for (const auto& c : report.conditions) shown.push_back(&c);
+  for (const auto& c : report.weaker) shown.push_back(&c);
+  for (std::size_t index = 0; index < shown.size(); ++index) {
+    const ConditionResult& c = *shown[index];
+    if (index == report.conditions.size()) out += "Weaker variants (asked for; not used in the conclusion):\n\n";
     out += fmt::format("{:<62} {}\n", c.name, to_string(c.verdict));
     out += fmt::format("  reading: {}\n", c.reading);
     out += fmt::format("  {}\n", c.summary);
@@ -658,7 +696,7 @@ std::string proof_text(const RuleSet& rules, const ProofReport& report) {
         out += "\n";
       }
     }
-    if (c.failing_count > c.witnesses.size() && c.id != "lemma1")
+    if (c.failing_count > c.witnesses.size() && !c.id.starts_with("lemma1"))
       out += fmt::format("  ({} more failing states; --format json lists them)\n", c.failing_count - c.witnesses.size());
     out += "\n";
   }
@@ -668,8 +706,7 @@ std::string proof_text(const RuleSet& rules, const ProofReport& report) {
 
 json proof_json(const RuleSet& rules, const ProofReport& report) {
   const Layout& L = rules.layout();
-  json conditions = json::array();
-  for (const auto& c : report.conditions) {
+  auto condition_json = [&](const ConditionResult& c) {
     json witnesses = json::array();
     for (const auto& w : c.witnesses) {
       json pics = json::object();
@@ -688,13 +725,17 @@ json proof_json(const RuleSet& rules, const ProofReport& report) {
                {"failing_states_complete", c.failing_states_complete()},
                {"witnesses", witnesses}};
     if (c.evaluated) cj["evaluated"] = to_string(*c.evaluated);
-    conditions.push_back(cj);
-  }
+    return cj;
+  };
+  json conditions = json::array(), weaker = json::array();
+  for (const auto& c : report.conditions) conditions.push_back(condition_json(c));
+  for (const auto& c : report.weaker) weaker.push_back(condition_json(c));
   json j = {{"proven", report.proven},
             {"conclusion", report.conclusion},
             {"lemma2_needed", report.lemma2_needed},
             {"active_not_simplicial", report.active_not_simplicial},
-            {"conditions", conditions}};
+            {"conditions", conditions},
+            {"weaker", weaker}};
   if (report.graph_sizes)
     j["graph_edges"] = {{"G1", report.graph_sizes->g1},
                         {"G2", report.graph_sizes->g2},

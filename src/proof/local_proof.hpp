@@ -44,6 +44,12 @@ inline constexpr std::size_t kMaxListedStates = 100000;
 
 struct ProofOptions {
   int max_witnesses = 3;
+  // Weaker variants, each reported as its own named condition and never used in the
+  // conclusion: Lemma 1 in G1 + G2 + G3 ("lemma1-with-arrivals"); condition 3 with desired
+  // states passable, i.e. acting as the same behaviour would without S_des
+  // ("explore-through-desired").
+  bool lemma1_with_arrivals = false;
+  bool explore_through_desired = false;
 };
 
 struct GraphSizes {
@@ -52,6 +58,7 @@ struct GraphSizes {
 
 struct ProofReport {
   std::vector<ConditionResult> conditions;  // lemma1, lemma2.1, lemma2.2, theorem.1-4
+  std::vector<ConditionResult> weaker;      // the weaker variants asked for (not in the conclusion)
   bool proven = false;
   std::string conclusion;
   bool lemma2_needed = false;
@@ -61,14 +68,17 @@ struct ProofReport {
 };
 
 // Each check on its own (the graphs they need are passed in or walked state by state).
-ConditionResult check_lemma1(const RuleSet& rules, const LocalGraphs& graphs, const ProofOptions& options);
+ConditionResult check_lemma1(const RuleSet& rules, const LocalGraphs& graphs, const ProofOptions& options,
+                             bool with_arrivals = false);
 // Lemma 1 for layouts too large for whole graphs: a state with no edge out of it in G1 + G2
 // (other than a lone desired state) cannot reach the desired states, so finding one shows
 // that Lemma 1 fails; finding none leaves it not checked.
 ConditionResult check_lemma1_dead_ends(const LocalGraphBuilder& builder, const ProofOptions& options);
 ConditionResult check_lemma2_cliques(const RuleSet& rules, const ProofOptions& options);
 ConditionResult check_lemma2_loops(const LocalGraphBuilder& builder, const ProofOptions& options);
-ConditionResult check_exploration(const RuleSet& rules, const ProofOptions& options);
+// `passable`: the weaker variant, where a robot in a desired state moves on with the actions
+// `passable` gives that state (the same behaviour without S_des).
+ConditionResult check_exploration(const RuleSet& rules, const ProofOptions& options, const RuleSet* passable = nullptr);
 ConditionResult check_arrivals(const LocalGraphBuilder& builder, const ProofOptions& options);
 
 // Lemma 2 (1), the search itself: an assignment of states from `candidates` to the robots of
@@ -83,7 +93,7 @@ struct Exploration {
   std::vector<Offset> targets;
   std::vector<Offset> unreached;
 };
-Exploration explore(const RuleSet& rules, State s);
+Exploration explore(const RuleSet& rules, State s, const RuleSet* passable = nullptr);
 
 // Everything: builds the graphs (layouts up to kMaxGraphLinks; beyond that Lemma 1 is
 // reported as not checked) and runs every check.
