@@ -25,6 +25,7 @@ struct ProveArgs {
   std::string import_path;
   std::vector<std::string> weaker;
   int witnesses = 3;
+  std::uint64_t max_failures = 0;
 };
 
 void write_dot(const RuleSet& rules, const std::string& dir, const std::vector<State>& around) {
@@ -60,6 +61,7 @@ void run_prove(const ProveArgs& args, CommandContext& context) {
   if (args.witnesses < 0) throw InputError("--witnesses: must be >= 0");
   proof::ProofOptions options;
   options.max_witnesses = args.witnesses;
+  options.max_failures = args.max_failures;
   for (const auto& w : args.weaker) {
     if (w == "lemma1-with-arrivals" || w == "all") options.lemma1_with_arrivals = true;
     if (w == "explore-through-desired" || w == "all") options.explore_through_desired = true;
@@ -104,6 +106,9 @@ void register_prove_command(CLI::App& app, CommandContext& context) {
                   "explore-through-desired, all")
       ->check(CLI::IsMember({"lemma1-with-arrivals", "explore-through-desired", "all"}))
       ->delimiter(',');
+  cmd->add_option("--max-failures", args->max_failures,
+                  "Stop each check after K failing states (0: never; layouts over 16 links default to 1000)")
+      ->capture_default_str();
   cmd->add_option("--witnesses", args->witnesses, "Witnesses explained per failing condition")->capture_default_str();
   cmd->footer("Exit code: 0 proven (all four theorem conditions hold), 1 not proven, 2 bad input.");
   cmd->callback([args, &context] { run_prove(*args, context); });

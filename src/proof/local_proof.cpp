@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <chrono>
 #include <deque>
 #include <map>
 
@@ -61,9 +62,16 @@ std::string states_text(const std::vector<State>& states, std::size_t limit = 20
   return out;
 }
 
-void note_failing(ConditionResult& r, State s) {
+// Records a failing state; true when the check should stop (options.max_failures reached).
+bool note_failing(ConditionResult& r, State s, const ProofOptions& options) {
   ++r.failing_count;
   if (r.failing_states.size() < kMaxListedStates) r.failing_states.push_back(s);
+  if (options.max_failures && r.failing_count >= options.max_failures) r.stopped_early = true;
+  return r.stopped_early;
+}
+
+std::string lower_bound_note(const ConditionResult& r) {
+  return r.stopped_early ? fmt::format(" (stopped at {} failing states: a lower bound)", r.failing_count) : "";
 }
 
 ConditionResult make(const char* id, const char* name, const char* reading) {
@@ -161,7 +169,7 @@ ConditionResult check_lemma1(const RuleSet& rules, const LocalGraphs& graphs, co
     r.witnesses.push_back(std::move(w));
   }
   for (State s = 1; s <= n; ++s)
-    if (failing[s]) note_failing(r, s);
+    if (failing[s]) note_failing(r, s, ProofOptions{});
   r.verdict = unreachable_desired ? Verdict::fails : Verdict::holds;
   r.summary = unreachable_desired
                   ? fmt::format("{} of the {} desired states cannot be reached from every state ({} states fail)",
@@ -179,7 +187,7 @@ ConditionResult check_lemma1_dead_ends(const LocalGraphBuilder& builder, const P
     const bool lone_desired = rules.desired().size() == 1 && rules.desired()[0] == s;
     if (rules.desired().empty() || lone_desired || builder.has_g1_or_g2_edge(s)) continue;
     ++dead;
-    note_failing(r, s);
+    const bool stop = note_failing(r, s, options);
     if (static_cast<int>(r.witnesses.size()) < options.max_witnesses) {
       Witness w;
       const State d = rules.desired()[0] == s ? rules.desired()[1] : rules.desired()[0];
@@ -191,12 +199,13 @@ ConditionResult check_lemma1_dead_ends(const LocalGraphBuilder& builder, const P
       w.detail = {{"state", s}, {"desired", d}, {"out_edges", 0}};
       r.witnesses.push_back(std::move(w));
     }
+    if (stop) break;
   }
   if (dead) {
     r.verdict = Verdict::fails;
     r.summary = fmt::format("{} states have no edge out of them in G1 + G2 (whole graphs are not built for {} links; "
-                            "dead ends found by a scan of every state{})",
-                            dead, L.size(), dead > kMaxListedStates ? fmt::format(", the first {} listed", kMaxListedStates) : "");
+                            "dead ends found by a scan of the states){}",
+                            dead, L.size(), lower_bound_note(r));
   } else {
     r.verdict = Verdict::not_checked;
     r.summary = fmt::format("layout {} has {} links: whole graphs are built only up to {} links, and no state is a "
@@ -310,8 +319,9 @@ ConditionResult check_lemma2_cliques(const RuleSet& rules, const ProofOptions& o
     }
     return true;
   };
+  bool stop = false;
   if (!candidates.empty()) {
-    for (State b = 1; b <= L.full_mask(); ++b) {
+    for (State b = 1; b <= L.full_mask() && !stop; ++b) {
       if (rules.state_class(b) != StateClass::blocked) continue;
       ++blocked_count;
       bool failed = false;
@@ -319,7 +329,7 @@ ConditionResult check_lemma2_cliques(const RuleSet& rules, const ProofOptions& o
         if (!may_fit(b, clique)) continue;
         auto assignment = clique_assignment(L, b, clique, candidates);
         if (!assignment) continue;
-        if (!failed) note_failing(r, b);
+        if (!failed) stop = note_failing(r, b, options);
         failed = true;
         if (static_cast<int>(r.witnesses.size()) >= options.max_witnesses) break;
         Witness w;
@@ -362,8 +372,9 @@ ConditionResult check_lemma2_cliques(const RuleSet& rules, const ProofOptions& o
     r.summary = fmt::format("none of the {} blocked states has a clique made of simplicial desired states ({})",
                             blocked_count, states_text(candidates));
   else
-    r.summary = fmt::format("{} of the {} blocked states have a clique that simplicial desired states ({}) can form",
-                            r.failing_count, blocked_count, states_text(candidates));
+    r.summary = fmt::format("{} of the {} blocked states checked have a clique that simplicial desired states ({}) can "
+                            "form{}",
+                            r.failing_count, blocked_count, states_text(candidates), lower_bound_note(r));
   return r;
 }
 
@@ -386,7 +397,7 @@ ConditionResult check_lemma2_loops(const LocalGraphBuilder& builder, const Proof
       bool freed = false;
       for (const auto& e : edges) freed = freed || rules.is_active(e.to);
       if (freed) continue;
-      note_failing(r, s);
+      if (note_failing(r, s, options)) a = b = L.size();  // stop both loops
       if (static_cast<int>(r.witnesses.size()) >= options.max_witnesses) continue;
       Witness w;
       std::vector<State> targets;
@@ -415,8 +426,9 @@ ConditionResult check_lemma2_loops(const LocalGraphBuilder& builder, const Proof
   r.verdict = r.failing_count == 0 ? Verdict::holds : Verdict::fails;
   r.summary = r.failing_states.empty()
                   ? fmt::format("all {} static states with two neighbours have a G2r edge to an active state", checked)
-                  : fmt::format("{} of the {} static states with two neighbours have no G2r edge to an active state",
-                                r.failing_count, checked);
+                  : fmt::format("{} of the {} static states with two neighbours checked have no G2r edge to an active "
+                                "state{}",
+                                r.failing_count, checked, lower_bound_note(r));
   return r;
 }
 
@@ -488,8 +500,11 @@ ConditionResult check_exploration(const RuleSet& rules, const ProofOptions& opti
     ++checked;
     const Exploration e = explore(rules, s, passable);
     if (e.unreached.empty()) continue;
-    note_failing(r, s);
-    if (static_cast<int>(r.witnesses.size()) >= options.max_witnesses) continue;
+    const bool stop = note_failing(r, s, options);
+    if (static_cast<int>(r.witnesses.size()) >= options.max_witnesses) {
+      if (stop) break;
+      continue;
+    }
     CellMap map;
     for (auto c : e.targets) map.put(c, '+');
     for (auto c : e.unreached) map.put(c, 'X');
@@ -504,12 +519,14 @@ ConditionResult check_exploration(const RuleSet& rules, const ProofOptions& opti
     w.drawing = map.render();
     w.detail = {{"state", s}, {"unreached", offsets_json(e.unreached)}, {"reached", offsets_json(e.reached)}};
     r.witnesses.push_back(std::move(w));
+    if (stop) break;
   }
   r.verdict = r.failing_states.empty() ? Verdict::holds : Verdict::fails;
   r.summary = r.failing_states.empty()
                   ? fmt::format("all {} active simplicial states reach every open cell around their neighbours", checked)
-                  : fmt::format("{} of the {} active simplicial states cannot reach every open cell around their neighbours",
-                                r.failing_count, checked);
+                  : fmt::format("{} of the {} active simplicial states checked cannot reach every open cell around their "
+                                "neighbours{}",
+                                r.failing_count, checked, lower_bound_note(r));
   return r;
 }
 
@@ -531,8 +548,11 @@ ConditionResult check_arrivals(const LocalGraphBuilder& builder, const ProofOpti
     for (const auto& e : edges)
       if (e.to != L.full_mask() && !rules.is_active(e.to)) bad.push_back(&e);
     if (bad.empty()) continue;
-    note_failing(r, s);
-    if (static_cast<int>(r.witnesses.size()) >= options.max_witnesses) continue;
+    const bool stop = note_failing(r, s, options);
+    if (static_cast<int>(r.witnesses.size()) >= options.max_witnesses) {
+      if (stop) break;
+      continue;
+    }
     Witness w;
     json list = json::array();
     std::string cells;
@@ -547,36 +567,43 @@ ConditionResult check_arrivals(const LocalGraphBuilder& builder, const ProofOpti
                          to_string(rules.state_class(s)), cells);
     w.detail = {{"state", s}, {"class", to_string(rules.state_class(s))}, {"arrivals", list}};
     r.witnesses.push_back(std::move(w));
+    if (stop) break;
   }
   r.verdict = r.failing_states.empty() ? Verdict::holds : Verdict::fails;
   r.summary = r.failing_states.empty()
                   ? fmt::format("every arrival turns each of the {} static states active (or surrounds it)", checked)
-                  : fmt::format("{} of the {} static states can stay static after an arrival", r.failing_count,
-                                checked);
+                  : fmt::format("{} of the {} static states checked can stay static after an arrival{}", r.failing_count,
+                                checked, lower_bound_note(r));
   return r;
 }
 
 // ---------------------------------------------------------------- everything
 
-ProofReport prove(const RuleSet& rules, const ProofOptions& options) {
+ProofReport prove(const RuleSet& rules, const ProofOptions& given) {
   ProofReport report;
   const Layout& L = rules.layout();
+  ProofOptions options = given;
+  if (!options.max_failures && L.size() > kMaxGraphLinks) options.max_failures = kLargeLayoutMaxFailures;
+  auto timed = [](auto&& check) {
+    const auto start = std::chrono::steady_clock::now();
+    ConditionResult r = check();
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return r;
+  };
   const LocalGraphBuilder builder(rules);
-  ConditionResult lemma1;
-  if (L.size() <= kMaxGraphLinks) {
+  ConditionResult lemma1 = timed([&] {
+    if (L.size() > kMaxGraphLinks) return check_lemma1_dead_ends(builder, options);
     const LocalGraphs graphs = build_local_graphs(builder);
     report.graph_sizes = GraphSizes{graphs.g1.edge_count(), graphs.g2.edge_count(), graphs.g2r.edge_count(),
                                     graphs.g3.edge_count()};
-    lemma1 = check_lemma1(rules, graphs, options);
-  } else {
-    lemma1 = check_lemma1_dead_ends(builder, options);
-  }
+    return check_lemma1(rules, graphs, options);
+  });
   for (State s = 1; s <= L.full_mask(); ++s)
     if (rules.is_active(s) && !is_simplicial(L, s)) report.active_not_simplicial.push_back(s);
   report.lemma2_needed = !report.active_not_simplicial.empty();
 
-  ConditionResult l21 = check_lemma2_cliques(rules, options);
-  ConditionResult l22 = check_lemma2_loops(builder, options);
+  ConditionResult l21 = timed([&] { return check_lemma2_cliques(rules, options); });
+  ConditionResult l22 = timed([&] { return check_lemma2_loops(builder, options); });
   if (!report.lemma2_needed) {
     for (auto* c : {&l21, &l22}) {
       c->evaluated = c->verdict;
@@ -597,8 +624,8 @@ ProofReport prove(const RuleSet& rules, const ProofOptions& options) {
     t2.summary = fmt::format("{} active states are not simplicial; Lemma 2 (1) {}, Lemma 2 (2) {}",
                              report.active_not_simplicial.size(), to_string(l21.verdict), to_string(l22.verdict));
   }
-  ConditionResult t3 = check_exploration(rules, options);
-  ConditionResult t4 = check_arrivals(builder, options);
+  ConditionResult t3 = timed([&] { return check_exploration(rules, options); });
+  ConditionResult t4 = timed([&] { return check_arrivals(builder, options); });
 
   report.conditions = {lemma1, l21, l22, t1, t2, t3, t4};
   if (options.lemma1_with_arrivals) {
@@ -723,6 +750,8 @@ json proof_json(const RuleSet& rules, const ProofReport& report) {
                {"failing_states", c.failing_states},
                {"failing_count", c.failing_count},
                {"failing_states_complete", c.failing_states_complete()},
+               {"stopped_early", c.stopped_early},
+               {"seconds", c.seconds},
                {"witnesses", witnesses}};
     if (c.evaluated) cj["evaluated"] = to_string(*c.evaluated);
     return cj;

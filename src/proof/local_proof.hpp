@@ -35,7 +35,10 @@ struct ConditionResult {
   std::string summary;
   std::vector<State> failing_states;  // every failing state, up to kMaxListedStates
   std::uint64_t failing_count = 0;    // all of them
-  bool failing_states_complete() const { return failing_count == failing_states.size(); }
+  bool failing_states_complete() const { return failing_count == failing_states.size() && !stopped_early; }
+  // True when the check stopped at ProofOptions::max_failures: failing_count is a lower bound.
+  bool stopped_early = false;
+  double seconds = 0;  // time the check took
   std::vector<Witness> witnesses;     // the first few, explained
 };
 
@@ -50,7 +53,12 @@ struct ProofOptions {
   // ("explore-through-desired").
   bool lemma1_with_arrivals = false;
   bool explore_through_desired = false;
+  // Stop a check after this many failing states (0: never). A failure found is a failure;
+  // only the count becomes a lower bound. prove() uses kLargeLayoutMaxFailures for layouts
+  // beyond kMaxGraphLinks when this is 0.
+  std::uint64_t max_failures = 0;
 };
+inline constexpr std::uint64_t kLargeLayoutMaxFailures = 1000;
 
 struct GraphSizes {
   std::size_t g1 = 0, g2 = 0, g2r = 0, g3 = 0;

@@ -1,0 +1,93 @@
+// `swarmform verify` on the bundled patterns under all five presets, through the real
+// binary; the proof columns must match the table in docs/proof.md.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_runner.hpp"
+
+using swarmform::testing::run_cli;
+using swarmform::testing::slurp;
+using swarmform::testing::source_path;
+
+namespace {
+
+std::string trim(const std::string& s) {
+  const auto a = s.find_first_not_of(' '), b = s.find_last_not_of(' ');
+  return a == std::string::npos ? "" : s.substr(a, b - a + 1);
+}
+
+// Rows "| pattern | behaviour | L1 | ... | T4 | proven | unique | verify |" of docs/proof.md.
+std::map<std::pair<std::string, std::string>, std::vector<std::string>> docs_table() {
+  std::map<std::pair<std::string, std::string>, std::vector<std::string>> rows;
+  std::istringstream in(slurp(source_path("docs/proof.md")));
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("| ", 0) != 0) continue;
+    std::vector<std::string> cells;
+    std::size_t start = 1;
+    while (true) {
+      const auto bar = line.find('|', start);
+      if (bar == std::string::npos) break;
+      cells.push_back(trim(line.substr(start, bar - start)));
+      start = bar + 1;
+    }
+    if (cells.size() == 12 && cells[0] != "pattern") rows[{cells[0], cells[1]}] = cells;
+  }
+  return rows;
+}
+
+std::string short_verdict(const nlohmann::json& c) {
+  const std::string v = c["verdict"];
+  std::string out = v == "holds" ? "holds" : v == "fails" ? "FAILS" : v == "not needed" ? "n/n" : "n/c";
+  const std::string id = c["id"];
+  if (v == "fails" && id != "theorem.1" && id != "theorem.2") out += " (" + std::to_string(c["failing_count"].get<std::uint64_t>()) + ")";
+  return out;
+}
+
+}  // namespace
+
+TEST(CliVerify, BundledPatternsUnderEveryPresetMatchDocs) {
+  const auto table = docs_table();
+  for (const char* pattern : {"triangle4", "triangle9", "hexagon"}) {
+    for (const char* preset : {"baseline", "alt1", "alt2", "alt3", "alt4"}) {
+      std::string cmd = "verify patterns/";
+      cmd += pattern;
+      cmd += ".txt --format json --variant ";
+      cmd += preset;
+      const auto r = run_cli(cmd);
+      ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 1) << cmd << ": " << r.err;
+      const auto j = nlohmann::json::parse(r.out);
+      // One verdict: 0 exactly when proven and unique.
+      const bool verified = j["proof"]["proven"].get<bool>() && j["uniqueness"]["available"].get<bool>() &&
+                            j["uniqueness"]["unique"].get<bool>();
+      EXPECT_EQ(j["verified"].get<bool>(), verified) << cmd;
+      EXPECT_EQ(r.exit_code, verified ? 0 : 1) << cmd;
+      const auto row = table.find({pattern, preset});
+      ASSERT_NE(row, table.end()) << "docs/proof.md has no row for " << pattern << " " << preset;
+      const auto& conditions = j["proof"]["conditions"];
+      ASSERT_EQ(conditions.size(), 7u);
+      for (std::size_t i = 0; i < 7; ++i)
+        EXPECT_EQ(row->second[2 + i], short_verdict(conditions[i])) << pattern << " " << preset << " " << conditions[i]["id"];
+      EXPECT_EQ(row->second[9], j["proof"]["proven"].get<bool>() ? "yes" : "no");
+      EXPECT_EQ(row->second[11], std::to_string(r.exit_code)) << pattern << " " << preset;
+    }
+  }
+}
+
+TEST(CliVerify, TextHasOneVerdictLine) {
+  const auto r = run_cli("verify triangle4");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.out.find("\nproof\n"), std::string::npos);
+  EXPECT_NE(r.out.find("\nuniqueness "), std::string::npos);
+  EXPECT_NE(r.out.find("\nverdict    NOT VERIFIED"), std::string::npos);
+}
+
+TEST(CliVerify, BadInputExitsTwo) {
+  EXPECT_EQ(run_cli("verify no/such/pattern.txt").exit_code, 2);
+  EXPECT_EQ(run_cli("verify triangle4 --variant nope").exit_code, 2);
+  EXPECT_EQ(run_cli("verify triangle4 --import /x --variant alt1").exit_code, 2);
+}
