@@ -239,6 +239,24 @@ TEST(ProofGraphs, UnseenCellsMatter) {
   EXPECT_TRUE(found);
 }
 
+// Hexagon under alt3: the desired state 20 (SE+SW) is entered in G2 from 28 (S, SE, SW)
+// only when the S neighbour is in the exempt state 162 (N, E, W) and keeps its alt2 moves.
+TEST(ProofGraphs, HexagonAlt3ReachesTwentyOnlyThroughTheExemptState) {
+  for (bool exempt_none : {false, true}) {
+    const Layout l = Layout::moore();
+    Behaviour b = Behaviour::from_preset("alt3");
+    if (exempt_none) b.exempt = std::vector<State>{};
+    const RuleSet rules(l, ActionSpace::moore(), parse_pattern_text(kHexagon, "t", l).pattern.desired_states(l), b);
+    const LocalGraphBuilder builder(rules);
+    std::vector<Edge> edges;
+    builder.g2_edges(28, edges);
+    bool into20 = false;
+    for (const auto& e : edges) into20 = into20 || (e.to == 20 && e.link == l.link_of({0, -1}));
+    EXPECT_EQ(into20, !exempt_none);
+    EXPECT_EQ(rules.actions_of(162) != 0, !exempt_none);
+  }
+}
+
 TEST(ProofGraphs, Moore2NeighbourActionsAgreeWithBruteForceOnSomeStates) {
   const Layout L = Layout::moore(2);
   const RuleSet rules(L, ActionSpace::for_layout(L), {}, Behaviour::from_preset("alt4"));
