@@ -185,7 +185,14 @@ TEST(ProofConditions, Lemma2LoopsFailsWhenEveryStepAroundLandsStatic) {
     if (x.detail["state"] == 136) w = &x;
   ASSERT_NE(w, nullptr);
   std::vector<State> targets;
-  for (const auto& e : w->detail["g2r_edges"]) targets.push_back(e["to"]);
+  for (const auto& e : w->detail["g2r_edges"]) {
+    targets.push_back(e["to"]);
+    // The example neighbour state sees the observer at its own opposite side and may act.
+    const State t = e["neighbour_state"];
+    const Offset o{e["neighbour"][0], e["neighbour"][1]};
+    EXPECT_TRUE(t & kMoore.bit(kMoore.link_of(-o)));
+    EXPECT_NE(rules.actions_of(t), 0u);
+  }
   std::sort(targets.begin(), targets.end());
   EXPECT_EQ(targets, (std::vector<State>{9, 10, 40, 72, 130, 132, 144, 160}));
 }

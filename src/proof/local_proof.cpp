@@ -407,7 +407,8 @@ ConditionResult check_lemma2_loops(const LocalGraphBuilder& builder, const Proof
         list.push_back({{"to", e.to},
                         {"class", to_string(rules.state_class(e.to))},
                         {"neighbour", offset_json(L.offset(e.link))},
-                        {"action", rules.actions().label(e.action)}});
+                        {"action", rules.actions().label(e.action)},
+                        {"neighbour_state", builder.neighbour_actions().example_state(rules, s, e.link, e.action)}});
       }
       std::sort(targets.begin(), targets.end());
       targets.erase(std::unique(targets.begin(), targets.end()), targets.end());

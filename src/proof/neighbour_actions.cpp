@@ -94,3 +94,33 @@ std::vector<Offset> NeighbourActions::unseen_cells(int link) const {
 }
 
 }  // namespace swarmform::proof
+
+namespace swarmform::proof {
+
+State NeighbourActions::example_state(const RuleSet& rules, State s, int link, int action) const {
+  const Layout& L = layout_;
+  const Offset o = L.offset(link);
+  State known = 0;
+  std::vector<State> free_bits;
+  for (int l = 0; l < L.size(); ++l) {
+    const Offset cell = o + L.offset(l);
+    if (cell == Offset{0, 0}) {
+      known |= L.bit(l);
+      continue;
+    }
+    const int q = L.link_of(cell);
+    if (q < 0)
+      free_bits.push_back(L.bit(l));
+    else if (s & L.bit(q))
+      known |= L.bit(l);
+  }
+  for (std::uint64_t m = 0; m < (std::uint64_t{1} << free_bits.size()); ++m) {
+    State t = known;
+    for (std::size_t i = 0; i < free_bits.size(); ++i)
+      if (m >> i & 1) t |= free_bits[i];
+    if (rules.actions_of(t) >> action & 1) return t;
+  }
+  return 0;
+}
+
+}  // namespace swarmform::proof

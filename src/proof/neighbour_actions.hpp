@@ -24,6 +24,9 @@ class NeighbourActions {
 
   // Observer links that the neighbour on `link` also senses (its other neighbours as j sees them).
   State shared_links(int link) const { return views_[link].shared; }
+  // One state of the neighbour on `link` (consistent with s as above) that allows `action`,
+  // found by trying the unseen cells explicitly; 0 when there is none. For witnesses.
+  State example_state(const RuleSet& rules, State s, int link, int action) const;
   // Cells (offsets from the neighbour) that the neighbour senses and the observer does not.
   std::vector<Offset> unseen_cells(int link) const;
 
