@@ -2,6 +2,7 @@
 """The pattern x behaviour x condition table of docs/proof.md, from `swarmform verify --format json`.
 
 usage: scripts/proof-table.py [BIN] [PATTERN ...]   (defaults: build/swarmform, every patterns/*.txt)
+Each uniqueness search is stopped after UNIQUE_SECONDS (environment, default 60).
 """
 import glob
 import json
@@ -22,7 +23,8 @@ def main():
     for path in patterns:
         name = os.path.splitext(os.path.basename(path))[0]
         for preset in PRESETS:
-            run = subprocess.run([binary, "verify", path, "--variant", preset, "--format", "json"],
+            run = subprocess.run([binary, "verify", path, "--variant", preset, "--format", "json",
+                                  "--unique-seconds", os.environ.get("UNIQUE_SECONDS", "60")],
                                  capture_output=True, text=True)
             if run.returncode not in (0, 1):
                 sys.exit(f"{path} {preset}: exit {run.returncode}: {run.stderr}")
@@ -37,7 +39,15 @@ def main():
                     text += f" ({c['failing_count']})"
                 cells.append(text)
             u = j["uniqueness"]
-            unique = ("yes" if u["unique"] else f"no: {u['outcome']} ({u['count']})") if u["available"] else "n/c"
+            if not u["available"]:
+                unique = "n/c"
+            elif not u["complete"]:
+                others = u["count"] - (1 if u["desired_found"] else 0)
+                unique = f"no: {others}+ others (search stopped)" if others else "n/c (search stopped)"
+            elif u["unique"]:
+                unique = "yes"
+            else:
+                unique = f"no: {u['outcome']} ({u['count']})"
             print(f"| {name} | {preset} | " + " | ".join(cells) +
                   f" | {'yes' if j['proof']['proven'] else 'no'} | {unique} | {run.returncode} |")
 

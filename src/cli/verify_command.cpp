@@ -27,10 +27,13 @@ struct VerifyArgs {
   std::string format = "text";
   bool details = false;
   int examples = 5;
+  int threads = 1;
+  double unique_seconds = 0;
 };
 
 struct Uniqueness {
   bool available = false;
+  bool complete = true;
   bool unique = false;
   std::string outcome;
   std::uint64_t count = 0;
@@ -38,20 +41,32 @@ struct Uniqueness {
   std::vector<std::string> counter_examples;  // ASCII art of the other all-static arrangements
 };
 
-Uniqueness uniqueness_of(const RuleSet& rules, const Pattern& desired, int examples) {
+Uniqueness uniqueness_of(const RuleSet& rules, const Pattern& desired, const VerifyArgs& args) {
   Uniqueness u;
+  const int examples = args.examples;
 #if SWARMFORM_HAVE_UNIQUE
-  const UniqueSearchOptions options{};
+  UniqueSearchOptions options{};
+  options.threads = args.threads;
+  options.max_seconds = args.unique_seconds;
   const UniqueSearchResult r = check_uniqueness(rules, desired, options);
   u.available = true;
-  u.unique = r.outcome == UniqueOutcome::desired_unique;
+  u.complete = r.complete;
+  // A search stopped early proves nothing unique; a counter-example found is still certain.
+  u.unique = r.complete && r.outcome == UniqueOutcome::desired_unique;
   u.outcome = to_string(r.outcome);
+  const std::uint64_t others = r.count - (r.desired_found ? 1 : 0);
+  if (!r.complete && others > 0)
+    u.outcome = fmt::format("not unique: the search stopped after {:.1f} s, but {} other all-static arrangements were "
+                            "already found",
+                            r.seconds, others);
+  else if (!r.complete)
+    u.outcome = fmt::format("not decided: the search stopped after {:.1f} s with no other arrangement found", r.seconds);
   u.count = r.count;
   u.desired_found = r.desired_found;
   for (const auto& p : r.arrangements)
     if (!(p == desired) && static_cast<int>(u.counter_examples.size()) < examples) u.counter_examples.push_back(p.ascii());
 #else
-  (void)rules, (void)desired, (void)examples;
+  (void)rules, (void)desired, (void)examples, (void)args;
   u.outcome = "not checked: the uniqueness search (src/unique) is not part of this build";
 #endif
   return u;
@@ -74,8 +89,10 @@ void run_verify(const VerifyArgs& args, CommandContext& context) {
   const PatternFile pattern = load_pattern(args.pattern, layout);
   const RuleSet rules = rules_or_import(args.rules, args.import_path, pattern.pattern);
   if (args.examples < 0) throw InputError("--examples: must be >= 0");
+  if (args.threads < 1) throw InputError("--threads: must be >= 1");
+  if (args.unique_seconds < 0) throw InputError("--unique-seconds: must be >= 0");
   const proof::ProofReport report = proof::prove(rules);
-  const Uniqueness u = uniqueness_of(rules, pattern.pattern, args.examples);
+  const Uniqueness u = uniqueness_of(rules, pattern.pattern, args);
   const bool verified = report.proven && u.available && u.unique;
 
   std::size_t active = 0, blocked = 0;
@@ -97,6 +114,7 @@ void run_verify(const VerifyArgs& args, CommandContext& context) {
 
   if (args.format == "json") {
     nlohmann::json uj = {{"available", u.available},
+                         {"complete", u.complete},
                          {"outcome", u.outcome},
                          {"unique", u.unique},
                          {"count", u.count},
@@ -152,6 +170,10 @@ void register_verify_command(CLI::App& app, CommandContext& context) {
       ->capture_default_str();
   cmd->add_flag("--details", args->details, "Print the whole proof with its witnesses (as `swarmform prove`)");
   cmd->add_option("--examples", args->examples, "Counter-example arrangements shown")->capture_default_str();
+  cmd->add_option("--threads", args->threads, "Threads for the uniqueness search")->capture_default_str();
+  cmd->add_option("--unique-seconds", args->unique_seconds,
+                  "Stop the uniqueness search after this long (0: never); a stopped search verifies nothing")
+      ->capture_default_str();
   cmd->footer("Exit code: 0 proven and unique, 1 not, 2 bad input.");
   cmd->callback([args, &context] { run_verify(*args, context); });
 }
