@@ -86,8 +86,45 @@ TEST(CliVerify, TextHasOneVerdictLine) {
   EXPECT_NE(r.out.find("\nverdict    NOT VERIFIED"), std::string::npos);
 }
 
+TEST(CliVerify, ProvenAndUniqueExitsZero) {
+  // The square4 table of test_cli_prove.cpp (every non-desired state may step onto any empty
+  // cell): proven, and S_static = the four desired states (+ 255, impossible with 4 robots).
+  const auto dir = swarmform::testing::temp_dir("verify-import");
+  const auto path = dir / "all_moves.txt";
+  {
+    std::ofstream out(path);
+    for (int s = 1; s < 255; ++s) {
+      if (s == 56 || s == 14 || s == 224 || s == 131) continue;
+      out << s;
+      for (int a = 0; a < 8; ++a)
+        if (!(s >> (7 - a) & 1)) out << ' ' << a;
+      out << '\n';
+    }
+  }
+  std::string cmd = "verify square4 --format json --import ";
+  cmd += path.string();
+  const auto r = run_cli(cmd);
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["verified"].get<bool>());
+  EXPECT_TRUE(j["uniqueness"]["unique"].get<bool>());
+  EXPECT_EQ(j["uniqueness"]["count"], 1);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CliVerify, AStoppedUniquenessSearchVerifiesNothing) {
+  const auto r = run_cli("verify triangle25 --variant alt3 --unique-seconds 0.2 --format json");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_FALSE(j["uniqueness"]["unique"].get<bool>());
+  if (!j["uniqueness"]["complete"].get<bool>()) {
+    EXPECT_EQ(j["uniqueness"]["outcome"].get<std::string>().rfind("not ", 0), 0u);
+  }
+}
+
 TEST(CliVerify, BadInputExitsTwo) {
   EXPECT_EQ(run_cli("verify no/such/pattern.txt").exit_code, 2);
   EXPECT_EQ(run_cli("verify triangle4 --variant nope").exit_code, 2);
   EXPECT_EQ(run_cli("verify triangle4 --import /x --variant alt1").exit_code, 2);
+  EXPECT_EQ(run_cli("verify triangle4 --threads 0").exit_code, 2);
 }
