@@ -13,5 +13,7 @@ void register_rules_command(CLI::App& app, CommandContext& context);
 void register_prove_command(CLI::App& app, CommandContext& context);
 void register_verify_command(CLI::App& app, CommandContext& context);
 void register_unique_command(CLI::App& app, CommandContext& context);
+void register_grid_command(CLI::App& app, CommandContext& context);
+void register_sim_command(CLI::App& app, CommandContext& context);
 
 }  // namespace swarmform::cli

@@ -17,6 +17,8 @@ int main(int argc, char** argv) {
   cli::register_prove_command(app, context);
   cli::register_verify_command(app, context);
   cli::register_unique_command(app, context);
+  cli::register_grid_command(app, context);
+  cli::register_sim_command(app, context);
 
   try {
     app.parse(argc, argv);
