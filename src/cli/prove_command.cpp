@@ -10,6 +10,7 @@
 #include "core/error.hpp"
 #include "proof/dot_export.hpp"
 #include "proof/local_proof.hpp"
+#include "proof/proof_output.hpp"
 #include "report/json_common.hpp"
 
 namespace swarmform::cli {

@@ -7,6 +7,7 @@
 #include "cli/imported_rules.hpp"
 #include "core/error.hpp"
 #include "proof/local_proof.hpp"
+#include "proof/proof_output.hpp"
 #include "report/json_common.hpp"
 
 #if __has_include("unique/uniqueness.hpp")

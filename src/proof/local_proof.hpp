@@ -107,7 +107,4 @@ Exploration explore(const RuleSet& rules, State s, const RuleSet* passable = nul
 // reported as not checked) and runs every check.
 ProofReport prove(const RuleSet& rules, const ProofOptions& options = {});
 
-std::string proof_text(const RuleSet& rules, const ProofReport& report);
-nlohmann::json proof_json(const RuleSet& rules, const ProofReport& report);
-
 }  // namespace swarmform::proof
