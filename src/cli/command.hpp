@@ -10,6 +10,8 @@ struct CommandContext {
 };
 
 void register_rules_command(CLI::App& app, CommandContext& context);
+void register_prove_command(CLI::App& app, CommandContext& context);
+void register_verify_command(CLI::App& app, CommandContext& context);
 void register_unique_command(CLI::App& app, CommandContext& context);
 void register_grid_command(CLI::App& app, CommandContext& context);
 void register_sim_command(CLI::App& app, CommandContext& context);

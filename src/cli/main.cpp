@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   cli::CommandContext context;
   cli::register_rules_command(app, context);
+  cli::register_prove_command(app, context);
+  cli::register_verify_command(app, context);
   cli::register_unique_command(app, context);
   cli::register_grid_command(app, context);
   cli::register_sim_command(app, context);
