@@ -3,14 +3,11 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
-
+#include "proof/local_proof.hpp"
+#include "proof/proof_output.hpp"
 #include "report/json_common.hpp"
 #include "report/rules_summary.hpp"
 #include "report/run_directory.hpp"
-#if __has_include("proof/local_proof.hpp")
-#include "proof/local_proof.hpp"
-#define SWARMFORM_REPORT_HAS_PROOF 1
-#endif
 #include "unique/static_set.hpp"
 #include "unique/unique_report.hpp"
 #include "unique/uniqueness.hpp"
@@ -26,7 +23,6 @@ ReportInput pattern_report_input(const RuleSet& rules, const Pattern& pattern, c
   ro.table_limit = options.table_limit;
   in.rules.data = rules_summary_json(rules, &pattern, ro);
   if (!options.pattern_file.empty()) in.rules.data["pattern_file"] = options.pattern_file;
-#ifdef SWARMFORM_REPORT_HAS_PROOF
   if (options.run_proof) try {
     const proof::ProofReport report = proof::prove(rules);
     in.proof.data = proof::proof_json(rules, report);
@@ -37,9 +33,6 @@ ReportInput pattern_report_input(const RuleSet& rules, const Pattern& pattern, c
   } else {
     in.proof.unavailable = "proof not run (--skip proof)";
   }
-#else
-  in.proof.unavailable = "proof checker not available in this build";
-#endif
   if (options.run_unique) try {
     const StaticSet statics = StaticSet::from_rules(rules);
     UniqueSearchOptions uo;
