@@ -6,8 +6,11 @@
 #include <fstream>
 #include <regex>
 
+#include <fmt/format.h>
+
 #include "cli_runner.hpp"
 #include "core/pattern_file.hpp"
+#include "proof/local_proof.hpp"
 #include "report/html_page.hpp"
 #include "report/json_figures.hpp"
 #include "report/report_builder.hpp"
@@ -281,4 +284,20 @@ TEST(ReportCli, WritesThePageAndRejectsBadInput) {
   ASSERT_EQ(run_cli("report triangle4 --proof-json " + (dir / "proof.json").string() + " --out " + out).exit_code, 0);
   EXPECT_NE(slurp(out).find("data-condition=\"lemma1\" data-status=\"fails\""), std::string::npos);
   std::filesystem::remove_all(dir);
+}
+
+TEST(ReportPage, ProofTableHoldsEveryConditionOfTheProofChecker) {
+  const Layout moore = Layout::moore();
+  auto file = load_pattern_file(source_path("patterns/triangle9.txt"), moore);
+  for (const char* variant : {"baseline", "alt3"}) {
+    RuleSet rules(moore, ActionSpace::for_layout(moore), file.pattern.desired_states(moore), Behaviour::from_preset(variant));
+    const auto report = proof::prove(rules);
+    const auto html = pattern_report("triangle9", variant);
+    EXPECT_NE(html.find(fmt::format("data-conditions=\"{}\"", report.conditions.size())), std::string::npos);
+    for (const auto& c : report.conditions)
+      EXPECT_NE(html.find(fmt::format("data-condition=\"{}\" data-status=\"{}\"", c.id, proof::to_string(c.verdict))),
+                std::string::npos)
+          << variant << " " << c.id;
+    EXPECT_EQ(page_data(html)["proof"]["proven"], report.proven);
+  }
 }
