@@ -1,6 +1,7 @@
 // A grid/sim run directory: configuration, the summary table, the figures and the trials.
 #include <algorithm>
 #include <charconv>
+#include <filesystem>
 
 #include <fmt/format.h>
 
@@ -76,8 +77,22 @@ std::vector<double> measure_values(const json& trials, const std::string& measur
 std::string run_block(const json& run, std::size_t n) {
   const std::string sfx = n == 0 ? std::string() : fmt::format("-{}", n + 1);
   const json& m = run["manifest"];
-  std::string out = fmt::format("<section id=\"run{}\" class=\"run\">\n<h2>Run: swarmform {}</h2>\n", sfx,
-                                html_escape(m.value("command", std::string("?"))));
+  // The behaviour the batch ran under, where the configuration names it (grid: rules.behaviour,
+  // sim: sim.variant), and the directory name: tells several runs apart.
+  std::string label;
+  if (m.contains("configuration") && m["configuration"].is_object()) {
+    const json& c = m["configuration"];
+    if (c.contains("rules") && c["rules"].is_object() && c["rules"].contains("behaviour") &&
+        c["rules"]["behaviour"].is_object())
+      label = c["rules"]["behaviour"].value("label", std::string());
+    else if (c.contains("sim") && c["sim"].is_object() && c["sim"].contains("variant") && c["sim"]["variant"].is_string())
+      label = c["sim"]["variant"].get<std::string>();
+  }
+  const std::string dir_name = std::filesystem::path(run.value("dir", std::string())).filename().string();
+  std::string out = fmt::format("<section id=\"run{}\" class=\"run\">\n<h2>Run: swarmform {}{}{}</h2>\n", sfx,
+                                html_escape(m.value("command", std::string("?"))),
+                                label.empty() ? std::string() : " (" + html_escape(label) + ")",
+                                dir_name.empty() ? std::string() : ", " + html_escape(dir_name));
   out += fmt::format("<p>Run directory <code>{}</code>: <code>swarmform {}</code>, {} trials, master seed {}.</p>\n",
                      html_escape(run.value("dir", std::string())), html_escape(m.value("command", std::string("?"))),
                      m.value("trials", 0), m.contains("master_seed") ? m["master_seed"].dump() : "?");
