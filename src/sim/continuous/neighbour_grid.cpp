@@ -38,8 +38,8 @@ void NeighbourGrid::build(const std::vector<Vec2>& points, double cell_size, boo
   }
   for (std::size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
   order_.resize(points.size());
-  std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
-  for (std::size_t i = 0; i < points.size(); ++i) order_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+  fill_.assign(start_.begin(), start_.end() - 1);
+  for (std::size_t i = 0; i < points.size(); ++i) order_[fill_[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
   sorted_.resize(points.size());
   for (std::size_t k = 0; k < points.size(); ++k) sorted_[k] = points[order_[k]];
 }

@@ -103,6 +103,7 @@ class NeighbourGrid {
   std::vector<std::uint32_t> start_;  // per cell, into order_ (size cells + 1)
   std::vector<std::uint32_t> order_;  // point indices sorted by cell
   std::vector<std::uint32_t> cell_of_;
+  std::vector<std::uint32_t> fill_;  // build's scratch, kept to avoid reallocating
   std::vector<Vec2> sorted_;  // points in order_ order
 };
 

@@ -30,12 +30,13 @@ double one_minus_exp_over_x(double x) {
 
 }  // namespace
 
+double World::decay_of(double tau) const { return tau * one_minus_exp_over_x(k_v_ * tau); }
+
 Vec2 World::position_at(std::size_t i, double t) const {
   const Motion& m = motion_[i];
   const double tau = t - m.t0;
   if (tau == 0) return m.p0;
-  const double decay = tau * one_minus_exp_over_x(k_v_ * tau);  // (1 - e^{-k tau}) / k
-  return m.p0 + tau * m.command + decay * (m.v0 - m.command);
+  return position_with(m, tau, decay_of(tau));
 }
 
 Vec2 World::velocity_at(std::size_t i, double t) const {
@@ -55,9 +56,16 @@ void World::set_command(std::size_t i, double t, Vec2 v_cmd, bool acting) {
 
 void World::rebase(double t) {
   indexed_.resize(motion_.size());
+  // Most robots have not ticked since the last rebase: their segments start together, so
+  // the decay factors are computed once per distinct start (same arithmetic: bit-equal).
+  const double tau_indexed = t - index_time_;
+  const double decay_indexed = decay_of(tau_indexed), exp_indexed = std::exp(-k_v_ * tau_indexed);
   for (std::size_t i = 0; i < motion_.size(); ++i) {
     Motion& m = motion_[i];
-    const Vec2 p = position_at(i, t), v = velocity_at(i, t);
+    const bool shared = m.t0 == index_time_;
+    const double tau = t - m.t0;
+    const Vec2 p = tau == 0 ? m.p0 : position_with(m, tau, shared ? decay_indexed : decay_of(tau));
+    const Vec2 v = m.command + (shared ? exp_indexed : std::exp(-k_v_ * tau)) * (m.v0 - m.command);
     m.t0 = t;
     m.p0 = p;
     m.v0 = v;

@@ -52,10 +52,15 @@ class World {
     const double drift = 2 * v_max_ * (t - index_time_);
     const double coarse = r + drift;
     const Vec2 pi = indexed_[i];
+    // Robots that have not ticked since the index was built share one segment start, so
+    // their decay factor is computed once (the same arithmetic as position_at: bit-equal).
+    const double tau_indexed = t - index_time_;
+    const double decay_indexed = decay_of(tau_indexed);
     grid_.for_each_candidate_point(pi, coarse, indexed_, [&](std::uint32_t j, Vec2 pj) {
       if (j == i) return;
       if (norm2(pj - pi) > coarse * coarse) return;
-      const Vec2 d = position_at(j, t) - p;
+      const Motion& m = motion_[j];
+      const Vec2 d = (m.t0 == index_time_ ? position_with(m, tau_indexed, decay_indexed) : position_at(j, t)) - p;
       if (norm2(d) <= r * r) f(static_cast<std::size_t>(j), d);
     });
   }
@@ -73,6 +78,13 @@ class World {
     double t0 = 0;
     Vec2 p0, v0, command;
   };
+  // (1 - e^{-k_v tau}) / k_v.
+  double decay_of(double tau) const;
+  // The position tau after the segment start, given decay_of(tau).
+  static Vec2 position_with(const Motion& m, double tau, double decay) {
+    if (tau == 0) return m.p0;
+    return m.p0 + tau * m.command + decay * (m.v0 - m.command);
+  }
   std::vector<Motion> motion_;
   std::vector<unsigned char> acting_;
   std::vector<Vec2> indexed_;
