@@ -28,24 +28,6 @@ std::vector<std::unique_ptr<Controller>> pattern_controllers(const SimConfig& c,
   return out;
 }
 
-// Union-find over robot indices, for the connectivity of the sensing graph.
-struct Components {
-  std::vector<std::uint32_t> parent;
-  std::size_t count;
-  explicit Components(std::size_t n) : parent(n), count(n) { std::iota(parent.begin(), parent.end(), 0u); }
-  std::uint32_t find(std::uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void join(std::uint32_t a, std::uint32_t b) {
-    a = find(a);
-    b = find(b);
-    if (a == b) return;
-    parent[a > b ? a : b] = a > b ? b : a;
-    --count;
-  }
-};
-
 }  // namespace
 
 Simulation::Simulation(const SimConfig& config, std::shared_ptr<const RuleSet> rules, std::vector<Vec2> start,
@@ -106,16 +88,21 @@ void Simulation::world_step(double t) {
   now_ = t;
   world_.rebase(t);
   // Smallest distance, collisions and the sensing graph's components in one pass over the
-  // pairs within sensing range.
-  Components components(world_.size());
-  double nearest = std::numeric_limits<double>::infinity();
-  world_.for_each_pair_within(config_.rho_sensor, [&](std::size_t i, std::size_t j, double d) {
-    nearest = std::min(nearest, d);
-    components.join(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j));
+  // pairs within sensing range. The square root is taken of the smallest squared distance
+  // only (sqrt is monotone and correctly rounded: the same value as the smallest root).
+  // Once the outcome is decided (runs that go on past their end) the components cannot
+  // change it, so they are not computed.
+  const bool decided = stats_.outcome != SimOutcome::running;
+  if (!decided) components_.reset(world_.size());
+  double nearest2 = std::numeric_limits<double>::infinity();
+  world_.for_each_pair_within_squared(config_.rho_sensor, [&](std::size_t i, std::size_t j, double d2) {
+    nearest2 = std::min(nearest2, d2);
+    if (!decided) components_.join(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j));
   });
+  const double nearest = std::sqrt(nearest2);
   stats_.min_distance = std::min(stats_.min_distance, nearest);
   if (nearest < config_.collision_radius) end(SimOutcome::collision, t);
-  if (components.count > 1) end(SimOutcome::separated, t);
+  if (!decided && components_.count > 1) end(SimOutcome::separated, t);
   if (stats_.outcome == SimOutcome::running) {
     if (formed_now()) {
       if (formed_since_ < 0) formed_since_ = t;

@@ -98,6 +98,29 @@ class Simulation {
   bool ended_ = false;
   SimStats stats_;
   SensorReading reading_;  // reused by every tick
+  // Union-find over robot indices, for the connectivity of the sensing graph (storage
+  // reused by every world step).
+  struct Components {
+    std::vector<std::uint32_t> parent;
+    std::size_t count = 0;
+    void reset(std::size_t n) {
+      parent.resize(n);
+      for (std::size_t i = 0; i < n; ++i) parent[i] = static_cast<std::uint32_t>(i);
+      count = n;
+    }
+    std::uint32_t find(std::uint32_t x) {
+      while (parent[x] != x) x = parent[x] = parent[parent[x]];
+      return x;
+    }
+    void join(std::uint32_t a, std::uint32_t b) {
+      a = find(a);
+      b = find(b);
+      if (a == b) return;
+      parent[a > b ? a : b] = a > b ? b : a;
+      --count;
+    }
+  };
+  Components components_;
   std::function<void(const SimFrame&)> frame_sink_;
 };
 

@@ -64,6 +64,14 @@ class World {
       if (norm2(d) <= r * r) f(static_cast<std::size_t>(j), d);
     });
   }
+  // Calls f(i, j, squared distance) once for every pair within r (r <= grid_cell) at
+  // index_time(), i and j in no particular order.
+  template <class F>
+  void for_each_pair_within_squared(double r, F&& f) const {
+    grid_.for_each_pair(indexed_, r, [&](std::uint32_t i, std::uint32_t j, double d2) {
+      f(static_cast<std::size_t>(i), static_cast<std::size_t>(j), d2);
+    });
+  }
   // Calls f(i, j, distance) once for every pair within r (r <= grid_cell) at index_time(),
   // i and j in no particular order.
   template <class F>
