@@ -51,6 +51,9 @@ Simulation::Simulation(const SimConfig& config, std::shared_ptr<const RuleSet> r
     ticks_.push({master.uniform(0, period_[i]), static_cast<std::uint32_t>(i)});
   }
   stats_.min_distance = std::numeric_limits<double>::infinity();
+  // Sensing queries and the world steps' pair pass use neighbour lists; ticks come at most
+  // dt after a world step. 0.3 m of skin lasts at least 5 steps at v_max = 1 m/s, dt = 0.02 s.
+  world_.track_pairs(config_.rho_sensor, 0.3, config_.dt * (1 + 1e-9));
   world_step(0.0);
 }
 

@@ -1,5 +1,6 @@
 #include "sim/continuous/world.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace swarmform {
@@ -72,7 +73,54 @@ void World::rebase(double t) {
     indexed_[i] = p;
   }
   index_time_ = t;
-  grid_.build(indexed_, grid_cell_);
+  if (pair_radius_ < 0) {
+    grid_.build(indexed_, grid_cell_);
+    return;
+  }
+  // A pair now within r was within r + 2 (D + v_max max_step) when the lists were built, D
+  // the largest displacement since: rebuild before that can exceed r + skin. The margin
+  // covers rounding in the distances.
+  const double limit = pair_skin_ / 2 - v_max_ * pair_max_step_ - 1e-9;
+  for (std::size_t i = 0; i < indexed_.size(); ++i)
+    if (norm2(indexed_[i] - pairs_built_at_[i]) > limit * limit) {
+      build_pairs();
+      break;
+    }
+}
+
+void World::track_pairs(double r, double skin, double max_step) {
+  pair_radius_ = r;
+  pair_max_step_ = max_step;
+  // The lists must outlast at least one step.
+  pair_skin_ = std::max(skin, 4 * v_max_ * max_step + 1e-6);
+  build_pairs();
+}
+
+void World::build_pairs() {
+  const double outer = pair_radius_ + pair_skin_;
+  pairs_.clear();
+  pair_grid_.build(indexed_, outer);
+  pair_grid_.for_each_pair(indexed_, outer, [&](std::uint32_t i, std::uint32_t j, double) {
+    pairs_.emplace_back(std::min(i, j), std::max(i, j));
+  });
+  // The pair list in (i, j) order, so that each robot's list is in increasing index order.
+  std::sort(pairs_.begin(), pairs_.end());
+  const std::size_t n = indexed_.size();
+  list_start_.assign(n + 1, 0);
+  for (const auto& [i, j] : pairs_) {
+    ++list_start_[i + 1];
+    ++list_start_[j + 1];
+  }
+  for (std::size_t k = 0; k < n; ++k) list_start_[k + 1] += list_start_[k];
+  list_.resize(list_start_[n]);
+  fill_.assign(list_start_.begin(), list_start_.end() - 1);
+  // Robot k's list gets, in the sorted pair order, first every i < k of a pair (i, k) in
+  // increasing i, then every j > k of a pair (k, j) in increasing j: one increasing order.
+  for (const auto& [i, j] : pairs_) {
+    list_[fill_[i]++] = j;
+    list_[fill_[j]++] = i;
+  }
+  pairs_built_at_ = indexed_;
 }
 
 }  // namespace swarmform

@@ -8,6 +8,7 @@
 // For a constant command the motion has a closed form, so it is evaluated exactly at any time:
 //   v(t) = c + (v0 - c) e^{-k_v tau},  p(t) = p0 + c tau + (v0 - c)(1 - e^{-k_v tau}) / k_v.
 // Hence no integration error, and every robot can be asked where it is at any instant.
+#include <utility>
 #include <vector>
 
 #include "sim/continuous/neighbour_grid.hpp"
@@ -35,10 +36,40 @@ class World {
   const std::vector<Vec2>& indexed_positions() const { return indexed_; }
 
   // Calls f(j, offset) for every robot j != i within r of robot i at time t (t >= index_time()),
-  // offset = p_j(t) - p_i(t).
+  // offset = p_j(t) - p_i(t). With track_pairs(r, ...) on, j comes in increasing index order
+  // (as a plain scan would give them), from the neighbour lists.
   template <class F>
   void for_each_within(std::size_t i, double t, double r, F&& f) const {
-    if (t == index_time_) {  // at a world step every position is already known
+    if (r == pair_radius_) {
+      const double r2 = r * r;
+      if (t == index_time_) {  // at a world step every position is already known
+        const Vec2 p = indexed_[i];
+        for (std::uint32_t k = list_start_[i]; k < list_start_[i + 1]; ++k) {
+          const std::uint32_t j = list_[k];
+          const Vec2 d = indexed_[j] - p;
+          if (norm2(d) <= r2) f(static_cast<std::size_t>(j), d);
+        }
+        return;
+      }
+      const Vec2 p = position_at(i, t);
+      // Robots that have not ticked since the last rebase share one segment start, so their
+      // decay factor is computed once (the same arithmetic as position_at: bit-equal).
+      const double tau_indexed = t - index_time_;
+      const double decay_indexed = decay_of(tau_indexed);
+      auto visit = [&](std::uint32_t j) {
+        const Motion& m = motion_[j];
+        const Vec2 d = (m.t0 == index_time_ ? position_with(m, tau_indexed, decay_indexed) : position_at(j, t)) - p;
+        if (norm2(d) <= r2) f(static_cast<std::size_t>(j), d);
+      };
+      if (tau_indexed <= pair_max_step_) {
+        for (std::uint32_t k = list_start_[i]; k < list_start_[i + 1]; ++k) visit(list_[k]);
+      } else {  // beyond what the lists are valid for (not reached by Simulation): scan all
+        for (std::uint32_t j = 0; j < motion_.size(); ++j)
+          if (j != i) visit(j);
+      }
+      return;
+    }
+    if (t == index_time_) {
       const Vec2 p = indexed_[i];
       grid_.for_each_candidate(p, r, [&](std::uint32_t j) {
         if (j == i) return;
@@ -52,34 +83,50 @@ class World {
     const double drift = 2 * v_max_ * (t - index_time_);
     const double coarse = r + drift;
     const Vec2 pi = indexed_[i];
-    // Robots that have not ticked since the index was built share one segment start, so
-    // their decay factor is computed once (the same arithmetic as position_at: bit-equal).
-    const double tau_indexed = t - index_time_;
-    const double decay_indexed = decay_of(tau_indexed);
     grid_.for_each_candidate_point(pi, coarse, indexed_, [&](std::uint32_t j, Vec2 pj) {
       if (j == i) return;
       if (norm2(pj - pi) > coarse * coarse) return;
-      const Motion& m = motion_[j];
-      const Vec2 d = (m.t0 == index_time_ ? position_with(m, tau_indexed, decay_indexed) : position_at(j, t)) - p;
+      const Vec2 d = position_at(j, t) - p;
       if (norm2(d) <= r * r) f(static_cast<std::size_t>(j), d);
     });
   }
   // Calls f(i, j, squared distance) once for every pair within r (r <= grid_cell) at
-  // index_time(), i and j in no particular order.
+  // index_time(), i and j in no particular order. With track_pairs(r, ...) on, from the pair
+  // list.
   template <class F>
   void for_each_pair_within_squared(double r, F&& f) const {
+    if (r == pair_radius_) {
+      const double r2 = r * r;
+      for (const auto& [i, j] : pairs_) {
+        const double d2 = norm2(indexed_[j] - indexed_[i]);
+        if (d2 <= r2) f(static_cast<std::size_t>(i), static_cast<std::size_t>(j), d2);
+      }
+      return;
+    }
+    if (pair_radius_ >= 0) {  // the grid is not kept up to date then: plain scan
+      const double r2 = r * r;
+      for (std::size_t i = 0; i < indexed_.size(); ++i)
+        for (std::size_t j = i + 1; j < indexed_.size(); ++j) {
+          const double d2 = norm2(indexed_[j] - indexed_[i]);
+          if (d2 <= r2) f(i, j, d2);
+        }
+      return;
+    }
     grid_.for_each_pair(indexed_, r, [&](std::uint32_t i, std::uint32_t j, double d2) {
       f(static_cast<std::size_t>(i), static_cast<std::size_t>(j), d2);
     });
   }
-  // Calls f(i, j, distance) once for every pair within r (r <= grid_cell) at index_time(),
-  // i and j in no particular order.
+  // Calls f(i, j, distance) once for every pair within r (r <= grid_cell) at index_time().
   template <class F>
   void for_each_pair_within(double r, F&& f) const {
-    grid_.for_each_pair(indexed_, r, [&](std::uint32_t i, std::uint32_t j, double d2) {
-      f(static_cast<std::size_t>(i), static_cast<std::size_t>(j), std::sqrt(d2));
-    });
+    for_each_pair_within_squared(r, [&](std::size_t i, std::size_t j, double d2) { f(i, j, std::sqrt(d2)); });
   }
+  // From now on keep neighbour lists (Verlet lists) for queries of radius r: the pairs within
+  // r + skin when the lists were built, rebuilt at a rebase once a robot could have brought a
+  // pair from beyond r + skin to within r before max_step after it. Since no robot is faster
+  // than v_max, they then hold every pair within r at any time up to max_step after a rebase.
+  // Replaces the grid for that radius.
+  void track_pairs(double r, double skin, double max_step);
 
  private:
   struct Motion {
@@ -97,6 +144,14 @@ class World {
   std::vector<unsigned char> acting_;
   std::vector<Vec2> indexed_;
   NeighbourGrid grid_;
+  // Pair (Verlet) lists for one radius, see track_pairs.
+  double pair_radius_ = -1, pair_skin_ = 0, pair_max_step_ = 0;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs_;  // i < j
+  std::vector<std::uint32_t> list_start_, list_;  // per robot its list candidates, by index
+  std::vector<Vec2> pairs_built_at_;  // positions when pairs_ was built
+  NeighbourGrid pair_grid_;
+  std::vector<std::uint32_t> fill_;  // build_pairs' scratch
+  void build_pairs();
   double index_time_ = 0;
   double k_v_, v_max_, grid_cell_;
 };
