@@ -91,17 +91,37 @@ void Simulation::world_step(double t) {
   now_ = t;
   world_.rebase(t);
   // Smallest distance, collisions and the sensing graph's components in one pass over the
-  // pairs within sensing range. The square root is taken of the smallest squared distance
-  // only (sqrt is monotone and correctly rounded: the same value as the smallest root).
-  // Once the outcome is decided (runs that go on past their end) the components cannot
-  // change it, so they are not computed.
-  const bool decided = stats_.outcome != SimOutcome::running;
-  if (!decided) components_.reset(world_.size());
+  // listed pairs (world.hpp: they include every pair within sensing range). The square root
+  // is taken of the smallest squared distance only (sqrt is monotone and correctly rounded:
+  // the same value as the smallest root). The components can only change when the set of
+  // pairs within range does: each listed pair's "within" flag is kept, and the union-find
+  // runs only when a flag flipped or the list was rebuilt. Once the outcome is decided (runs
+  // that go on past their end) the components cannot change it and are not computed.
+  const double r2 = config_.rho_sensor * config_.rho_sensor;
+  const auto& pairs = world_.listed_pairs();
+  bool changed = false;
+  if (world_.pairs_version() != within_version_) {
+    within_version_ = world_.pairs_version();
+    within_.assign(pairs.size(), 0);
+    changed = true;
+  }
   double nearest2 = std::numeric_limits<double>::infinity();
-  world_.for_each_pair_within_squared(config_.rho_sensor, [&](std::size_t i, std::size_t j, double d2) {
-    nearest2 = std::min(nearest2, d2);
-    if (!decided) components_.join(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j));
-  });
+  const std::vector<Vec2>& p = world_.indexed_positions();
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const double d2 = norm2(p[pairs[k].second] - p[pairs[k].first]);
+    const unsigned char within = d2 <= r2 ? 1 : 0;
+    if (within) nearest2 = std::min(nearest2, d2);
+    if (within != within_[k]) {
+      within_[k] = within;
+      changed = true;
+    }
+  }
+  const bool decided = stats_.outcome != SimOutcome::running;
+  if (!decided && changed) {
+    components_.reset(world_.size());
+    for (std::size_t k = 0; k < pairs.size(); ++k)
+      if (within_[k]) components_.join(pairs[k].first, pairs[k].second);
+  }
   const double nearest = std::sqrt(nearest2);
   stats_.min_distance = std::min(stats_.min_distance, nearest);
   if (nearest < config_.collision_radius) end(SimOutcome::collision, t);

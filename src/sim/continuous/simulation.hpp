@@ -121,6 +121,8 @@ class Simulation {
     }
   };
   Components components_;
+  std::vector<unsigned char> within_;  // per listed pair of the world: within rho_sensor at the last step
+  std::uint64_t within_version_ = 0;    // the world's pairs_version() that within_ refers to
   std::function<void(const SimFrame&)> frame_sink_;
 };
 

@@ -121,6 +121,7 @@ void World::build_pairs() {
     list_[fill_[j]++] = i;
   }
   pairs_built_at_ = indexed_;
+  ++pairs_version_;
 }
 
 }  // namespace swarmform

@@ -127,6 +127,9 @@ class World {
   // than v_max, they then hold every pair within r at any time up to max_step after a rebase.
   // Replaces the grid for that radius.
   void track_pairs(double r, double skin, double max_step);
+  // The pair list (i < j) of track_pairs, and a number that changes whenever it is rebuilt.
+  const std::vector<std::pair<std::uint32_t, std::uint32_t>>& listed_pairs() const { return pairs_; }
+  std::uint64_t pairs_version() const { return pairs_version_; }
 
  private:
   struct Motion {
@@ -146,6 +149,7 @@ class World {
   NeighbourGrid grid_;
   // Pair (Verlet) lists for one radius, see track_pairs.
   double pair_radius_ = -1, pair_skin_ = 0, pair_max_step_ = 0;
+  std::uint64_t pairs_version_ = 0;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs_;  // i < j
   std::vector<std::uint32_t> list_start_, list_;  // per robot its list candidates, by index
   std::vector<Vec2> pairs_built_at_;  // positions when pairs_ was built
