@@ -89,7 +89,7 @@ void Sensor::read_into(const World& world, std::size_t i, double t, SensorReadin
   out.time = t;
   out.odometry = world.position_at(i, t);
   out.neighbours.clear();
-  world.for_each_within(i, t, range_, [&](std::size_t j, Vec2 d) {
+  world.for_each_within(i, t, range_, out.odometry, [&](std::size_t j, Vec2 d) {
     SensedNeighbour n;
     n.offset = d;
     n.distance = norm(d);

@@ -177,9 +177,8 @@ void Simulation::advance_to(double t_end) {
       world_step(t_step);
     } else {
       if (tick.time > t_end) return;
-      ticks_.pop();
       controller_tick(tick.robot, tick.time);
-      ticks_.push({tick.time + next_period(tick.robot), tick.robot});
+      ticks_.replace_top({tick.time + next_period(tick.robot), tick.robot});
     }
   }
 }

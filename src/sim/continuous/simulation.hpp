@@ -87,7 +87,41 @@ class Simulation {
   std::vector<std::unique_ptr<Controller>> controllers_;
   std::vector<double> period_;     // each robot's own mean period
   std::vector<Rng> clock_rng_;     // each robot's clock jitter
-  std::priority_queue<Tick, std::vector<Tick>, std::greater<Tick>> ticks_;
+  // A binary min-heap of the next ticks (one per robot), with replace_top so that a tick
+  // is rescheduled by one sift-down instead of a pop and a push. Keys (time, robot) are
+  // unique, so any correct heap yields the same order.
+  class TickQueue {
+   public:
+    void push(Tick t) {
+      std::size_t k = heap_.size();
+      heap_.push_back(t);
+      while (k > 0) {
+        const std::size_t up = (k - 1) / 2;
+        if (!(heap_[up] > t)) break;
+        heap_[k] = heap_[up];
+        k = up;
+      }
+      heap_[k] = t;
+    }
+    const Tick& top() const { return heap_[0]; }
+    void replace_top(Tick t) {
+      const std::size_t n = heap_.size();
+      std::size_t k = 0;
+      while (true) {
+        std::size_t c = 2 * k + 1;
+        if (c >= n) break;
+        if (c + 1 < n && heap_[c] > heap_[c + 1]) ++c;
+        if (!(t > heap_[c])) break;
+        heap_[k] = heap_[c];
+        k = c;
+      }
+      heap_[k] = t;
+    }
+
+   private:
+    std::vector<Tick> heap_;
+  };
+  TickQueue ticks_;
   std::uint64_t step_index_ = 0;   // world steps done: next step at (step_index_ + 1) dt
   double now_ = 0;
   double formed_since_ = -1;       // start of the current formed stretch, -1 none

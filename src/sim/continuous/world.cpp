@@ -103,8 +103,6 @@ void World::build_pairs() {
   pair_grid_.for_each_pair(indexed_, outer, [&](std::uint32_t i, std::uint32_t j, double) {
     pairs_.emplace_back(std::min(i, j), std::max(i, j));
   });
-  // The pair list in (i, j) order, so that each robot's list is in increasing index order.
-  std::sort(pairs_.begin(), pairs_.end());
   const std::size_t n = indexed_.size();
   list_start_.assign(n + 1, 0);
   for (const auto& [i, j] : pairs_) {
@@ -114,11 +112,20 @@ void World::build_pairs() {
   for (std::size_t k = 0; k < n; ++k) list_start_[k + 1] += list_start_[k];
   list_.resize(list_start_[n]);
   fill_.assign(list_start_.begin(), list_start_.end() - 1);
-  // Robot k's list gets, in the sorted pair order, first every i < k of a pair (i, k) in
-  // increasing i, then every j > k of a pair (k, j) in increasing j: one increasing order.
   for (const auto& [i, j] : pairs_) {
     list_[fill_[i]++] = j;
     list_[fill_[j]++] = i;
+  }
+  // Each list in increasing index order (insertion sort: lists are short).
+  for (std::size_t k = 0; k < n; ++k) {
+    std::uint32_t* a = list_.data() + list_start_[k];
+    const std::size_t len = list_start_[k + 1] - list_start_[k];
+    for (std::size_t x = 1; x < len; ++x) {
+      const std::uint32_t v = a[x];
+      std::size_t y = x;
+      for (; y > 0 && a[y - 1] > v; --y) a[y] = a[y - 1];
+      a[y] = v;
+    }
   }
   pairs_built_at_ = indexed_;
   ++pairs_version_;

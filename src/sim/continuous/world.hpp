@@ -40,6 +40,11 @@ class World {
   // (as a plain scan would give them), from the neighbour lists.
   template <class F>
   void for_each_within(std::size_t i, double t, double r, F&& f) const {
+    for_each_within(i, t, r, t == index_time_ ? indexed_[i] : position_at(i, t), f);
+  }
+  // The same given p_i = position_at(i, t).
+  template <class F>
+  void for_each_within(std::size_t i, double t, double r, Vec2 p_i, F&& f) const {
     if (r == pair_radius_) {
       const double r2 = r * r;
       if (t == index_time_) {  // at a world step every position is already known
@@ -51,7 +56,7 @@ class World {
         }
         return;
       }
-      const Vec2 p = position_at(i, t);
+      const Vec2 p = p_i;
       // Robots that have not ticked since the last rebase share one segment start, so their
       // decay factor is computed once (the same arithmetic as position_at: bit-equal).
       const double tau_indexed = t - index_time_;
@@ -78,7 +83,7 @@ class World {
       });
       return;
     }
-    const Vec2 p = position_at(i, t);
+    const Vec2 p = p_i;
     // Since the index was built each robot moved at most v_max (t - index_time).
     const double drift = 2 * v_max_ * (t - index_time_);
     const double coarse = r + drift;
