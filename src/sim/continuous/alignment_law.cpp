@@ -59,7 +59,7 @@ double AlignmentLaw::closest_bearing(double bearing, bool* diagonal) const {
   return best;
 }
 
-Vec2 AlignmentLaw::term_with(Vec2 offset, double rho, int k) const {
+inline Vec2 AlignmentLaw::term_with(Vec2 offset, double rho, int k) const {
   const double s = offset.x / rho, c = offset.y / rho;  // sin, cos of the bearing
   const double v_r = (k % 2 == 1 ? diagonal_ : cardinal_).speed(rho);
   // u(2b - beta) via angle differences: sin(2b - beta), cos(2b - beta).
@@ -90,6 +90,11 @@ Vec2 AlignmentLaw::command(const std::vector<SensedNeighbour>& neighbours) const
   const auto& c = neighbours[closest];
   if (c.distance < rho_safe_) return term(c.offset, c.distance, c.sector);
   Vec2 v;
+  if (all_bearings_) {  // term(n.offset, n.distance, n.sector), inlined
+    for (auto& n : neighbours)
+      v += n.distance > 0 ? term_with(n.offset, n.distance, n.sector % 4) : Vec2{};
+    return v;
+  }
   for (auto& n : neighbours) v += term(n.offset, n.distance, n.sector);
   return v;
 }
