@@ -519,3 +519,53 @@ TEST(SimCli, ResumeFinishesABatchAndBadInputIsExitTwo) {
             0);
   std::filesystem::remove_all(dir);
 }
+
+// The neighbour (Verlet) lists must report exactly what a plain scan over all robots finds,
+// in the same (index) order and with the same offsets, while robots move at full speed.
+TEST(SimWorld, NeighbourListsAgreeWithAScanWhileRobotsMove) {
+  Rng rng(11);
+  std::vector<Vec2> pts;
+  for (int i = 0; i < 300; ++i) pts.push_back({rng.uniform(-9, 9), rng.uniform(-8, 8)});
+  const double dt = 0.02, r = 1.6;
+  World w(pts, 15, 1, r + 2 * dt);
+  w.track_pairs(r, 0.3, dt * (1 + 1e-9));
+  const auto first_version = w.pairs_version();
+  std::size_t compared = 0;
+  for (int step = 0; step < 150; ++step) {
+    const double t0 = step * dt;
+    for (int e = 0; e < 40; ++e) {
+      const double t = t0 + dt * (e + 1) / 41.0;
+      const auto i = static_cast<std::size_t>(rng.below(pts.size()));
+      // Full speed in a random direction (every command is bounded to v_max = 1).
+      w.set_command(i, t, {rng.uniform(-3, 3), rng.uniform(-3, 3)}, false);
+      const auto q = static_cast<std::size_t>(rng.below(pts.size()));
+      std::vector<std::pair<std::size_t, Vec2>> by_list, by_scan;
+      w.for_each_within(q, t, r, [&](std::size_t j, Vec2 d) { by_list.push_back({j, d}); });
+      const Vec2 pq = w.position_at(q, t);
+      for (std::size_t j = 0; j < pts.size(); ++j) {
+        if (j == q) continue;
+        const Vec2 d = w.position_at(j, t) - pq;
+        if (norm2(d) <= r * r) by_scan.push_back({j, d});
+      }
+      ASSERT_EQ(by_list.size(), by_scan.size()) << "step " << step;
+      for (std::size_t k = 0; k < by_list.size(); ++k) {
+        EXPECT_EQ(by_list[k].first, by_scan[k].first);
+        EXPECT_EQ(by_list[k].second, by_scan[k].second);  // bit-equal offsets
+      }
+      compared += by_scan.size();
+    }
+    w.rebase(t0 + dt);
+    std::set<std::pair<std::size_t, std::size_t>> listed, scanned;
+    w.for_each_pair_within_squared(r, [&](std::size_t i, std::size_t j, double d2) {
+      EXPECT_TRUE(listed.insert({std::min(i, j), std::max(i, j)}).second) << "pair seen twice";
+      EXPECT_EQ(d2, norm2(w.indexed_positions()[j] - w.indexed_positions()[i]));
+    });
+    const auto& p = w.indexed_positions();
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (std::size_t j = i + 1; j < p.size(); ++j)
+        if (norm2(p[j] - p[i]) <= r * r) scanned.insert({i, j});
+    ASSERT_EQ(listed, scanned) << "step " << step;
+  }
+  EXPECT_GT(compared, 3000u);
+  EXPECT_GT(w.pairs_version(), first_version + 3);  // the lists were rebuilt along the way
+}
