@@ -1,5 +1,6 @@
 #include "sim/continuous/world.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace swarmform {
@@ -30,12 +31,13 @@ double one_minus_exp_over_x(double x) {
 
 }  // namespace
 
+double World::decay_of(double tau) const { return tau * one_minus_exp_over_x(k_v_ * tau); }
+
 Vec2 World::position_at(std::size_t i, double t) const {
   const Motion& m = motion_[i];
   const double tau = t - m.t0;
   if (tau == 0) return m.p0;
-  const double decay = tau * one_minus_exp_over_x(k_v_ * tau);  // (1 - e^{-k tau}) / k
-  return m.p0 + tau * m.command + decay * (m.v0 - m.command);
+  return position_with(m, tau, decay_of(tau));
 }
 
 Vec2 World::velocity_at(std::size_t i, double t) const {
@@ -55,16 +57,78 @@ void World::set_command(std::size_t i, double t, Vec2 v_cmd, bool acting) {
 
 void World::rebase(double t) {
   indexed_.resize(motion_.size());
+  // Most robots have not ticked since the last rebase: their segments start together, so
+  // the decay factors are computed once per distinct start (same arithmetic: bit-equal).
+  const double tau_indexed = t - index_time_;
+  const double decay_indexed = decay_of(tau_indexed), exp_indexed = std::exp(-k_v_ * tau_indexed);
   for (std::size_t i = 0; i < motion_.size(); ++i) {
     Motion& m = motion_[i];
-    const Vec2 p = position_at(i, t), v = velocity_at(i, t);
+    const bool shared = m.t0 == index_time_;
+    const double tau = t - m.t0;
+    const Vec2 p = tau == 0 ? m.p0 : position_with(m, tau, shared ? decay_indexed : decay_of(tau));
+    const Vec2 v = m.command + (shared ? exp_indexed : std::exp(-k_v_ * tau)) * (m.v0 - m.command);
     m.t0 = t;
     m.p0 = p;
     m.v0 = v;
     indexed_[i] = p;
   }
   index_time_ = t;
-  grid_.build(indexed_, grid_cell_);
+  if (pair_radius_ < 0) {
+    grid_.build(indexed_, grid_cell_);
+    return;
+  }
+  // A pair now within r was within r + 2 (D + v_max max_step) when the lists were built, D
+  // the largest displacement since: rebuild before that can exceed r + skin. The margin
+  // covers rounding in the distances.
+  const double limit = pair_skin_ / 2 - v_max_ * pair_max_step_ - 1e-9;
+  for (std::size_t i = 0; i < indexed_.size(); ++i)
+    if (norm2(indexed_[i] - pairs_built_at_[i]) > limit * limit) {
+      build_pairs();
+      break;
+    }
+}
+
+void World::track_pairs(double r, double skin, double max_step) {
+  pair_radius_ = r;
+  pair_max_step_ = max_step;
+  // The lists must outlast at least one step.
+  pair_skin_ = std::max(skin, 4 * v_max_ * max_step + 1e-6);
+  build_pairs();
+}
+
+void World::build_pairs() {
+  const double outer = pair_radius_ + pair_skin_;
+  pairs_.clear();
+  pair_grid_.build(indexed_, outer);
+  pair_grid_.for_each_pair(indexed_, outer, [&](std::uint32_t i, std::uint32_t j, double) {
+    pairs_.emplace_back(std::min(i, j), std::max(i, j));
+  });
+  const std::size_t n = indexed_.size();
+  list_start_.assign(n + 1, 0);
+  for (const auto& [i, j] : pairs_) {
+    ++list_start_[i + 1];
+    ++list_start_[j + 1];
+  }
+  for (std::size_t k = 0; k < n; ++k) list_start_[k + 1] += list_start_[k];
+  list_.resize(list_start_[n]);
+  fill_.assign(list_start_.begin(), list_start_.end() - 1);
+  for (const auto& [i, j] : pairs_) {
+    list_[fill_[i]++] = j;
+    list_[fill_[j]++] = i;
+  }
+  // Each list in increasing index order (insertion sort: lists are short).
+  for (std::size_t k = 0; k < n; ++k) {
+    std::uint32_t* a = list_.data() + list_start_[k];
+    const std::size_t len = list_start_[k + 1] - list_start_[k];
+    for (std::size_t x = 1; x < len; ++x) {
+      const std::uint32_t v = a[x];
+      std::size_t y = x;
+      for (; y > 0 && a[y - 1] > v; --y) a[y] = a[y - 1];
+      a[y] = v;
+    }
+  }
+  pairs_built_at_ = indexed_;
+  ++pairs_version_;
 }
 
 }  // namespace swarmform
