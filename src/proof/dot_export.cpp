@@ -48,7 +48,7 @@ std::string graph_dot(const RuleSet& rules, const StateGraph& graph, const std::
     if (graph.kind() == GraphKind::g1)
       label = rules.actions().label(e->action);
     else if (graph.kind() == GraphKind::g3)
-      label = "+" + direction_name(L.offset(e->link));
+      label = fmt::format("+{}", direction_name(L.offset(e->link)));
     else
       label = direction_name(L.offset(e->link)) + ":" + rules.actions().label(e->action);
     out += fmt::format("  s{} -> s{} [label=\"{}\"];\n", e->from, e->to, label);
