@@ -13,6 +13,19 @@ echo "== swarmform rules $pattern"
 "$bin" rules "$pattern" --format json > "$out/rules.json"
 "$bin" rules "$pattern" --format swarmulator > "$out/rules-swarmulator.txt"
 
+echo "== swarmform prove $pattern (every preset)"
+for v in baseline alt1 alt2 alt3 alt4; do
+  "$bin" prove "$pattern" --variant "$v" | tee "$out/prove-$v.txt" || true
+  "$bin" prove "$pattern" --variant "$v" --format json > "$out/prove-$v.json" || true
+done
+"$bin" prove "$pattern" --weaker all --dot "$out/proof-dot" > "$out/prove-weaker.txt" || true
+
+echo "== swarmform verify $pattern (every preset)"
+for v in baseline alt1 alt2 alt3 alt4; do
+  "$bin" verify "$pattern" --variant "$v" --threads "$threads" --unique-seconds 30 | tee "$out/verify-$v.txt" || true
+  "$bin" verify "$pattern" --variant "$v" --threads "$threads" --unique-seconds 30 --format json > "$out/verify-$v.json" || true
+done
+
 echo "== swarmform unique $pattern (every preset)"
 for v in baseline alt1 alt2 alt3 alt4; do
   "$bin" unique "$pattern" --variant "$v" --time-limit 30 -q | tee "$out/unique-$v.txt" || true
