@@ -28,24 +28,6 @@ std::vector<std::unique_ptr<Controller>> pattern_controllers(const SimConfig& c,
   return out;
 }
 
-// Union-find over robot indices, for the connectivity of the sensing graph.
-struct Components {
-  std::vector<std::uint32_t> parent;
-  std::size_t count;
-  explicit Components(std::size_t n) : parent(n), count(n) { std::iota(parent.begin(), parent.end(), 0u); }
-  std::uint32_t find(std::uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void join(std::uint32_t a, std::uint32_t b) {
-    a = find(a);
-    b = find(b);
-    if (a == b) return;
-    parent[a > b ? a : b] = a > b ? b : a;
-    --count;
-  }
-};
-
 }  // namespace
 
 Simulation::Simulation(const SimConfig& config, std::shared_ptr<const RuleSet> rules, std::vector<Vec2> start,
@@ -69,6 +51,9 @@ Simulation::Simulation(const SimConfig& config, std::shared_ptr<const RuleSet> r
     ticks_.push({master.uniform(0, period_[i]), static_cast<std::uint32_t>(i)});
   }
   stats_.min_distance = std::numeric_limits<double>::infinity();
+  // Sensing queries and the world steps' pair pass use neighbour lists; ticks come at most
+  // dt after a world step. 0.3 m of skin lasts at least 5 steps at v_max = 1 m/s, dt = 0.02 s.
+  world_.track_pairs(config_.rho_sensor, 0.3, config_.dt * (1 + 1e-9));
   world_step(0.0);
 }
 
@@ -106,16 +91,41 @@ void Simulation::world_step(double t) {
   now_ = t;
   world_.rebase(t);
   // Smallest distance, collisions and the sensing graph's components in one pass over the
-  // pairs within sensing range.
-  Components components(world_.size());
-  double nearest = std::numeric_limits<double>::infinity();
-  world_.for_each_pair_within(config_.rho_sensor, [&](std::size_t i, std::size_t j, double d) {
-    nearest = std::min(nearest, d);
-    components.join(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j));
-  });
+  // listed pairs (world.hpp: they include every pair within sensing range). The square root
+  // is taken of the smallest squared distance only (sqrt is monotone and correctly rounded:
+  // the same value as the smallest root). The components can only change when the set of
+  // pairs within range does: each listed pair's "within" flag is kept, and the union-find
+  // runs only when a flag flipped or the list was rebuilt. Once the outcome is decided (runs
+  // that go on past their end) the components cannot change it and are not computed.
+  const double r2 = config_.rho_sensor * config_.rho_sensor;
+  const auto& pairs = world_.listed_pairs();
+  bool changed = false;
+  if (world_.pairs_version() != within_version_) {
+    within_version_ = world_.pairs_version();
+    within_.assign(pairs.size(), 0);
+    changed = true;
+  }
+  double nearest2 = std::numeric_limits<double>::infinity();
+  const std::vector<Vec2>& p = world_.indexed_positions();
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const double d2 = norm2(p[pairs[k].second] - p[pairs[k].first]);
+    const unsigned char within = d2 <= r2 ? 1 : 0;
+    if (within) nearest2 = std::min(nearest2, d2);
+    if (within != within_[k]) {
+      within_[k] = within;
+      changed = true;
+    }
+  }
+  const bool decided = stats_.outcome != SimOutcome::running;
+  if (!decided && changed) {
+    components_.reset(world_.size());
+    for (std::size_t k = 0; k < pairs.size(); ++k)
+      if (within_[k]) components_.join(pairs[k].first, pairs[k].second);
+  }
+  const double nearest = std::sqrt(nearest2);
   stats_.min_distance = std::min(stats_.min_distance, nearest);
   if (nearest < config_.collision_radius) end(SimOutcome::collision, t);
-  if (components.count > 1) end(SimOutcome::separated, t);
+  if (!decided && components_.count > 1) end(SimOutcome::separated, t);
   if (stats_.outcome == SimOutcome::running) {
     if (formed_now()) {
       if (formed_since_ < 0) formed_since_ = t;
@@ -167,9 +177,8 @@ void Simulation::advance_to(double t_end) {
       world_step(t_step);
     } else {
       if (tick.time > t_end) return;
-      ticks_.pop();
       controller_tick(tick.robot, tick.time);
-      ticks_.push({tick.time + next_period(tick.robot), tick.robot});
+      ticks_.replace_top({tick.time + next_period(tick.robot), tick.robot});
     }
   }
 }
