@@ -50,5 +50,16 @@ echo "== swarmform sim $pattern (alt4 rules, 50 trials)"
 rm -rf "$out/sim"
 "$bin" sim "$pattern" --trials 50 --seed 1 --threads "$threads" --trace --quiet --out "$out/sim" | tee "$out/sim.txt"
 
+echo "== swarmform report $pattern"
+runs=()
+for d in "$out"/grid-* "$out/sim"; do
+  if [ -f "$d/manifest.json" ]; then runs+=(--run "$d"); fi
+done
+"$bin" report "$pattern" "${runs[@]}" --threads "$threads" --out "$out/report.html" > /dev/null
+if [ -f "$out/sim/traces/trial-0.jsonl" ]; then
+  "$bin" view "$out/sim/traces/trial-0.jsonl" --out "$out/sim-view.html" > /dev/null
+fi
+
 echo
 echo "main job done: results in $out/"
+echo "report: $out/report.html"
