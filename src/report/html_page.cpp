@@ -1,5 +1,7 @@
 #include "report/html_page.hpp"
 
+#include "report/svg_histogram.hpp"
+
 namespace swarmform {
 
 namespace {
@@ -33,21 +35,7 @@ nav#contents a { color: #1a4fd6; text-decoration: none; }
 
 }  // namespace
 
-std::string html_escape(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+std::string html_escape(const std::string& text) { return xml_escape(text); }
 
 std::string json_for_script(const nlohmann::json& j) {
   const std::string text = j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);

@@ -16,7 +16,7 @@ struct HistogramOptions {
 };
 
 std::string histogram_svg(const std::vector<double>& values, const HistogramOptions& options);
-// Escapes &, <, >, " for SVG/HTML text.
+// Escapes &, <, >, " and ' for SVG/HTML text and attributes.
 std::string xml_escape(const std::string& text);
 
 }  // namespace swarmform

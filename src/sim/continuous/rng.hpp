@@ -5,29 +5,15 @@
 #include <cstdint>
 
 #include "sim/runner/seeds.hpp"
+#include "sim/runner/xoshiro256.hpp"
 
 namespace swarmform {
 
 class Rng {
  public:
-  explicit Rng(std::uint64_t seed) {
-    std::uint64_t x = seed;
-    for (auto& w : s_) {
-      x = splitmix64(x);
-      w = x;
-    }
-  }
-  std::uint64_t next() {
-    const std::uint64_t result = rotl(s_[1] * 5, 7) * 9;
-    const std::uint64_t t = s_[1] << 17;
-    s_[2] ^= s_[0];
-    s_[3] ^= s_[1];
-    s_[1] ^= s_[2];
-    s_[0] ^= s_[3];
-    s_[2] ^= t;
-    s_[3] = rotl(s_[3], 45);
-    return result;
-  }
+  // The state words are splitmix64 iterated from the seed.
+  explicit Rng(std::uint64_t seed) : core_(seeded(seed)) {}
+  std::uint64_t next() { return core_.next(); }
   // Uniform in [0, 1).
   double uniform01() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform01(); }
@@ -41,8 +27,11 @@ class Rng {
   }
 
  private:
-  static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
-  std::uint64_t s_[4];
+  static Xoshiro256 seeded(std::uint64_t seed) {
+    const std::uint64_t a = splitmix64(seed), b = splitmix64(a), c = splitmix64(b), d = splitmix64(c);
+    return Xoshiro256(a, b, c, d);
+  }
+  Xoshiro256 core_;
 };
 
 }  // namespace swarmform

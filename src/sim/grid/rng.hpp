@@ -5,26 +5,18 @@
 #include <cstdint>
 
 #include "sim/runner/seeds.hpp"
+#include "sim/runner/xoshiro256.hpp"
 
 namespace swarmform {
 
 class GridRng {
  public:
-  explicit GridRng(std::uint64_t seed) {
-    for (int i = 0; i < 4; ++i) s_[i] = splitmix64(seed + static_cast<std::uint64_t>(i) * 0x9e3779b97f4a7c15ULL);
-  }
+  // State word i is splitmix64(seed + i * golden gamma).
+  explicit GridRng(std::uint64_t seed)
+      : core_(splitmix64(seed), splitmix64(seed + kGamma), splitmix64(seed + 2 * kGamma),
+              splitmix64(seed + 3 * kGamma)) {}
 
-  std::uint64_t next() {
-    const std::uint64_t result = rotl(s_[1] * 5, 7) * 9;
-    const std::uint64_t t = s_[1] << 17;
-    s_[2] ^= s_[0];
-    s_[3] ^= s_[1];
-    s_[1] ^= s_[2];
-    s_[0] ^= s_[3];
-    s_[2] ^= t;
-    s_[3] = rotl(s_[3], 45);
-    return result;
-  }
+  std::uint64_t next() { return core_.next(); }
 
   // Uniform in [0, n); n >= 1.
   std::uint64_t below(std::uint64_t n) {
@@ -41,8 +33,8 @@ class GridRng {
   }
 
  private:
-  static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
-  std::uint64_t s_[4];
+  static constexpr std::uint64_t kGamma = 0x9e3779b97f4a7c15ULL;
+  Xoshiro256 core_;
 };
 
 }  // namespace swarmform
