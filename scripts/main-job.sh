@@ -13,9 +13,9 @@ echo "== swarmform rules $pattern"
 "$bin" rules "$pattern" --format json > "$out/rules.json"
 "$bin" rules "$pattern" --format swarmulator > "$out/rules-swarmulator.txt"
 
-echo "== swarmform prove $pattern (every preset)"
+echo "== swarmform prove $pattern (every preset; witnesses in $out/prove-*.txt)"
 for v in baseline alt1 alt2 alt3 alt4; do
-  "$bin" prove "$pattern" --variant "$v" | tee "$out/prove-$v.txt" || true
+  "$bin" prove "$pattern" --variant "$v" > "$out/prove-$v.txt" || true
   "$bin" prove "$pattern" --variant "$v" --format json > "$out/prove-$v.json" || true
 done
 "$bin" prove "$pattern" --weaker all --dot "$out/proof-dot" > "$out/prove-weaker.txt" || true
