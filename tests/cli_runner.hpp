@@ -49,6 +49,13 @@ inline CliResult run_cli(const std::string& args) {
   return r;
 }
 
+// Writes `text` to dir/name and returns the path.
+inline std::string write_file(const std::filesystem::path& dir, const std::string& name, const std::string& text) {
+  const auto path = dir / name;
+  std::ofstream(path, std::ios::binary) << text;
+  return path.string();
+}
+
 inline std::string source_path(const std::string& rel) { return std::string(SWARMFORM_SOURCE_DIR) + "/" + rel; }
 
 }  // namespace swarmform::testing

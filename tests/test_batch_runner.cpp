@@ -4,6 +4,7 @@
 #include <random>
 
 #include "cli_runner.hpp"
+#include "run_dir_helpers.hpp"
 #include "core/error.hpp"
 #include "sim/runner/batch.hpp"
 #include "sim/runner/seeds.hpp"
@@ -11,6 +12,8 @@
 using namespace swarmform;
 using swarmform::testing::slurp;
 using swarmform::testing::temp_dir;
+
+using swarmform::testing::without_wall;
 
 namespace {
 
@@ -34,19 +37,6 @@ BatchSpec spec_for(const std::filesystem::path& dir, int threads) {
   return s;
 }
 
-// trials.csv without the wall-time column.
-std::string without_wall(const std::string& csv) {
-  std::string out;
-  std::size_t start = 0;
-  while (start < csv.size()) {
-    auto end = csv.find('\n', start);
-    auto cells = parse_csv_line(csv.substr(start, end - start));
-    cells.erase(cells.begin() + 4);
-    out += csv_line(cells) + "\n";
-    start = end + 1;
-  }
-  return out;
-}
 
 }  // namespace
 

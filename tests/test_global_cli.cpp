@@ -7,14 +7,10 @@
 
 using swarmform::testing::run_cli;
 using swarmform::testing::temp_dir;
+using swarmform::testing::write_file;
 
 namespace {
 
-std::string write_file(const std::filesystem::path& dir, const std::string& name, const std::string& text) {
-  const auto path = dir / name;
-  std::ofstream(path, std::ios::binary) << text;
-  return path.string();
-}
 
 nlohmann::json without_timings(nlohmann::json j) {
   j.erase("seconds");

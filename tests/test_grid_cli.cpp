@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"
+#include "run_dir_helpers.hpp"
 #include "sim/runner/batch.hpp"
 
 using namespace swarmform;
@@ -23,21 +24,10 @@ using swarmform::testing::temp_dir;
 
 extern char** environ;
 
+using swarmform::testing::without_wall;
+
 namespace {
 
-// trials.csv without the wall-time column.
-std::string without_wall(const std::string& csv) {
-  std::string out;
-  std::size_t start = 0;
-  while (start < csv.size()) {
-    auto end = csv.find('\n', start);
-    auto cells = parse_csv_line(csv.substr(start, end - start));
-    cells.erase(cells.begin() + 4);
-    out += csv_line(cells) + "\n";
-    start = end + 1;
-  }
-  return out;
-}
 
 std::size_t lines(const std::string& text) { return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')); }
 

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "cli_runner.hpp"
+#include "run_dir_helpers.hpp"
 #include "core/error.hpp"
 #include "core/pattern_file.hpp"
 #include "sim/continuous/alignment_law.hpp"
@@ -490,17 +491,7 @@ TEST(SimCli, ResumeFinishesABatchAndBadInputIsExitTwo) {
     std::ofstream(dir / "trials.csv", std::ios::trunc) << kept;
   }
   ASSERT_EQ(run_cli("sim --resume " + dir.string() + " --quiet").exit_code, 0);
-  auto without_wall = [](const std::string& csv) {
-    std::string out;
-    std::istringstream in(csv);
-    for (std::string line; std::getline(in, line);) {
-      auto cells = parse_csv_line(line);
-      cells.erase(cells.begin() + 4);
-      out += csv_line(cells) + "\n";
-    }
-    return out;
-  };
-  EXPECT_EQ(without_wall(slurp(dir / "trials.csv")), without_wall(full));
+  EXPECT_EQ(swarmform::testing::without_wall(slurp(dir / "trials.csv")), swarmform::testing::without_wall(full));
   const auto cfg = dir / "bad.json";
   std::ofstream(cfg) << R"({"rho_sensor": 1.6, "speed": 3})";
   const auto bad = run_cli("sim triangle4 --config " + cfg.string() + " --out " + (dir / "x").string());
