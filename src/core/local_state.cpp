@@ -63,6 +63,16 @@ std::vector<std::string> state_picture(const Layout& layout, State s) {
   return rows;
 }
 
+std::string state_list_text(const std::vector<State>& states, std::size_t limit) {
+  std::string out;
+  for (std::size_t i = 0; i < states.size() && i < limit; ++i) {
+    if (i) out += ", ";
+    out += std::to_string(states[i]);
+  }
+  if (states.size() > limit) out += fmt::format(", ... ({} in all)", states.size());
+  return out;
+}
+
 std::string pictures_side_by_side(const Layout& layout, const std::vector<State>& states, int per_row) {
   std::string out;
   const int width = 2 * layout.reach() + 1;

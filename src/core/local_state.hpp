@@ -21,6 +21,8 @@ bool is_simplicial(const Layout& layout, State s);
 // The state drawn as a (2R+1)x(2R+1) picture, North row first: '@' the robot,
 // '#' a neighbour, '.' an empty sensed cell, ' ' a cell the layout does not sense.
 std::vector<std::string> state_picture(const Layout& layout, State s);
+// State ids as "3, 28, 96", at most `limit` of them, then "... (N in all)".
+std::string state_list_text(const std::vector<State>& states, std::size_t limit = 20);
 // Pictures of several states side by side, with their ids underneath.
 std::string pictures_side_by_side(const Layout& layout, const std::vector<State>& states,
                                   int per_row = 12);

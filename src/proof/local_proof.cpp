@@ -52,15 +52,6 @@ std::string offsets_text(const std::vector<Offset>& cells) {
   return out;
 }
 
-std::string states_text(const std::vector<State>& states, std::size_t limit = 20) {
-  std::string out;
-  for (std::size_t i = 0; i < states.size() && i < limit; ++i) {
-    if (i) out += ", ";
-    out += std::to_string(states[i]);
-  }
-  if (states.size() > limit) out += fmt::format(", ... ({} in all)", states.size());
-  return out;
-}
 
 // Records a failing state; true when the check should stop (options.max_failures reached).
 bool note_failing(ConditionResult& r, State s, const ProofOptions& options) {
@@ -158,7 +149,7 @@ ConditionResult check_lemma1(const RuleSet& rules, const LocalGraphs& graphs, co
       w.text += fmt::format(" No edge of {} enters {} at all.", union_name, d);
     else
       w.text += fmt::format(" Edges into {} come only from {}; none of these is reachable from {} ({} can reach {} states: {}).",
-                            d, states_text(preds), example, example, closure.size(), states_text(closure, 12));
+                            d, state_list_text(preds), example, example, closure.size(), state_list_text(closure, 12));
     w.states = {d, example};
     w.detail = {{"desired", d},
                 {"cannot_reach_count", cannot.size()},
@@ -370,11 +361,11 @@ ConditionResult check_lemma2_cliques(const RuleSet& rules, const ProofOptions& o
     r.summary = "no desired state is simplicial, so no clique can be made of them";
   else if (r.failing_states.empty())
     r.summary = fmt::format("none of the {} blocked states has a clique made of simplicial desired states ({})",
-                            blocked_count, states_text(candidates));
+                            blocked_count, state_list_text(candidates));
   else
     r.summary = fmt::format("{} of the {} blocked states checked have a clique that simplicial desired states ({}) can "
                             "form{}",
-                            r.failing_count, blocked_count, states_text(candidates), lower_bound_note(r));
+                            r.failing_count, blocked_count, state_list_text(candidates), lower_bound_note(r));
   return r;
 }
 
@@ -416,7 +407,7 @@ ConditionResult check_lemma2_loops(const LocalGraphBuilder& builder, const Proof
                    ? fmt::format("static state {} ({}): no neighbour can move while staying in view (no G2r edge).",
                                  s, to_string(rules.state_class(s)))
                    : fmt::format("static state {} ({}): every G2r edge leads to a static state: {}.", s,
-                                 to_string(rules.state_class(s)), states_text(targets));
+                                 to_string(rules.state_class(s)), state_list_text(targets));
       w.states = {s};
       for (State t : targets)
         if (w.states.size() < 12) w.states.push_back(t);

@@ -8,19 +8,6 @@ namespace swarmform::proof {
 
 using nlohmann::json;
 
-namespace {
-
-std::string states_text(const std::vector<State>& states, std::size_t limit) {
-  std::string out;
-  for (std::size_t i = 0; i < states.size() && i < limit; ++i) {
-    if (i) out += ", ";
-    out += std::to_string(states[i]);
-  }
-  if (states.size() > limit) out += fmt::format(", ... ({} in all)", states.size());
-  return out;
-}
-
-}  // namespace
 
 std::string proof_text(const RuleSet& rules, const ProofReport& report) {
   const Layout& L = rules.layout();
@@ -45,7 +32,7 @@ std::string proof_text(const RuleSet& rules, const ProofReport& report) {
     out += fmt::format("  reading: {}\n", c.reading);
     out += fmt::format("  {}\n", c.summary);
     if (c.verdict == Verdict::fails && !c.failing_states.empty())
-      out += fmt::format("  failing states: {}\n", states_text(c.failing_states, 40));
+      out += fmt::format("  failing states: {}\n", state_list_text(c.failing_states, 40));
     if (c.verdict == Verdict::fails && !c.failing_states_complete())
       out += fmt::format("  (the list stops at {} of the {} failing states)\n", c.failing_states.size(), c.failing_count);
     if (c.verdict != Verdict::fails) {
