@@ -51,6 +51,7 @@ swarmform_module(swarmform_sim_grid sim/grid
 swarmform_module(swarmform_sim_continuous sim/continuous
                  DEPENDS swarmform_support swarmform_core swarmform_rules swarmform_sim_runner)
 swarmform_module(swarmform_paper paper DEPENDS swarmform_support swarmform_core)
+swarmform_module(swarmform_optimise optimise DEPENDS swarmform_support swarmform_core swarmform_rules swarmform_global)
 swarmform_module(swarmform_report report
                  DEPENDS swarmform_support swarmform_core swarmform_rules swarmform_proof swarmform_unique
                          swarmform_global swarmform_sim_runner swarmform_sim_grid swarmform_sim_continuous
@@ -60,14 +61,15 @@ swarmform_module(swarmform_report report
 add_library(swarmform_lib INTERFACE)
 target_link_libraries(swarmform_lib INTERFACE
   swarmform_support swarmform_core swarmform_rules swarmform_proof swarmform_unique swarmform_global
-  swarmform_sim_runner swarmform_sim_grid swarmform_sim_continuous swarmform_paper swarmform_report)
+  swarmform_sim_runner swarmform_sim_grid swarmform_sim_continuous swarmform_paper swarmform_report swarmform_optimise)
 
 # The thin CLI: one file per subcommand.
 file(GLOB SWARMFORM_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(swarmform ${SWARMFORM_CLI_SOURCES})
 target_link_libraries(swarmform PRIVATE
   swarmform_support swarmform_core swarmform_rules swarmform_proof swarmform_unique swarmform_global
-  swarmform_sim_runner swarmform_sim_grid swarmform_sim_continuous swarmform_paper swarmform_report CLI11::CLI11)
+  swarmform_sim_runner swarmform_sim_grid swarmform_sim_continuous swarmform_paper swarmform_report swarmform_optimise
+  CLI11::CLI11)
 # Bundled patterns are found next to the binary, not through a path compiled in: an
 # installed binary looks in ../share/swarmform/patterns, a build-tree binary in the link
 # ${CMAKE_BINARY_DIR}/patterns made here; SWARMFORM_PATTERNS overrides both.

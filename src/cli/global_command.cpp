@@ -7,6 +7,7 @@
 #include "cli/rule_options.hpp"
 #include "global/global_analysis.hpp"
 #include "global/global_output.hpp"
+#include "rules/policy.hpp"
 
 namespace swarmform::cli {
 
@@ -29,6 +30,7 @@ struct GlobalArgs {
   double tolerance = 1e-9;
   int max_iterations = 5000;
   std::size_t show = 5;
+  std::string policy;
 };
 
 void run_global(const GlobalArgs& args, bool solver_bounds_from_user, CommandContext& context) {
@@ -41,6 +43,10 @@ void run_global(const GlobalArgs& args, bool solver_bounds_from_user, CommandCon
   options.solver.tolerance = args.tolerance;
   options.solver.max_iterations = args.max_iterations;
   options.show = args.show;
+  if (!args.policy.empty()) {
+    options.policy = rules::read_policy_file(args.policy, rules);
+    options.policy_source = args.policy;
+  }
   if (!args.start.empty()) {
     const auto start = load_pattern(args.start, layout);
     options.start = start.pattern;
@@ -50,9 +56,15 @@ void run_global(const GlobalArgs& args, bool solver_bounds_from_user, CommandCon
   if (args.format == "json") {
     auto j = global_report_json(result, rules, pattern.pattern, options);
     j["pattern_file"] = pattern.source;
+    if (options.policy)
+      j["policy"] = {{"source", options.policy_source}, {"uniform", options.policy->is_uniform()}};
     fmt::print("{}\n", j.dump(2));
   } else {
-    fmt::print("pattern    {}\n{}", pattern.source, global_report_text(result, rules, pattern.pattern, options));
+    fmt::print("pattern    {}\n", pattern.source);
+    if (options.policy)
+      fmt::print("policy     {} ({})\n", options.policy_source,
+                 options.policy->is_uniform() ? "uniform" : "action probabilities of the file");
+    fmt::print("{}", global_report_text(result, rules, pattern.pattern, options));
   }
   switch (global::global_outcome(result, solver_bounds_from_user)) {
     case global::GlobalOutcome::holds: context.exit_code = 0; break;
@@ -94,6 +106,8 @@ void register_global_command(CLI::App& app, CommandContext& context) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_option("--show", args->show, "Most arrangements drawn per list")->capture_default_str();
+  cmd->add_option("--policy", args->policy,
+                  "Action probabilities for the expected steps (a policy file of swarmform optimise; default uniform)");
   cmd->callback([args, cmd, &context] {
     run_global(*args, cmd->count("--max-iterations") + cmd->count("--tolerance") > 0, context);
   });

@@ -7,6 +7,7 @@
 #include "cli/command.hpp"
 #include "cli/rule_options.hpp"
 #include "core/layout.hpp"
+#include "rules/policy.hpp"
 #include "sim/grid/grid_batch.hpp"
 #include "sim/grid/grid_output.hpp"
 #include "sim/runner/batch.hpp"
@@ -42,6 +43,7 @@ struct GridArgs {
   bool trace = false;
   bool full_checks = false;
   bool quiet = false;
+  std::string policy;
 };
 
 GridBatchConfig config_from_args(const GridArgs& args) {
@@ -63,6 +65,12 @@ GridBatchConfig config_from_args(const GridArgs& args) {
   c.trace = args.trace;
   c.full_checks = args.full_checks;
   c.finish();
+  if (!args.policy.empty()) {
+    // Checked against the rules, then kept in the manifest's JSON form (for --resume).
+    c.policy_json = rules::policy_json(rules::read_policy_file(args.policy, *c.rules));
+    c.policy_source = args.policy;
+    c.finish();
+  }
   return c;
 }
 
@@ -73,7 +81,7 @@ void run_grid(const GridArgs& args, const CLI::App& cmd, CommandContext& context
     reject_with_resume(cmd,
                        {"pattern", "--layout", "--actions", "--variant", "--no-repeat", "--allow-repeat",
                         "--max-neighbours", "--require-cardinal", "--allow-non-cardinal", "--exempt", "--no-north", "--trials",
-                        "--seed", "--max-steps", "--init", "--out", "--trace", "--checked"},
+                        "--seed", "--max-steps", "--init", "--out", "--trace", "--checked", "--policy"},
                        fmt::format("the configuration comes from {}/manifest.json", args.resume));
     const json manifest = read_manifest(args.resume);
     config = GridBatchConfig::from_manifest(manifest, args.resume);
@@ -129,6 +137,8 @@ void register_grid_command(CLI::App& app, CommandContext& context) {
   cmd->add_flag("--checked", args->full_checks,
                 "Recompute every state and check global connectivity after every step (slow)");
   cmd->add_flag("--quiet", args->quiet, "No progress output on stderr");
+  cmd->add_option("--policy", args->policy,
+                  "Action probabilities (a policy file of swarmform optimise, JSON or table; default uniform)");
   cmd->callback([args, cmd, &context] { run_grid(*args, *cmd, context); });
 }
 

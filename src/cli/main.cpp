@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   cli::register_global_command(app, context);
   cli::register_report_command(app, context);
   cli::register_view_command(app, context);
+  cli::register_optimise_command(app, context);
 
   try {
     app.parse(argc, argv);

@@ -7,6 +7,7 @@
 #include <numeric>
 
 #include "support/limit_error.hpp"
+#include "global/sgs_solver.hpp"
 #include "support/parallel.hpp"
 #include "rules/movers.hpp"
 
@@ -21,16 +22,15 @@ using rules::eligible_movers;
 namespace {
 
 constexpr std::size_t kNodeChunk = 4096;
-constexpr std::size_t kVectorChunk = 1 << 16;
 constexpr int kMaxRobots = 16;
 
 // The chain's transition structure on top of G_P: for chain state (x, m) the eligible movers
 // (a bit mask over robot numbers, from eligible_movers) and the successor states.
 class Chain {
  public:
-  Chain(const PatternGraph& g, const Behaviour& behaviour, int threads)
+  Chain(const PatternGraph& g, const Behaviour& behaviour, int threads, const std::vector<double>* edge_probability)
       : g_(g), slots_(behaviour.no_repeat ? g.space().robots() : 1), threads_(threads),
-        allow_self_loops_(g.space().up_to_turns()) {
+        allow_self_loops_(g.space().up_to_turns()), probability_(edge_probability) {
     const std::size_t n = g.node_count();
     eligible_.assign(n * slots_, 0);
     for_each_chunk(n, kNodeChunk, threads, [&](std::size_t, std::size_t begin, std::size_t end) {
@@ -73,6 +73,8 @@ class Chain {
     middle_.assign(P, 0);
     edges_.clear();
     edges_.reserve(g_.edge_count());
+    weights_.clear();
+    if (probability_) weights_.reserve(g_.edge_count());
     for (std::size_t i = 0; i < P; ++i) {
       const std::size_t x = order[i];
       for (int m = 0; m < slots_; ++m) {
@@ -92,12 +94,16 @@ class Chain {
             // A move onto the node itself: without North a move that turns the arrangement
             // into a rotation of itself; these go into the node's diagonal block.
             if (!allow_self_loops_) self_loops_ = true;
-            if (pass == 1 && allow_self_loops_ && unknown_by_node[successor(ge)]) add_diagonal(i, x, ge, count);
+            if (pass == 1 && allow_self_loops_ && unknown_by_node[successor(ge)])
+              add_diagonal(i, x, ge, count, probability_ ? (*probability_)[e] : 0.0);
             continue;
           }
           const std::size_t succ = static_cast<std::size_t>(to) * slots_ + (slots_ == 1 ? 0 : ge.moved_to);
           if (!unknown_by_node[successor(ge)]) continue;
-          if ((to < i) == (pass == 0)) edges_.push_back({static_cast<std::uint32_t>(succ), ge.mover, count[ge.mover]});
+          if ((to < i) == (pass == 0)) {
+            edges_.push_back({static_cast<std::uint32_t>(succ), ge.mover, count[ge.mover]});
+            if (probability_) weights_.push_back((*probability_)[e]);
+          }
         }
       }
     }
@@ -120,11 +126,16 @@ class Chain {
     std::fill(count, count + kMaxRobots, 1.0);
     const std::uint64_t from = part == 1 ? middle_[i] : begin_[i];
     const std::uint64_t to = part == 0 ? middle_[i] : begin_[i + 1];
-    for (auto e = from; e < to; ++e) {
-      sum[edges_[e].mover] += v[edges_[e].successor];
-      count[edges_[e].mover] = edges_[e].actions;
+    if (weights_.empty()) {
+      for (auto e = from; e < to; ++e) {
+        sum[edges_[e].mover] += v[edges_[e].successor];
+        count[edges_[e].mover] = edges_[e].actions;
+      }
+      for (int r = 0; r < kMaxRobots; ++r) sum[r] /= count[r];
+    } else {
+      // A policy: each edge weighs its action's probability (docs/optimise.md).
+      for (auto e = from; e < to; ++e) sum[edges_[e].mover] += weights_[e] * v[edges_[e].successor];
     }
-    for (int r = 0; r < kMaxRobots; ++r) sum[r] /= count[r];
     const std::size_t base = i * slots_;
     for (int m = 0; m < slots_; ++m) {
       const std::uint16_t mask = compact_eligible_[base + m];
@@ -197,12 +208,16 @@ class Chain {
     }
   }
 
+  // The operator interface of solve_sgs_bicgstab.
+  std::size_t size() const { return compact_states(); }
+  void residual_product(const std::vector<double>& v, std::vector<double>& out) const { apply(2, v, v, out); }
+
   bool has_self_loops() const { return self_loops_; }
   bool has_diagonal() const { return !diagonal_of_.empty(); }
 
   std::size_t memory_bytes() const {
     return eligible_.capacity() * 2 + compact_eligible_.capacity() * 2 + unknown_.capacity() +
-           edges_.capacity() * sizeof(ChainEdge) + begin_.capacity() * 8 + middle_.capacity() * 8 +
+           edges_.capacity() * sizeof(ChainEdge) + weights_.capacity() * 8 + begin_.capacity() * 8 + middle_.capacity() * 8 +
            order_.capacity() * 4 + position_.capacity() * 4;
   }
 
@@ -212,7 +227,8 @@ class Chain {
   // The diagonal block of position i: S[m][m'] is the probability of moving from (node, m)
   // to (node, m') (docs/global.md, without North). Built densely, slots x slots, for the few
   // positions that have such moves; the sweeps solve (I - S) z_i = rhs there.
-  void add_diagonal(std::size_t i, std::size_t x, const GraphEdge& ge, const std::uint8_t* count) {
+  void add_diagonal(std::size_t i, std::size_t x, const GraphEdge& ge, const std::uint8_t* count,
+                    double action_probability) {
     if (diagonal_of_.empty()) diagonal_of_.assign(order_.size(), kNoPosition);
     const std::size_t cells = static_cast<std::size_t>(slots_) * slots_;
     if (diagonal_of_[i] == kNoPosition) {
@@ -224,7 +240,8 @@ class Chain {
     for (int m = 0; m < slots_; ++m) {
       const std::uint16_t mask = eligible_[x * slots_ + m];
       if (!unknown_[i * slots_ + m] || !(mask >> ge.mover & 1)) continue;
-      S[m * slots_ + to] += 1.0 / std::popcount(mask) / count[ge.mover];
+      S[m * slots_ + to] += probability_ ? action_probability / std::popcount(mask)
+                                         : 1.0 / std::popcount(mask) / count[ge.mover];
     }
   }
 
@@ -308,6 +325,8 @@ class Chain {
   std::vector<std::uint8_t> unknown_;
   std::vector<std::uint16_t> compact_eligible_;
   std::vector<ChainEdge> edges_;
+  const std::vector<double>* probability_ = nullptr;  // per G_P edge; null: uniform
+  std::vector<double> weights_;                       // per chain edge, with a policy
   std::vector<std::uint64_t> begin_, middle_;
   bool self_loops_ = false;
   bool allow_self_loops_ = false;
@@ -315,18 +334,6 @@ class Chain {
   std::vector<double> diagonal_;            // (I - S)^-1 per block
   std::vector<double> multiplier_;          // S per block
 };
-
-// Sum of a[i] * b[i] in fixed chunks added in order: the same whatever the thread count.
-double dot(const std::vector<double>& a, const std::vector<double>& b, int threads) {
-  const std::size_t chunks = (a.size() + kVectorChunk - 1) / kVectorChunk;
-  std::vector<double> partial(chunks, 0.0);
-  for_each_chunk(a.size(), kVectorChunk, threads, [&](std::size_t c, std::size_t begin, std::size_t end) {
-    double s = 0;
-    for (std::size_t i = begin; i < end; ++i) s += a[i] * b[i];
-    partial[c] = s;
-  });
-  return std::accumulate(partial.begin(), partial.end(), 0.0);
-}
 
 // Chain states that can reach `targets` (reverse search over the chain's transitions).
 std::vector<std::uint8_t> can_reach(const PatternGraph& g, const Chain& chain, std::vector<std::uint8_t> marked) {
@@ -358,10 +365,13 @@ ExpectedSteps solve_expected_steps(const PatternGraph& g, const Reachability& re
                                    const ExpectedStepsOptions& options) {
   const auto started = std::chrono::steady_clock::now();
   const int threads = std::max(1, options.threads);
-  Chain chain(g, behaviour, threads);
+  if (options.edge_probability && options.edge_probability->size() != g.edge_count())
+    throw std::invalid_argument("solve_expected_steps: edge_probability does not match the graph");
+  Chain chain(g, behaviour, threads, options.edge_probability.get());
   ExpectedSteps result;
   result.no_repeat = behaviour.no_repeat;
   result.behaviour = behaviour;
+  result.edge_probability = options.edge_probability;
   result.slots = chain.slots();
   result.pattern_node = reach.pattern_node;
   const std::size_t states = chain.states();
@@ -398,97 +408,18 @@ ExpectedSteps solve_expected_steps(const PatternGraph& g, const Reachability& re
   const auto& known = chain.unknown();
   std::vector<double> b(size, 0.0);
   for (std::size_t i = 0; i < size; ++i) b[i] = known[i] ? 1.0 : 0.0;
-  const double b_norm = std::sqrt(dot(b, b, threads));
   if (chain.has_self_loops())
     throw support::LimitError(
         "global: an action moves the swarm onto a translate of itself (a move as long as the swarm); the "
         "expected-steps solver does not handle such self-loops (use --no-expected)");
 
-  // Symmetric Gauss-Seidel split preconditioning with Eisenstat's trick: with P = L + U
-  // (L: edges to earlier positions, U: to later ones), A = I - P = (I-L) + (I-U) - I, so
-  //   (I-L)^-1 A (I-U)^-1 w = t + (I-L)^-1 (w - t),  t = (I-U)^-1 w,
-  // one backward and one forward sweep: one pass over the edges per product. BiCGSTAB solves
-  // that system for u; h = (I-U)^-1 u; the residual reported is that of (I - P) h = 1.
-  std::vector<double> x(size, 0.0), u(size, 0.0), bhat(size), r(size), rhat(size), p(size, 0.0), v(size, 0.0),
-      s_vec(size), t(size), back(size), fwd(size);
+  // The solver of docs/global.md (global/sgs_solver.hpp), on the chain's operator.
   result.memory_bytes = 11 * size * sizeof(double) + chain.memory_bytes();
-  auto product = [&](const std::vector<double>& w, std::vector<double>& out) {
-    chain.backward_sweep(w, back);
-    chain.forward_sweep_of_difference(w, back, fwd);
-    for (std::size_t i = 0; i < size; ++i) out[i] = back[i] + fwd[i];
-  };
-  auto true_residual = [&] {
-    chain.backward_sweep(u, x);
-    chain.apply(2, x, x, t);
-    double rr = 0;
-    for (std::size_t i = 0; i < size; ++i) rr += (b[i] - t[i]) * (b[i] - t[i]);
-    return std::sqrt(rr) / b_norm;
-  };
-
-  if (result.transient_states == 0) {
-    result.converged = true;
-  } else {
-    chain.forward_sweep(b, bhat);
-    const double bhat_norm = std::sqrt(dot(bhat, bhat, threads));
-    u = bhat;  // h = one symmetric Gauss-Seidel sweep of b
-    double rel = true_residual();
-    double inner_tolerance = options.tolerance * 0.5;
-    int it = 0;
-    while (rel >= options.tolerance && it < options.max_iterations) {
-      // (Re)start BiCGSTAB from the current u.
-      product(u, t);
-      for (std::size_t i = 0; i < size; ++i) r[i] = bhat[i] - t[i];
-      rhat = r;
-      double rho = 1, alpha = 1, omega = 1;
-      std::fill(p.begin(), p.end(), 0.0);
-      std::fill(v.begin(), v.end(), 0.0);
-      double next_rho = dot(rhat, r, threads);
-      while (it < options.max_iterations) {
-        ++it;
-        const double rho_new = next_rho;
-        if (rho_new == 0 || !std::isfinite(rho_new)) break;
-        const double beta = (rho_new / rho) * (alpha / omega);
-        rho = rho_new;
-        for (std::size_t i = 0; i < size; ++i) p[i] = r[i] + beta * (p[i] - omega * v[i]);
-        product(p, v);
-        const double rv = dot(rhat, v, threads);
-        if (rv == 0 || !std::isfinite(rv)) break;
-        alpha = rho / rv;
-        double ss = 0;
-        for (std::size_t i = 0; i < size; ++i) {
-          s_vec[i] = r[i] - alpha * v[i];
-          u[i] += alpha * p[i];
-          ss += s_vec[i] * s_vec[i];
-        }
-        if (std::sqrt(ss) / bhat_norm < inner_tolerance) break;
-        product(s_vec, t);
-        double tt = 0, ts = 0;
-        for (std::size_t i = 0; i < size; ++i) {
-          tt += t[i] * t[i];
-          ts += t[i] * s_vec[i];
-        }
-        if (tt == 0) break;
-        omega = ts / tt;
-        double rr = 0, rhat_r = 0;
-        for (std::size_t i = 0; i < size; ++i) {
-          u[i] += omega * s_vec[i];
-          r[i] = s_vec[i] - omega * t[i];
-          rr += r[i] * r[i];
-          rhat_r += rhat[i] * r[i];
-        }
-        next_rho = rhat_r;
-        if (std::sqrt(rr) / bhat_norm < inner_tolerance || omega == 0) break;
-      }
-      const double previous = rel;
-      rel = true_residual();
-      // The true residual is (I - L) times the inner one: tighten the inner target if needed.
-      if (rel >= options.tolerance) inner_tolerance *= std::max(0.01, std::min(0.5, options.tolerance / rel));
-      if (rel >= previous && it >= options.max_iterations) break;
-    }
-    result.iterations = it;
-    result.residual = rel;
-    result.converged = rel < options.tolerance;
-  }
+  SgsSolve solved = solve_sgs_bicgstab(chain, b, options.tolerance, options.max_iterations, threads);
+  const std::vector<double>& x = solved.x;
+  result.iterations = solved.iterations;
+  result.residual = solved.residual;
+  result.converged = solved.converged;
 
   result.h.assign(states, 0.0);
   for (std::size_t s = 0; s < states; ++s)
@@ -511,14 +442,29 @@ double ExpectedSteps::from_start(const PatternGraph& g, std::uint32_t node) cons
     double sum = 0;
     int count = 0;
     for (; e < end && g.edge(e).mover == r; ++e, ++count)
-      sum += h[static_cast<std::size_t>(g.edge(e).target) * slots + g.edge(e).moved_to];
-    mean[r] = sum / count;
+      sum += (edge_probability ? (*edge_probability)[e] : 1.0) *
+             h[static_cast<std::size_t>(g.edge(e).target) * slots + g.edge(e).moved_to];
+    mean[r] = edge_probability ? sum : sum / count;
     active.push_back(r);
   }
   const auto movers = eligible_movers(active, -1, behaviour);
   double total = 0;
   for (int r : movers) total += mean[r];
   return 1 + total / static_cast<double>(movers.size());
+}
+
+std::vector<double> edge_probabilities(const PatternGraph& g, const Layout& layout, const rules::Policy& policy,
+                                       int threads) {
+  std::vector<double> p(g.edge_count(), 0.0);
+  for_each_chunk(g.node_count(), kNodeChunk, threads, [&](std::size_t, std::size_t begin, std::size_t end) {
+    for (std::size_t x = begin; x < end; ++x) {
+      if (g.edge_begin(x) == g.edge_end(x)) continue;
+      const auto states = g.states(x, layout);
+      for (auto e = g.edge_begin(x); e < g.edge_end(x); ++e)
+        p[e] = policy.probability(states[g.edge(e).mover], g.edge(e).action);
+    }
+  });
+  return p;
 }
 
 std::vector<double> growth_distribution(const Layout& layout, const ArrangementSpace& space) {

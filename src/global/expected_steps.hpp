@@ -8,11 +8,13 @@
 // breadth-first order from the pattern); every other state has infinite expected time.
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "global/pattern_graph.hpp"
 #include "global/reachability.hpp"
 #include "rules/behaviour.hpp"
+#include "rules/policy.hpp"
 
 namespace swarmform::global {
 
@@ -20,6 +22,11 @@ struct ExpectedStepsOptions {
   double tolerance = 1e-9;  // relative residual ||1 - (I-P)h|| / ||1|| on the transient states
   int max_iterations = 5000;
   int threads = 1;
+  // The probability of every edge of G_P given that its mover moves (docs/optimise.md: a
+  // policy's probability of the edge's action in the mover's state), indexed like the
+  // graph's edges. Null: uniform over each mover's actions (docs/method.md §8), bit for bit
+  // the chain without a policy.
+  std::shared_ptr<const std::vector<double>> edge_probability;
 };
 
 struct ExpectedSteps {
@@ -38,6 +45,7 @@ struct ExpectedSteps {
   bool converged = false;
   double seconds = 0;
   std::size_t memory_bytes = 0;
+  std::shared_ptr<const std::vector<double>> edge_probability;  // as in the options
 
   // The expected steps from an arrangement before any robot has moved (no last mover).
   double from_start(const PatternGraph& graph, std::uint32_t node) const;
@@ -45,6 +53,11 @@ struct ExpectedSteps {
 
 ExpectedSteps solve_expected_steps(const PatternGraph& graph, const Reachability& reach, const rules::Behaviour& behaviour,
                                    const ExpectedStepsOptions& options);
+
+// The probability of each edge of G_P under a policy (its action's probability in the
+// mover's state), for ExpectedStepsOptions::edge_probability.
+std::vector<double> edge_probabilities(const PatternGraph& graph, const core::Layout& layout,
+                                       const rules::Policy& policy, int threads);
 
 // Probability of each arrangement under the growth process of docs/method.md §8 (start with one robot,
 // add one at a uniformly random empty cell linked to the group until N), exact.

@@ -87,6 +87,9 @@ GlobalResult run_global_analysis(const RuleSet& rules, const Pattern& pattern, c
   if (options.expected_steps) {
     auto solver = options.solver;
     solver.threads = options.threads;
+    if (options.policy && !options.policy->is_uniform())
+      solver.edge_probability = std::make_shared<const std::vector<double>>(
+          edge_probabilities(*r.graph, rules.layout(), *options.policy, options.threads));
     r.steps = solve_expected_steps(*r.graph, r.reach, rules.behaviour(), solver);
     // Uniform over the arrangements up to translation: without North a class weighs as many
     // arrangements as it holds.

@@ -10,6 +10,7 @@
 #include "global/expected_steps.hpp"
 #include "global/pattern_graph.hpp"
 #include "global/reachability.hpp"
+#include "rules/policy.hpp"
 
 namespace swarmform::global {
 
@@ -20,6 +21,10 @@ struct GlobalOptions {
   std::optional<core::Pattern> start;  // a start arrangement for the expected steps
   std::string start_source;
   std::size_t show = 5;          // most arrangements drawn per list
+  // The action probabilities of the expected steps (docs/optimise.md); unset or uniform:
+  // the uniform choice of docs/method.md §8, bit for bit.
+  std::optional<rules::Policy> policy;
+  std::string policy_source;
 };
 
 struct GlobalTimings {

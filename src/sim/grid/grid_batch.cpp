@@ -39,6 +39,8 @@ std::vector<Cell> cells_of(const json& j) {
 
 void GridBatchConfig::finish() {
   rules.emplace(rule_spec.build_rules(desired));
+  policy.reset();
+  if (policy_json) policy.emplace(rules::parse_policy(policy_json->dump(), policy_source, *rules));
   if (start && start->size() != desired.size())
     throw InputError(fmt::format("--init {}: holds {} robots but the pattern {} has {}", start_source, start->size(),
                                  pattern_source, desired.size()));
@@ -59,6 +61,12 @@ json GridBatchConfig::configuration() const {
           {"full_checks", full_checks},
           {"step_rule", "uniform eligible mover (no-repeat rule of the behaviour), then uniform allowed action"},
           {"rng", "xoshiro256** seeded by splitmix64 from the trial seed; start drawn from start_seed(trial seed)"}};
+  if (policy) {
+    c["policy_source"] = policy_source;
+    c["policy"] = rules::policy_json(*policy);
+    c["step_rule"] = "uniform eligible mover (no-repeat rule of the behaviour), then an allowed action drawn with the "
+                     "policy's probabilities (the uniform draw in states where the policy is uniform)";
+  }
   if (rules->no_north())
     c["headings"] = "without North: robot i's own North is turned clockwise by h_i quarter turns, h_i the i-th "
                     "uniform draw from 0..3 seeded by heading_seed(trial seed); it senses and acts in that frame; "
@@ -82,6 +90,10 @@ GridBatchConfig GridBatchConfig::from_manifest(const json& manifest, const std::
     c.max_steps = j.at("max_steps").get<std::uint64_t>();
     c.trace = j.at("trace").get<bool>();
     c.full_checks = j.at("full_checks").get<bool>();
+    if (j.contains("policy")) {
+      c.policy_json = j.at("policy");
+      c.policy_source = j.value("policy_source", "policy");
+    }
   } catch (const json::exception& e) {
     throw InputError(fmt::format("--resume {}: manifest.json has no complete grid configuration ({})", dir, e.what()));
   } catch (const std::invalid_argument& e) {
@@ -106,6 +118,7 @@ TrialResult run_grid_batch_trial(const GridBatchConfig& config, const fs::path& 
   GridTrialOptions options;
   options.max_steps = config.max_steps;
   options.full_checks = config.full_checks;
+  options.policy = config.policy ? &*config.policy : nullptr;
   // Without North every robot has its own fixed heading, drawn from the trial seed.
   if (rules.no_north()) options.headings = robot_headings(cells.size(), seed);
   if (config.trace) {

@@ -12,6 +12,7 @@
 
 #include "core/cell.hpp"
 #include "core/pattern.hpp"
+#include "rules/policy.hpp"
 #include "rules/rule_set.hpp"
 #include "rules/rule_spec.hpp"
 #include "sim/runner/batch.hpp"
@@ -24,6 +25,11 @@ struct GridBatchConfig {
   core::Pattern desired;
   rules::RuleSpec rule_spec;
   std::optional<rules::RuleSet> rules;          // built by finish()
+  // The action probabilities (docs/optimise.md): the policy file's JSON form, checked
+  // against the rules by finish(); unset: uniform.
+  std::optional<nlohmann::json> policy_json;
+  std::string policy_source;
+  std::optional<rules::Policy> policy;          // built by finish()
   std::optional<std::vector<core::Cell>> start;  // from a file; unset: random starts
   std::string start_source;
   std::uint64_t max_steps = 0;

@@ -28,6 +28,7 @@ GridOutcome settled(const GridWorld& world, const Pattern& desired) {
 GridTrialResult run_grid_trial(const RuleSet& rules, const Pattern& desired, const std::vector<Cell>& start,
                                std::uint64_t seed, const GridTrialOptions& options) {
   GridWorld world(rules, start, options.full_checks, options.headings);
+  world.set_policy(options.policy);
   GridRng rng(seed);
   GridTrialResult result;
   if (world.is_formed(desired)) {

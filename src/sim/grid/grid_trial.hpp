@@ -22,6 +22,8 @@ struct GridTrialOptions {
   GridTraceWriter* trace = nullptr;  // every move and the end record (header written by its owner)
   // Without North: robot i's heading in quarter turns (see GridWorld); empty: all North.
   std::vector<int> headings;
+  // The action probabilities (docs/optimise.md); null: uniform (docs/method.md §8).
+  const rules::Policy* policy = nullptr;
 };
 
 struct GridTrialResult {

@@ -197,9 +197,25 @@ bool GridWorld::step(GridRng& rng, GridMove* move) {
   const std::size_t count = eligible_mover_count(active_.size(), last_slot, behaviour);
   const int robot = eligible_mover_at(active_, last_slot, behaviour, rng.below(count));
   ActionMask mask = mask_[robot];
-  for (auto k = rng.below(static_cast<std::uint64_t>(std::popcount(mask))); k > 0; --k) mask &= mask - 1;
+  int own = -1;
+  if (policy_ && !policy_->uniform_at(state_[robot])) {
+    // Inverse-CDF draw of the policy's probabilities (53 random bits).
+    const auto& p = policy_->probabilities(state_[robot]);
+    const auto& a = policy_->actions(state_[robot]);
+    double u = static_cast<double>(rng.next() >> 11) * 0x1.0p-53;
+    own = a.back();
+    for (std::size_t i = 0; i + 1 < a.size(); ++i) {
+      if (u < p[i]) {
+        own = a[i];
+        break;
+      }
+      u -= p[i];
+    }
+  } else {
+    for (auto k = rng.below(static_cast<std::uint64_t>(std::popcount(mask))); k > 0; --k) mask &= mask - 1;
+    own = std::countr_zero(mask);
+  }
   // The robot picks an action in its own frame; it moves by that action turned into the world's.
-  const int own = std::countr_zero(mask);
   const GridMove m = apply(robot, heading_.empty() ? own : rotation_->turn_action(own, heading_[robot]));
   if (move) *move = m;
   return true;

@@ -18,6 +18,7 @@
 
 #include "core/cell.hpp"
 #include "core/pattern.hpp"
+#include "rules/policy.hpp"
 #include "rules/rule_set.hpp"
 #include "sim/grid/grid_rng.hpp"
 
@@ -65,7 +66,12 @@ class GridWorld {
   // One step (docs/method.md §8): a uniformly random eligible mover (behaviour's no-repeat rule), then
   // a uniformly random action of its allowed set. Returns false (and does nothing) when no
   // robot is active.
+  // With a policy (set_policy) the action is drawn with the policy's probabilities
+  // (docs/optimise.md); in a state where the policy is uniform the draw is the uniform one,
+  // so a uniform policy gives the same trials bit for bit.
   bool step(GridRng& rng, GridMove* move = nullptr);
+  // The policy must outlive the world and be for its rules; null: uniform.
+  void set_policy(const rules::Policy* policy) { policy_ = policy; }
   // Moves `robot` by `action` (which must be allowed in its state), with every check.
   GridMove apply(int robot, int action);
 
@@ -105,6 +111,7 @@ class GridWorld {
   std::vector<core::ActionMask> mask_;  // allowed actions of each robot's state, in its own frame
   std::vector<int> heading_;      // quarter turns per robot (empty: all North)
   const core::StateRotation* rotation_ = nullptr;
+  const rules::Policy* policy_ = nullptr;
   std::vector<int> active_;
   std::vector<int> slot_;         // index in active_, or -1
   int last_mover_ = -1;
