@@ -325,11 +325,11 @@ class Chain {
   std::vector<std::uint8_t> unknown_;
   std::vector<std::uint16_t> compact_eligible_;
   std::vector<ChainEdge> edges_;
-  const std::vector<double>* probability_ = nullptr;  // per G_P edge; null: uniform
-  std::vector<double> weights_;                       // per chain edge, with a policy
+  std::vector<double> weights_;  // per chain edge, with a policy
   std::vector<std::uint64_t> begin_, middle_;
   bool self_loops_ = false;
   bool allow_self_loops_ = false;
+  const std::vector<double>* probability_ = nullptr;  // per G_P edge; null: uniform
   std::vector<std::uint32_t> diagonal_of_;  // per position: its block, or kNoPosition (empty: none at all)
   std::vector<double> diagonal_;            // (I - S)^-1 per block
   std::vector<double> multiplier_;          // S per block
