@@ -2,12 +2,14 @@
 #include <filesystem>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "cli/cli_common.hpp"
 #include "cli/command.hpp"
 #include "cli/rule_options.hpp"
 #include "core/layout.hpp"
 #include "rules/policy.hpp"
+#include "rules/policy_transfer.hpp"
 #include "sim/grid/grid_batch.hpp"
 #include "sim/grid/grid_output.hpp"
 #include "sim/runner/batch.hpp"
@@ -44,6 +46,7 @@ struct GridArgs {
   bool full_checks = false;
   bool quiet = false;
   std::string policy;
+  bool policy_transfer = false;
 };
 
 GridBatchConfig config_from_args(const GridArgs& args) {
@@ -67,7 +70,15 @@ GridBatchConfig config_from_args(const GridArgs& args) {
   c.finish();
   if (!args.policy.empty()) {
     // Checked against the rules, then kept in the manifest's JSON form (for --resume).
-    c.policy_json = rules::policy_json(rules::read_policy_file(args.policy, *c.rules));
+    if (args.policy_transfer) {
+      std::vector<core::State> left_out;
+      const auto text = support::read_text_file(args.policy, "policy");
+      c.policy_json = rules::policy_json(rules::transfer_policy(text, args.policy, *c.rules, left_out));
+      fmt::print(stderr, "grid: --policy-transfer: {} state(s) of {} left out (not active under these rules){}{}\n",
+                 left_out.size(), args.policy, left_out.empty() ? "" : ": ", fmt::join(left_out, ", "));
+    } else {
+      c.policy_json = rules::policy_json(rules::read_policy_file(args.policy, *c.rules));
+    }
     c.policy_source = args.policy;
     c.finish();
   }
@@ -81,7 +92,7 @@ void run_grid(const GridArgs& args, const CLI::App& cmd, CommandContext& context
     reject_with_resume(cmd,
                        {"pattern", "--layout", "--actions", "--variant", "--no-repeat", "--allow-repeat",
                         "--max-neighbours", "--require-cardinal", "--allow-non-cardinal", "--exempt", "--no-north", "--trials",
-                        "--seed", "--max-steps", "--init", "--out", "--trace", "--checked", "--policy"},
+                        "--seed", "--max-steps", "--init", "--out", "--trace", "--checked", "--policy", "--policy-transfer"},
                        fmt::format("the configuration comes from {}/manifest.json", args.resume));
     const json manifest = read_manifest(args.resume);
     config = GridBatchConfig::from_manifest(manifest, args.resume);
@@ -139,6 +150,9 @@ void register_grid_command(CLI::App& app, CommandContext& context) {
   cmd->add_flag("--quiet", args->quiet, "No progress output on stderr");
   cmd->add_option("--policy", args->policy,
                   "Action probabilities (a policy file of swarmform optimise, JSON or table; default uniform)");
+  cmd->add_flag("--policy-transfer", args->policy_transfer,
+                "With --policy: leave out the file's states that are not active under these rules (a policy "
+                "optimised for another pattern)");
   cmd->callback([args, cmd, &context] { run_grid(*args, *cmd, context); });
 }
 

@@ -1,4 +1,5 @@
 #include "rules/policy.hpp"
+#include "rules/policy_transfer.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -157,7 +158,8 @@ std::vector<double> in_action_order(const Policy& policy, State s, const std::ve
   return p;
 }
 
-Policy parse_json_policy(std::string_view text, const std::string& source, const RuleSet& rules, double floor) {
+Policy parse_json_policy(std::string_view text, const std::string& source, const RuleSet& rules, double floor,
+                         std::vector<State>* left_out) {
   Policy policy = Policy::uniform(rules);
   json j;
   try {
@@ -179,6 +181,10 @@ Policy parse_json_policy(std::string_view text, const std::string& source, const
         throw InputError(fmt::format("{}: state {} does not exist in layout {}", source, s, rules.layout().name()));
       if (!seen.insert(static_cast<State>(s)).second)
         throw InputError(fmt::format("{}: state {} is listed twice", source, s));
+      if (left_out && policy.actions(static_cast<State>(s)).empty()) {
+        left_out->push_back(static_cast<State>(s));
+        continue;
+      }
       std::vector<std::pair<int, double>> listed;
       for (const auto& a : st.at("actions")) listed.push_back({a.at("action").get<int>(), a.at("probability").get<double>()});
       policy.set(static_cast<State>(s), in_action_order(policy, static_cast<State>(s), listed, source), source);
@@ -189,7 +195,8 @@ Policy parse_json_policy(std::string_view text, const std::string& source, const
   return policy;
 }
 
-Policy parse_table_policy(std::string_view text, const std::string& source, const RuleSet& rules, double floor) {
+Policy parse_table_policy(std::string_view text, const std::string& source, const RuleSet& rules, double floor,
+                          std::vector<State>* left_out) {
   Policy policy = Policy::uniform(rules);
   policy.set_min_probability(floor, source);
   std::set<State> seen;
@@ -221,6 +228,10 @@ Policy parse_table_policy(std::string_view text, const std::string& source, cons
       throw InputError(fmt::format("{}: state {} does not exist in layout {}", where, id, rules.layout().name()));
     if (!seen.insert(static_cast<State>(id)).second)
       throw InputError(fmt::format("{}: state {} is listed twice", where, id));
+    if (left_out && policy.actions(static_cast<State>(id)).empty()) {
+      left_out->push_back(static_cast<State>(id));
+      continue;
+    }
     std::vector<std::pair<int, double>> listed;
     for (std::size_t k = 1; k < words.size(); ++k) {
       const auto colon = words[k].find(':');
@@ -243,11 +254,26 @@ Policy parse_table_policy(std::string_view text, const std::string& source, cons
 
 }  // namespace
 
-Policy parse_policy(std::string_view text, const std::string& source, const RuleSet& rules, double min_probability) {
+namespace {
+
+Policy parse_any(std::string_view text, const std::string& source, const RuleSet& rules, double min_probability,
+                 std::vector<State>* left_out) {
   const auto first = text.find_first_not_of(" \t\r\n");
   if (first != std::string_view::npos && text[first] == '{')
-    return parse_json_policy(text, source, rules, min_probability);
-  return parse_table_policy(text, source, rules, min_probability);
+    return parse_json_policy(text, source, rules, min_probability, left_out);
+  return parse_table_policy(text, source, rules, min_probability, left_out);
+}
+
+}  // namespace
+
+Policy parse_policy(std::string_view text, const std::string& source, const RuleSet& rules, double min_probability) {
+  return parse_any(text, source, rules, min_probability, nullptr);
+}
+
+Policy transfer_policy(std::string_view text, const std::string& source, const RuleSet& rules,
+                       std::vector<State>& left_out) {
+  left_out.clear();
+  return parse_any(text, source, rules, Policy::kDefaultMinProbability, &left_out);
 }
 
 Policy read_policy_file(const std::string& path, const RuleSet& rules, double min_probability) {
