@@ -6,6 +6,8 @@
 #include <random>
 #include <set>
 
+#include <fmt/format.h>
+
 #include "core/pattern.hpp"
 #include "optimise/exact_objective.hpp"
 #include "optimise/optimiser.hpp"
@@ -160,8 +162,8 @@ TEST(Policy, BadFilesNameTheState) {
   const State s = u.states().front();
   const auto& a = u.actions(s);
   auto line = [&](const std::vector<double>& p) {
-    std::string t = std::to_string(s);
-    for (std::size_t i = 0; i < a.size(); ++i) t += " " + std::to_string(a[i]) + ":" + std::to_string(p[i]);
+    std::string t = fmt::format("{}", s);
+    for (std::size_t i = 0; i < a.size(); ++i) t += fmt::format(" {}:{:.17g}", a[i], p[i]);
     return t + "\n";
   };
   std::vector<double> zero(a.size(), 1.0 / static_cast<double>(a.size() - 1));

@@ -5,6 +5,7 @@
 
 #include <fstream>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"
@@ -103,10 +104,10 @@ TEST(OptimiseCli, BadPolicyFilesAreExitTwoWithTheStateNamed) {
   }
   ASSERT_GE(actions.size(), 2u);
   const int k = static_cast<int>(actions.size());
-  std::string zero = state + " " + std::to_string(actions[0].first) + ":0";
-  for (int i = 1; i < k; ++i) zero += " " + std::to_string(actions[i].first) + ":" + std::to_string(1.0 / (k - 1));
+  std::string zero = fmt::format("{} {}:0", state, actions[0].first);
+  for (int i = 1; i < k; ++i) zero += fmt::format(" {}:{:.17g}", actions[i].first, 1.0 / (k - 1));
   std::string half = state;
-  for (int i = 0; i < k; ++i) half += " " + std::to_string(actions[i].first) + ":" + std::to_string(0.5 / k);
+  for (int i = 0; i < k; ++i) half += fmt::format(" {}:{:.17g}", actions[i].first, 0.5 / k);
   write(dir / "zero.table", zero + "\n");
   write(dir / "half.table", half + "\n");
   write(dir / "unknown.table", "255 0:1\n");
