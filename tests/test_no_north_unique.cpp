@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"
+#include "unique_brute_force.hpp"
 #include "core/pattern_file.hpp"
 #include "core/rotation.hpp"
 #include "global/arrangement_space.hpp"
@@ -227,4 +228,40 @@ TEST(NoNorthUniqueCli, ExitCodesAndOwnStaticSets) {
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("closed under quarter turns"), std::string::npos) << bad.err;
   EXPECT_EQ(run_cli("unique --static-states 2,8,32,128 --no-north -n 2 -q").exit_code, 0);
+}
+
+TEST(NoNorthUnique, SearchAgreesWithBruteForceOnEveryPresetOfTheSmallPatterns) {
+  // The exact search up to turns against the slow reference: every connected arrangement of
+  // N robots (tests/unique_brute_force.hpp), kept when each robot's state is static under the
+  // rules without North, then grouped by hand into classes under quarter turns.
+  for (const std::string name : {"diagonal3", "triangle4", "square4", "line5", "hexagon"}) {
+    const Pattern p = bundled(name);
+    Cells desired_cells;
+    for (auto c : p.cells()) desired_cells.push_back({c.x, c.y});
+    const Cells desired_name = class_name(normal(desired_cells));
+    for (const std::string v : {"baseline", "alt1", "alt2", "alt3", "alt4"}) {
+      const RuleSet nn = rules_for(p, v, true);
+      const auto statics = StaticSet::from_rules(nn);
+      const auto fixed = swarmform::testing::brute_force_arrangements(Layout::moore(), statics, p.size());
+      std::map<Cells, int> classes;
+      for (const auto& a : fixed) {
+        Cells c;
+        for (auto cell : a.cells()) c.push_back({cell.x, cell.y});
+        ++classes[class_name(normal(c))];
+      }
+      const auto r = check_uniqueness(nn, p, {});
+      ASSERT_TRUE(r.complete) << name << " " << v;
+      EXPECT_EQ(r.fixed_count, fixed.size()) << name << " " << v;
+      EXPECT_EQ(r.count, classes.size()) << name << " " << v;
+      EXPECT_EQ(r.desired_found, classes.count(desired_name) == 1) << name << " " << v;
+      ASSERT_EQ(r.arrangements.size(), classes.size()) << name << " " << v;
+      for (std::size_t i = 0; i < r.arrangements.size(); ++i) {
+        Cells c;
+        for (auto cell : r.arrangements[i].cells()) c.push_back({cell.x, cell.y});
+        const auto it = classes.find(class_name(normal(c)));
+        ASSERT_NE(it, classes.end()) << name << " " << v << "\n" << r.arrangements[i].ascii();
+        EXPECT_EQ(r.orbit_sizes[i], it->second) << name << " " << v;
+      }
+    }
+  }
 }
