@@ -19,11 +19,16 @@ struct Setup {
   Pattern pattern;
 };
 
-Setup setup(const std::string& name, const std::string& preset) {
+// A preset name ending in "-no-north" is that preset without North (docs/method.md §10).
+Setup setup(const std::string& name, std::string preset) {
   const Layout layout = Layout::moore();
   auto file = load_pattern_file(std::string(SWARMFORM_SOURCE_DIR) + "/patterns/" + name + ".txt", layout);
-  RuleSet rules(layout, ActionSpace::for_layout(layout), file.pattern.desired_states(layout),
-                Behaviour::from_preset(preset));
+  const std::string suffix = "-no-north";
+  const bool no_north = preset.size() > suffix.size() && preset.ends_with(suffix);
+  if (no_north) preset.resize(preset.size() - suffix.size());
+  Behaviour behaviour = Behaviour::from_preset(preset);
+  behaviour.no_north = no_north;
+  RuleSet rules(layout, ActionSpace::for_layout(layout), file.pattern.desired_states(layout), behaviour);
   return {std::move(rules), file.pattern};
 }
 
@@ -32,9 +37,10 @@ int threads_from(const benchmark::State& state) { return static_cast<int>(state.
 void BM_BuildAndReachability(benchmark::State& state, const std::string& name, const std::string& preset) {
   const auto s = setup(name, preset);
   for (auto _ : state) {
-    const auto space = ArrangementSpace::enumerate(s.rules.layout(), static_cast<int>(s.pattern.size()));
+    const auto space =
+        ArrangementSpace::enumerate(s.rules.layout(), static_cast<int>(s.pattern.size()), s.rules.no_north());
     const PatternGraph g(space, s.rules, threads_from(state));
-    const auto reach = analyse_reachability(g, *space.find(*space.encode(s.pattern.cells())));
+    const auto reach = analyse_reachability(g, *space.find(*space.node_key(s.pattern.cells())));
     benchmark::DoNotOptimize(reach.reaching);
     state.counters["nodes"] = static_cast<double>(space.size());
     state.counters["edges"] = static_cast<double>(g.edge_count());
@@ -44,9 +50,10 @@ void BM_BuildAndReachability(benchmark::State& state, const std::string& name, c
 
 void BM_ExpectedSteps(benchmark::State& state, const std::string& name, const std::string& preset) {
   const auto s = setup(name, preset);
-  const auto space = ArrangementSpace::enumerate(s.rules.layout(), static_cast<int>(s.pattern.size()));
+  const auto space =
+      ArrangementSpace::enumerate(s.rules.layout(), static_cast<int>(s.pattern.size()), s.rules.no_north());
   const PatternGraph g(space, s.rules, threads_from(state));
-  const auto reach = analyse_reachability(g, *space.find(*space.encode(s.pattern.cells())));
+  const auto reach = analyse_reachability(g, *space.find(*space.node_key(s.pattern.cells())));
   for (auto _ : state) {
     ExpectedStepsOptions options;
     options.threads = threads_from(state);
@@ -65,4 +72,13 @@ BENCHMARK_CAPTURE(BM_BuildAndReachability, triangle9_baseline, std::string("tria
 BENCHMARK_CAPTURE(BM_ExpectedSteps, triangle9_baseline, std::string("triangle9"), std::string("baseline"))
     ->Arg(1)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_ExpectedSteps, triangle9_alt1, std::string("triangle9"), std::string("alt1"))
+    ->Arg(1)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+// Without North: the class graph and chain (docs/no-north.md), at least as fast as with North.
+BENCHMARK_CAPTURE(BM_BuildAndReachability, triangle9_baseline_no_north, std::string("triangle9"),
+                  std::string("baseline-no-north"))
+    ->Arg(1)->Arg(2)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_ExpectedSteps, triangle9_baseline_no_north, std::string("triangle9"),
+                  std::string("baseline-no-north"))
+    ->Arg(1)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_ExpectedSteps, triangle9_alt1_no_north, std::string("triangle9"), std::string("alt1-no-north"))
     ->Arg(1)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();

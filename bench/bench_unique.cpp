@@ -17,11 +17,12 @@ Pattern bundled(const std::string& name, const Layout& layout) {
   return load_pattern_file(std::string(SWARMFORM_SOURCE_DIR) + "/patterns/" + name + ".txt", layout).pattern;
 }
 
-void BM_Unique(benchmark::State& state, const char* pattern_name, const char* preset) {
+void BM_Unique(benchmark::State& state, const char* pattern_name, const char* preset, bool no_north = false) {
   const Layout moore = Layout::moore();
   const Pattern pattern = bundled(pattern_name, moore);
-  const RuleSet rules(moore, ActionSpace::for_layout(moore), pattern.desired_states(moore),
-                      Behaviour::from_preset(preset));
+  Behaviour behaviour = Behaviour::from_preset(preset);
+  behaviour.no_north = no_north;  // docs/method.md §10: the search counts classes under rotation
+  const RuleSet rules(moore, ActionSpace::for_layout(moore), pattern.desired_states(moore), behaviour);
   UniqueSearchOptions options;
   options.max_kept = 10;
   UniqueSearchResult r;
@@ -59,4 +60,11 @@ BENCHMARK_CAPTURE(BM_Unique, triangle16_alt3, "triangle16", "alt3")->Unit(benchm
 BENCHMARK_CAPTURE(BM_Unique, triangle16_alt4, "triangle16", "alt4")->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(BM_Unique, triangle25_baseline, "triangle25", "baseline")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Unique, triangle25_alt2, "triangle25", "alt2")->Unit(benchmark::kMillisecond);
+// Without North (docs/no-north.md): at least as fast as with North on the same pattern.
+BENCHMARK_CAPTURE(BM_Unique, triangle9_baseline_no_north, "triangle9", "baseline", true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Unique, triangle16_baseline_no_north, "triangle16", "baseline", true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Unique, triangle16_alt2_no_north, "triangle16", "alt2", true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Unique, triangle16_alt3_no_north, "triangle16", "alt3", true)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_Unique, triangle16_alt4_no_north, "triangle16", "alt4", true)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_Unique, triangle25_alt2_no_north, "triangle25", "alt2", true)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AllStatic)->Arg(8)->Arg(10)->Unit(benchmark::kMillisecond)->Iterations(1);
