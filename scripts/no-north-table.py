@@ -65,7 +65,7 @@ def unique_text(u):
     else:
         text = f"no: {others} other{'s' if others != 1 else ''}"
     if u.get("up_to_turns"):
-        text += f" [{u['count']} classes, {u['arrangements_up_to_translation']} fixed]"
+        text += f" [{u['count']} class{'es' if u['count'] != 1 else ''}, {u['arrangements_up_to_translation']} fixed]"
     return text
 
 
@@ -195,11 +195,19 @@ def main():
     print("\n### First condition that fails only without North\n")
     print("In the order Lemma 1, Lemma 2 (1), Lemma 2 (2), condition 3, condition 4 (conditions 1 "
           "and 2 are the lemmas again).\n")
-    print("| pattern | behaviour | first | all that fail only without North | turns that cause the first |")
-    print("|---|---|---|---|---|")
+    print("| pattern | behaviour | first | all that fail only without North | turns that cause the first | "
+          "more failing states without North |")
+    print("|---|---|---|---|---|---|")
     tally = {}
     for r in rows:
         comp = {c["id"]: c for c in r["verify_nn"]["north_comparison"]["conditions"]}
+        pn = {c["id"]: c for c in r["verify_n"]["proof"]["conditions"]}
+        pnn = {c["id"]: c for c in r["verify_nn"]["proof"]["conditions"]}
+        worse = []
+        for i in ORDER:
+            a, b = pn[i].get("failing_count") or 0, pnn[i].get("failing_count") or 0
+            if pn[i]["verdict"] == "fails" and pnn[i]["verdict"] == "fails" and b > a:
+                worse.append(f"{NAMES[i]} {a} -> {b}")
         only = [i for i in ORDER if comp[i]["fails_only_without_north"]]
         first = only[0] if only else None
         tally[first] = tally.get(first, 0) + 1
@@ -210,7 +218,7 @@ def main():
             turns = ("not tried" if not c["turns_checked"] else
                      (", ".join(f"{d} degrees" for d in degrees) if degrees else "only the turns together"))
         print(f"| {r['name']} | {r['preset']} | {NAMES[first] if first else 'none'} | "
-              f"{', '.join(NAMES[i] for i in only) or '-'} | {turns} |")
+              f"{', '.join(NAMES[i] for i in only) or '-'} | {turns} | {', '.join(worse) or '-'} |")
     print("\nTally of the first condition: " +
           ", ".join(f"{NAMES[k] if k else 'none'} {v}" for k, v in sorted(tally.items(), key=lambda kv: -kv[1])) + "\n")
 
