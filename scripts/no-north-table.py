@@ -10,6 +10,8 @@ environment:
   GLOBAL_NO_EXPECTED_ABOVE  skip the expected-steps solve (--no-expected) for patterns of
                   more than this many robots (default 9: always solve)
   JSON_DIR        also write every JSON answer there (one file per run)
+  REUSE_JSON      with JSON_DIR: read an answer already there instead of running again
+                  (the seconds column then says 0.0)
 Prints markdown: the uniqueness table, the rivals drawn, the local proof table, the global
 table, and one line per pattern x preset naming the first condition that fails only
 without North. Every number in the tables comes from the JSON; nothing is typed by hand.
@@ -34,6 +36,11 @@ SHORT = {"holds": "holds", "fails": "FAILS", "not needed": "n/n", "not checked":
 
 
 def run(binary, args, json_dir, tag):
+    if json_dir and os.environ.get("REUSE_JSON"):
+        path = os.path.join(json_dir, tag + ".json")
+        if os.path.exists(path):
+            with open(path) as f:
+                return json.load(f), 0.0
     t0 = time.monotonic()
     r = subprocess.run([binary] + args, capture_output=True, text=True)
     seconds = time.monotonic() - t0
