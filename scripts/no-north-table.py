@@ -9,6 +9,8 @@ environment:
   GLOBAL_MAX      run `global` for patterns of at most this many robots (default 9)
   GLOBAL_NO_EXPECTED_ABOVE  skip the expected-steps solve (--no-expected) for patterns of
                   more than this many robots (default 9: always solve)
+  NO_EXPECTED     comma-separated PATTERN-PRESET names (e.g. triangle9-alt3) to run with
+                  --no-expected as well
   JSON_DIR        also write every JSON answer there (one file per run)
   REUSE_JSON      with JSON_DIR: read an answer already there instead of running again
                   (the seconds column then says 0.0)
@@ -103,6 +105,14 @@ def steps_text(g):
     return f"{number(e['uniform']['mean'])} / {number(e['growth']['mean'])}"
 
 
+def seconds_of(g):
+    """The analysis's own timings (enumerate, build, reachability, expected steps), in seconds."""
+    total = sum(g["seconds"].values())
+    if "expected_steps" in g:
+        total += g["expected_steps"]["seconds"]
+    return total
+
+
 def nodes_text(g):
     if g is None:
         return "-"
@@ -116,6 +126,7 @@ def main():
     global_max = int(os.environ.get("GLOBAL_MAX", "9"))
     no_expected_above = int(os.environ.get("GLOBAL_NO_EXPECTED_ABOVE", "9"))
     json_dir = os.environ.get("JSON_DIR")
+    no_expected = set(filter(None, os.environ.get("NO_EXPECTED", "").split(",")))
     if json_dir:
         os.makedirs(json_dir, exist_ok=True)
 
@@ -134,7 +145,8 @@ def main():
                 robots = len(v["pattern"]["cells"]) if "cells" in v["pattern"] else v["pattern"].get("robots")
                 row["robots"] = robots
                 if robots is not None and robots <= global_max:
-                    extra = ["--no-expected"] if robots > no_expected_above else []
+                    skip = robots > no_expected_above or f"{name}-{preset}" in no_expected
+                    extra = ["--no-expected"] if skip else []
                     g, gsec = run(binary, ["global", path, "--variant", preset, "--format", "json", "--show", "3"]
                                   + extra + flag, json_dir, "global-" + tag)
                     row["global_" + key] = g
@@ -235,14 +247,14 @@ def main():
           "(without). Expected steps: uniform over starts / growth-process starts; `inf` = some "
           "start may never form it.\n")
     print("| pattern | behaviour | nodes | reach (with) | reach (without) | expected steps with | "
-          "expected steps without | seconds with / without |")
+          "expected steps without | seconds with / without (the analysis's own timings) |")
     print("|---|---|---|---|---|---|---|---|")
     for r in rows:
         if r["global_n"] is None:
             continue
         print(f"| {r['name']} | {r['preset']} | {nodes_text(r['global_n'])} / {nodes_text(r['global_nn'])} | "
               f"{global_text(r['global_n'])} | {global_text(r['global_nn'])} | {steps_text(r['global_n'])} | "
-              f"{steps_text(r['global_nn'])} | {r['global_seconds_n']:.1f} / {r['global_seconds_nn']:.1f} |")
+              f"{steps_text(r['global_nn'])} | {seconds_of(r['global_n']):.1f} / {seconds_of(r['global_nn']):.1f} |")
 
 
 if __name__ == "__main__":
