@@ -167,13 +167,20 @@ def main():
     # 2. Rivals that exist only without North, drawn.
     print("\n### Rivals that appear only without North\n")
     any_rival = False
+    groups = []  # (pattern, presets, uniqueness without North): presets with the same rivals drawn once
     for r in rows:
         un, unn = r["verify_n"]["uniqueness"], r["verify_nn"]["uniqueness"]
         if not (un["complete"] and un["unique"]) or unn["unique"]:
             continue
+        key = (r["name"], unn["count"], unn["complete"], tuple(unn["counter_examples"]))
+        if groups and groups[-1][0] == key:
+            groups[-1][1].append(r["preset"])
+        else:
+            groups.append((key, [r["preset"]], unn))
+    for (name, _, _, _), presets, unn in groups:
         any_rival = True
         others = unn["count"] - (1 if unn["desired_found"] else 0)
-        print(f"**{r['name']} {r['preset']}**: unique with North; without North "
+        print(f"**{name} {', '.join(presets)}**: unique with North; without North "
               f"{others} other class{'es' if others != 1 else ''} of all-static arrangements"
               f"{'' if unn['complete'] else ' (search stopped)'}; drawn (some turn of each):\n")
         print("```")
