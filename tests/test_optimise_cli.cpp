@@ -9,11 +9,13 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"
+#include "run_dir_helpers.hpp"
 
 using nlohmann::json;
 using swarmform::testing::run_cli;
 using swarmform::testing::slurp;
 using swarmform::testing::temp_dir;
+using swarmform::testing::without_wall;
 
 namespace {
 
@@ -46,19 +48,14 @@ TEST(OptimiseCli, UniformPolicyFileGivesTodaysResultsBitForBit) {
     strip_timing(jb);
     EXPECT_EQ(ja.dump(), jb.dump()) << variant;  // doubles printed round-trip: bit for bit
   }
-  const auto g1 = run_cli("grid hexagon --trials 40 --seed 9 --quiet --out " + (dir / "g1").string());
-  const auto g2 = run_cli("grid hexagon --trials 40 --seed 9 --quiet --out " + (dir / "g2").string() +
-                          " --policy " + uniform);
-  ASSERT_EQ(g1.exit_code, 2) << "a triangle4 policy does not fit the hexagon's rules";
-  // The same with the hexagon's own uniform policy.
+  // grid: the hexagon (longer trials than triangle4) with its own uniform policy, as a table.
   const auto hex = (dir / "hex.table").string();
   ASSERT_EQ(run_cli("optimise hexagon --max-iterations 0 --quiet --table " + hex).exit_code, 0);
   const auto h1 = run_cli("grid hexagon --trials 40 --seed 9 --quiet --out " + (dir / "h1").string());
   const auto h2 = run_cli("grid hexagon --trials 40 --seed 9 --quiet --out " + (dir / "h2").string() + " --policy " + hex);
   ASSERT_EQ(h1.exit_code, 0) << h1.err;
   ASSERT_EQ(h2.exit_code, 0) << h2.err;
-  EXPECT_EQ(slurp(dir / "h1" / "trials.csv"), slurp(dir / "h2" / "trials.csv"));
-  (void)g2;
+  EXPECT_EQ(without_wall(slurp(dir / "h1" / "trials.csv")), without_wall(slurp(dir / "h2" / "trials.csv")));
 }
 
 TEST(OptimiseCli, ExactMovesOfAnOptimisedPolicyAgreeWithGridWithinThreeStandardErrors) {

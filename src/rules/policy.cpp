@@ -100,7 +100,10 @@ void Policy::set(State s, const std::vector<double>& probabilities, const std::s
   const bool uniform =
       std::all_of(probabilities.begin(), probabilities.end(), [&](double p) { return std::abs(p - 1 / k) <= kUniformSlack; });
   auto& dst = probabilities_[s];
-  for (std::size_t i = 0; i < a.size(); ++i) dst[i] = uniform ? 1 / k : probabilities[i] / sum;
+  // Rescaled only when the sum is off by more than rounding, so a file written with
+  // round-trip digits reads back bit for bit.
+  const bool rescale = std::abs(sum - 1) > kUniformSlack;
+  for (std::size_t i = 0; i < a.size(); ++i) dst[i] = uniform ? 1 / k : (rescale ? probabilities[i] / sum : probabilities[i]);
   uniform_[s] = uniform ? 1 : 0;
 }
 
