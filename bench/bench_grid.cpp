@@ -1,8 +1,8 @@
 // Grid world speed: steps per second on one core (goal: >= 5 million for triangle9 baseline).
 // A trial that forms is restarted from a fresh random start; that cost is included.
-#include <benchmark/benchmark.h>
-
 #include <string>
+
+#include <benchmark/benchmark.h>
 
 #include "core/pattern_file.hpp"
 #include "sim/grid/grid_start.hpp"

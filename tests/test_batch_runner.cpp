@@ -1,12 +1,12 @@
-#include <gtest/gtest.h>
-
 #include <atomic>
 #include <random>
 
+#include <gtest/gtest.h>
+
 #include "cli_runner.hpp"
 #include "run_dir_helpers.hpp"
-#include "support/input_error.hpp"
 #include "sim/runner/batch.hpp"
+#include "support/input_error.hpp"
 #include "support/seeds.hpp"
 
 using namespace swarmform::support;

@@ -1,9 +1,8 @@
 // `swarmform prove` through the real binary: exit codes, text, JSON fields, Graphviz files.
-#include <gtest/gtest.h>
-
 #include <filesystem>
 #include <fstream>
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"

@@ -1,6 +1,5 @@
 // `swarmform rules` and the bad-input handling, through the real binary.
 #include <gtest/gtest.h>
-
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"

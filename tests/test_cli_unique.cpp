@@ -1,8 +1,7 @@
 // `swarmform unique` through the real binary: outcomes, exit codes, bad input.
-#include <gtest/gtest.h>
-
 #include <fstream>
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"

@@ -1,11 +1,10 @@
 // `swarmform verify` on the bundled patterns under all five presets, through the real
 // binary; the proof columns must match the table in docs/proof.md.
-#include <gtest/gtest.h>
-
 #include <fstream>
 #include <map>
 #include <sstream>
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"

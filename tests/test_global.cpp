@@ -1,9 +1,9 @@
 // swarmform global: G_P against slower, obviously correct constructions.
-#include <gtest/gtest.h>
-
 #include <map>
 #include <random>
 #include <set>
+
+#include <gtest/gtest.h>
 
 #include "core/pattern.hpp"
 #include "global/arrangement_space.hpp"

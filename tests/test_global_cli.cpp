@@ -1,6 +1,5 @@
 // `swarmform global` through the real binary.
 #include <gtest/gtest.h>
-
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"

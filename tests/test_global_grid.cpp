@@ -1,7 +1,6 @@
 // The exact expected steps of `swarmform global` against a Monte Carlo batch of
 // `swarmform grid` (the grid simulator) from the same start, through the real binary.
 #include <gtest/gtest.h>
-
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"

@@ -1,8 +1,8 @@
 // What `global` adds for the report: the line start, the desired pattern's turned and
 // mirrored copies, and which bottom class each node lies in -- against direct constructions.
-#include <gtest/gtest.h>
-
 #include <set>
+
+#include <gtest/gtest.h>
 
 #include "core/pattern.hpp"
 #include "core/pattern_symmetry.hpp"

@@ -1,7 +1,7 @@
 // The arrangements of G_P with no active robot agree with the uniqueness search.
-#include <gtest/gtest.h>
-
 #include <set>
+
+#include <gtest/gtest.h>
 
 #include "core/pattern_file.hpp"
 #include "global/arrangement_space.hpp"

@@ -1,9 +1,9 @@
 // The report's own graph layout and the state-graph figures built on it.
-#include <gtest/gtest.h>
-
 #include <random>
 #include <regex>
 #include <set>
+
+#include <gtest/gtest.h>
 
 #include "core/pattern.hpp"
 #include "proof/local_graphs.hpp"

@@ -1,7 +1,5 @@
 // `swarmform grid` through the real binary: run directories, reproducibility across
 // --threads, and resume after a real kill.
-#include <gtest/gtest.h>
-
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -11,6 +9,7 @@
 #include <fstream>
 #include <thread>
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"

@@ -1,8 +1,6 @@
 // The grid world (docs/method.md §8): incremental states against from-scratch recomputation, the
 // behaviour rules as the simulator applies them, random starts, and Monte Carlo means
 // against the exact expected steps of the small Markov chain.
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -12,15 +10,16 @@
 #include <random>
 #include <set>
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"
-#include "support/input_error.hpp"
 #include "core/pattern_file.hpp"
 #include "rules/movers.hpp"
 #include "sim/grid/grid_start.hpp"
 #include "sim/grid/grid_trial.hpp"
 #include "sim/grid/grid_world.hpp"
+#include "support/input_error.hpp"
 
 using namespace swarmform::support;
 using namespace swarmform::core;

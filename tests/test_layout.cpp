@@ -1,8 +1,8 @@
 #include <gtest/gtest.h>
 
-#include "support/input_error.hpp"
 #include "core/layout.hpp"
 #include "core/local_state.hpp"
+#include "support/input_error.hpp"
 
 using namespace swarmform::support;
 using namespace swarmform::core;

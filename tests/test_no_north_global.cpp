@@ -1,13 +1,13 @@
 // Without North the global analysis works on classes of arrangements under rotation and
 // translation (docs/method.md §10, §11). Checked against the chain on every arrangement up to
 // translation, built from cell lists in this file and solved densely.
-#include <gtest/gtest.h>
-
 #include <bit>
 #include <cmath>
 #include <deque>
 #include <map>
 #include <set>
+
+#include <gtest/gtest.h>
 
 #include "core/pattern.hpp"
 #include "core/rotation.hpp"

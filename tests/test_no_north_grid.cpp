@@ -1,13 +1,12 @@
 // The grid world without North (docs/method.md §10): every robot has its own fixed heading
 // and senses and acts in its own frame; the pattern counts as formed in any rotation.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"

@@ -1,13 +1,12 @@
 // Without North (docs/method.md §10): quarter turns of states, actions and patterns, and the
 // rule set on rotation classes.
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <bit>
 #include <filesystem>
 #include <random>
 #include <set>
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"

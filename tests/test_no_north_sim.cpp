@@ -1,10 +1,9 @@
 // The continuous world without North (docs/method.md §10): each robot's controller sees its
 // reading in its own frame and its command is turned back into the world's.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <fstream>
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"

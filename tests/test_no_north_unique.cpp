@@ -1,11 +1,10 @@
 // Without North: the uniqueness search counts classes under rotation and translation
 // (docs/method.md §7, §10), checked against a plain enumeration and by hand.
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <map>
 #include <set>
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"

@@ -1,8 +1,8 @@
 // The table of the paper's reported results and the comparison with swarmform's own.
-#include <gtest/gtest.h>
-
 #include <filesystem>
 #include <set>
+
+#include <gtest/gtest.h>
 
 #include "core/layout.hpp"
 #include "core/pattern_symmetry.hpp"

@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "support/input_error.hpp"
 #include "core/pattern_file.hpp"
+#include "support/input_error.hpp"
 
 using namespace swarmform::support;
 using namespace swarmform::core;

@@ -1,8 +1,8 @@
 // The grid's eight symmetries and "is this the desired pattern turned or mirrored?",
 // against turning and mirroring the ASCII picture by hand.
-#include <gtest/gtest.h>
-
 #include <set>
+
+#include <gtest/gtest.h>
 
 #include "core/pattern.hpp"
 #include "core/pattern_symmetry.hpp"

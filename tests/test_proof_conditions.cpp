@@ -1,9 +1,9 @@
 // Each condition of the local proof on hand-made rule tables built to pass it and built to
 // fail it, checking the witness reported.
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <unordered_set>
+
+#include <gtest/gtest.h>
 
 #include "core/local_state.hpp"
 #include "core/pattern.hpp"

@@ -1,12 +1,12 @@
 // The local state graphs against brute-force constructions that place robots on explicit
 // cells and read states off the grid (state_at), enumerating every occupancy of the cells
 // nobody knows.
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <bit>
 #include <set>
 #include <unordered_set>
+
+#include <gtest/gtest.h>
 
 #include "core/local_state.hpp"
 #include "core/pattern.hpp"

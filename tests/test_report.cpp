@@ -1,12 +1,11 @@
 // The report page and its drawings: generated from the data, self-contained, and drawn
 // right (checked against independent counts).
-#include <gtest/gtest.h>
-
 #include <bit>
 #include <fstream>
 #include <regex>
 
 #include <fmt/format.h>
+#include <gtest/gtest.h>
 
 #include "cli_runner.hpp"
 #include "core/pattern_file.hpp"

@@ -1,13 +1,13 @@
-#include <gtest/gtest.h>
-
 #include <bit>
 #include <deque>
 
-#include "support/input_error.hpp"
+#include <gtest/gtest.h>
+
 #include "core/local_state.hpp"
 #include "core/pattern_file.hpp"
 #include "rules/rule_set.hpp"
 #include "rules/rule_table_file.hpp"
+#include "support/input_error.hpp"
 
 using namespace swarmform::support;
 using namespace swarmform::core;

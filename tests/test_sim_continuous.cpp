@@ -1,15 +1,14 @@
 // The continuous simulator (docs/method.md §9): alignment law, sensor binning, controller rules,
 // determinism, and a small batch of the 4-robot triangle.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <numbers>
 #include <set>
 
+#include <gtest/gtest.h>
+
 #include "cli_runner.hpp"
-#include "run_dir_helpers.hpp"
-#include "support/input_error.hpp"
 #include "core/pattern_file.hpp"
+#include "run_dir_helpers.hpp"
 #include "sim/continuous/alignment_law.hpp"
 #include "sim/continuous/neighbour_grid.hpp"
 #include "sim/continuous/pattern_controller.hpp"
@@ -18,6 +17,7 @@
 #include "sim/continuous/sim_trial.hpp"
 #include "sim/continuous/simulation.hpp"
 #include "sim/continuous/world.hpp"
+#include "support/input_error.hpp"
 
 using namespace swarmform::support;
 using namespace swarmform::core;

@@ -1,10 +1,10 @@
 // The continuous simulator's mechanism switches and profiles (docs/sim.md, "Profiles and
 // switches"): each switch changes what it says and nothing else, on small hand-built scenes;
 // the separation forensics and the positional formed check.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <numbers>
+
+#include <gtest/gtest.h>
 
 #include "cli_runner.hpp"
 #include "core/pattern_file.hpp"

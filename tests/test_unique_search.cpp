@@ -1,12 +1,12 @@
 // The uniqueness search against fixed-polyplet counts and a brute-force enumerator.
-#include <gtest/gtest.h>
-
 #include <map>
 #include <random>
 
-#include "support/input_error.hpp"
+#include <gtest/gtest.h>
+
 #include "core/pattern_file.hpp"
 #include "rules/rule_set.hpp"
+#include "support/input_error.hpp"
 #include "unique/arrangement_search.hpp"
 #include "unique/uniqueness.hpp"
 #include "unique_brute_force.hpp"

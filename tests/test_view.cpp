@@ -1,16 +1,16 @@
 // Trace reading, the state classes of every frame, and the viewer page.
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <random>
 #include <unordered_set>
 
+#include <gtest/gtest.h>
+
 #include "cli_runner.hpp"
-#include "support/input_error.hpp"
 #include "core/pattern.hpp"
 #include "report/trace_classes.hpp"
-#include "sim/runner/trace_reader.hpp"
 #include "report/view_page.hpp"
+#include "sim/runner/trace_reader.hpp"
+#include "support/input_error.hpp"
 
 using namespace swarmform::support;
 using namespace swarmform::core;

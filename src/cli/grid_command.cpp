@@ -96,7 +96,11 @@ void run_grid(const GridArgs& args, const CLI::App& cmd, CommandContext& context
   spec.columns = {"start", "final"};
   spec.quiet = args.quiet;
   spec.command_line = context.command_line;
-  if (config.trace) fs::create_directories(spec.out_dir / "traces");
+  if (config.trace) {
+    std::error_code ec;
+    fs::create_directories(spec.out_dir / "traces", ec);
+    if (ec) throw InputError(fmt::format("{}: cannot create ({})", (spec.out_dir / "traces").string(), ec.message()));
+  }
 
   const fs::path trace_dir = spec.out_dir / "traces";
   spec.run_trial = [&config, trace_dir](std::size_t index, std::uint64_t seed) {

@@ -6,9 +6,9 @@
 #include <fmt/format.h>
 
 #include "cli/rule_options.hpp"
+#include "rules/rule_table_file.hpp"
 #include "support/input_error.hpp"
 #include "support/text_file.hpp"
-#include "rules/rule_table_file.hpp"
 
 namespace swarmform::cli {
 

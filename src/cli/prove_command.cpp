@@ -5,17 +5,17 @@
 #include <fmt/format.h>
 
 #include "cli/cli_common.hpp"
-#include "cli/paper_notes.hpp"
 #include "cli/command.hpp"
 #include "cli/imported_rules.hpp"
+#include "cli/paper_notes.hpp"
 #include "cli/rule_options.hpp"
-#include "support/input_error.hpp"
+#include "core/core_json.hpp"
 #include "proof/dot_export.hpp"
 #include "proof/local_proof.hpp"
 #include "proof/north_comparison.hpp"
 #include "proof/proof_output.hpp"
-#include "core/core_json.hpp"
 #include "rules/rules_json.hpp"
+#include "support/input_error.hpp"
 
 namespace swarmform::cli {
 

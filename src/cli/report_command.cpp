@@ -6,15 +6,15 @@
 #include "cli/cli_common.hpp"
 #include "cli/command.hpp"
 #include "cli/paper_notes.hpp"
-#include "paper/paper_claims.hpp"
-#include "report/study.hpp"
 #include "cli/rule_options.hpp"
-#include "support/input_error.hpp"
-#include "support/json_file.hpp"
-#include "support/text_file.hpp"
+#include "paper/paper_claims.hpp"
 #include "report/report_builder.hpp"
 #include "report/report_page.hpp"
 #include "report/run_directory.hpp"
+#include "report/study.hpp"
+#include "support/input_error.hpp"
+#include "support/json_file.hpp"
+#include "support/text_file.hpp"
 
 namespace swarmform::cli {
 

@@ -7,10 +7,10 @@
 #include "cli/cli_common.hpp"
 #include "cli/command.hpp"
 #include "cli/rule_options.hpp"
-#include "support/input_error.hpp"
-#include "support/text_file.hpp"
 #include "report/rules_summary.hpp"
 #include "rules/rule_table_file.hpp"
+#include "support/input_error.hpp"
+#include "support/text_file.hpp"
 
 namespace swarmform::cli {
 

@@ -5,8 +5,8 @@
 #include <fmt/format.h>
 
 #include "cli/cli_common.hpp"
-#include "cli/paper_notes.hpp"
 #include "cli/command.hpp"
+#include "cli/paper_notes.hpp"
 #include "cli/rule_options.hpp"
 #include "core/layout.hpp"
 #include "sim/continuous/sim_batch.hpp"

@@ -4,16 +4,16 @@
 #include <fmt/format.h>
 
 #include "cli/cli_common.hpp"
-#include "core/rotation.hpp"
-#include "cli/paper_notes.hpp"
 #include "cli/command.hpp"
 #include "cli/imported_rules.hpp"
-#include "support/input_error.hpp"
+#include "cli/paper_notes.hpp"
+#include "core/core_json.hpp"
+#include "core/rotation.hpp"
 #include "proof/local_proof.hpp"
 #include "proof/north_comparison.hpp"
 #include "proof/proof_output.hpp"
-#include "core/core_json.hpp"
 #include "rules/rules_json.hpp"
+#include "support/input_error.hpp"
 
 #if __has_include("unique/uniqueness.hpp")
 #include "unique/uniqueness.hpp"

@@ -5,11 +5,11 @@
 
 #include "cli/cli_common.hpp"
 #include "cli/command.hpp"
+#include "report/trace_classes.hpp"
+#include "report/view_page.hpp"
+#include "sim/runner/trace_reader.hpp"
 #include "support/input_error.hpp"
 #include "support/text_file.hpp"
-#include "report/trace_classes.hpp"
-#include "sim/runner/trace_reader.hpp"
-#include "report/view_page.hpp"
 
 namespace swarmform::cli {
 

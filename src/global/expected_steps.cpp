@@ -6,9 +6,9 @@
 #include <cmath>
 #include <numeric>
 
+#include "rules/movers.hpp"
 #include "support/limit_error.hpp"
 #include "support/parallel.hpp"
-#include "rules/movers.hpp"
 
 namespace swarmform::global {
 

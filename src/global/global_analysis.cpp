@@ -1,7 +1,7 @@
 #include "global/global_analysis.hpp"
 
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include <fmt/format.h>

@@ -5,8 +5,8 @@
 
 #include <fmt/format.h>
 
-#include "report/html_page.hpp"
 #include "core/core_json.hpp"
+#include "report/html_page.hpp"
 #include "report/svg_cells.hpp"
 
 namespace swarmform::report {

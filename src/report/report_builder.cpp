@@ -5,16 +5,16 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include "support/input_error.hpp"
+#include "core/core_json.hpp"
 #include "proof/local_proof.hpp"
 #include "proof/proof_output.hpp"
-#include "rules/rules_json.hpp"
+#include "report/json_figures.hpp"
 #include "report/rules_summary.hpp"
 #include "report/run_directory.hpp"
 #include "report/run_facts.hpp"
 #include "report/state_graph_figures.hpp"
-#include "report/json_figures.hpp"
-#include "core/core_json.hpp"
+#include "rules/rules_json.hpp"
+#include "support/input_error.hpp"
 #include "unique/static_set.hpp"
 #include "unique/unique_output.hpp"
 #include "unique/uniqueness.hpp"

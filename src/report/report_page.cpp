@@ -2,10 +2,10 @@
 
 #include <fmt/format.h>
 
+#include "paper/paper_claims.hpp"
 #include "report/html_page.hpp"
 #include "report/report_sections.hpp"
 #include "report/study.hpp"
-#include "paper/paper_claims.hpp"
 
 namespace swarmform::report {
 

@@ -7,7 +7,6 @@
 #include <vector>
 
 #include "core/layout.hpp"
-
 #include "report/report_input.hpp"
 
 namespace swarmform::report {

@@ -4,8 +4,8 @@
 
 #include <fmt/format.h>
 
-#include "core/local_state.hpp"
 #include "core/core_json.hpp"
+#include "core/local_state.hpp"
 #include "rules/rotation_classes.hpp"
 #include "rules/rules_json.hpp"
 

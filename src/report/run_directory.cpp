@@ -5,9 +5,9 @@
 
 #include <fmt/format.h>
 
-#include "support/input_error.hpp"
 #include "report/html_page.hpp"
 #include "sim/runner/batch.hpp"
+#include "support/input_error.hpp"
 
 namespace swarmform::report {
 

@@ -1,12 +1,12 @@
 #include <algorithm>
 #include <map>
 
-#include "support/input_error.hpp"
+#include "core/core_json.hpp"
 #include "report/html_page.hpp"
 #include "report/json_figures.hpp"
-#include "core/core_json.hpp"
-#include "rules/rules_json.hpp"
 #include "report/report_sections.hpp"
+#include "rules/rules_json.hpp"
+#include "support/input_error.hpp"
 
 namespace swarmform::report {
 

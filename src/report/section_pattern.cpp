@@ -1,8 +1,8 @@
 // The pattern drawn and its desired states S_des as neighbourhood pictures.
 #include <fmt/format.h>
 
-#include "report/html_page.hpp"
 #include "core/core_json.hpp"
+#include "report/html_page.hpp"
 #include "report/report_sections.hpp"
 #include "report/svg_cells.hpp"
 

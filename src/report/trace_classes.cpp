@@ -4,10 +4,10 @@
 
 #include <fmt/format.h>
 
-#include "support/input_error.hpp"
-#include "core/pattern.hpp"
 #include "core/core_json.hpp"
+#include "core/pattern.hpp"
 #include "rules/rules_json.hpp"
+#include "support/input_error.hpp"
 
 namespace swarmform::report {
 

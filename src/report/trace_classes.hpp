@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/runner/trace_reader.hpp"
 #include "rules/rule_set.hpp"
+#include "sim/runner/trace_reader.hpp"
 
 namespace swarmform::report {
 

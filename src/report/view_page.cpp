@@ -6,8 +6,8 @@
 
 #include <fmt/format.h>
 
-#include "report/html_page.hpp"
 #include "core/core_json.hpp"
+#include "report/html_page.hpp"
 #include "report/svg_cells.hpp"
 #include "report/view_script.hpp"
 #include "support/input_error.hpp"

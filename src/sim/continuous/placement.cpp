@@ -5,8 +5,8 @@
 
 #include <fmt/format.h>
 
-#include "support/input_error.hpp"
 #include "sim/continuous/neighbour_grid.hpp"
+#include "support/input_error.hpp"
 
 namespace swarmform::sim::continuous {
 

@@ -6,8 +6,8 @@
 #include <fmt/format.h>
 
 #include "core/core_json.hpp"
-#include "support/input_error.hpp"
 #include "rules/behaviour.hpp"
+#include "support/input_error.hpp"
 
 namespace swarmform::sim::continuous {
 

@@ -6,14 +6,13 @@
 
 #include <fmt/format.h>
 
-#include "support/text_file.hpp"
-
 #include "core/action_space.hpp"
-#include "support/input_error.hpp"
 #include "core/layout.hpp"
 #include "core/rotation.hpp"
 #include "sim/runner/headings.hpp"
+#include "support/input_error.hpp"
 #include "support/seeds.hpp"
+#include "support/text_file.hpp"
 
 namespace swarmform::sim::continuous {
 

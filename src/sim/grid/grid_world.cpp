@@ -7,8 +7,8 @@
 
 #include <fmt/format.h>
 
-#include "support/input_error.hpp"
 #include "rules/movers.hpp"
+#include "support/input_error.hpp"
 
 namespace swarmform::sim::grid {
 

@@ -1,11 +1,17 @@
 #include "sim/runner/batch.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
+#include <cctype>
+#include <cerrno>
+#include <charconv>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <ctime>
 #include <fstream>
@@ -19,12 +25,15 @@
 #include "support/input_error.hpp"
 #include "support/progress.hpp"
 #include "support/seeds.hpp"
+#include "support/text_file.hpp"
 
 namespace swarmform::sim {
 
 using support::InputError;
 using support::Progress;
 using support::trial_seed;
+using support::write_all;
+using support::write_file_atomic;
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -59,13 +68,62 @@ std::string row_line(const BatchRow& r) {
   return csv_line(cells);
 }
 
-void write_json_atomic(const fs::path& path, const json& j) {
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << j.dump(2) << '\n';
+void write_json_atomic(const fs::path& path, const json& j) { write_file_atomic(path, j.dump(2) + '\n'); }
+
+// trials.csv with the header and `rows`, replacing the old file in one step: a kill or a full
+// disk leaves the old file (complete rows) or the new one, never a mix.
+void write_trials_atomic(const fs::path& csv, const BatchSpec& spec, const std::vector<BatchRow>& rows) {
+  std::string text = csv_line(header(spec)) + '\n';
+  for (auto& r : rows) text += row_line(r) + '\n';
+  write_file_atomic(csv, text);
+}
+
+// Appends rows to trials.csv, one write(2) per row. A failed write (full disk, quota) is cut
+// back to the last complete row before the error is reported, so the file never ends in part
+// of a row that a resumed run could misread.
+class RowAppender {
+ public:
+  explicit RowAppender(const fs::path& path) : path_(path) {
+    fd_ = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+    if (fd_ < 0) throw InputError(fmt::format("{}: cannot append ({})", path.string(), std::strerror(errno)));
+    end_ = ::lseek(fd_, 0, SEEK_END);
   }
-  fs::rename(tmp, path);
+  ~RowAppender() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  RowAppender(const RowAppender&) = delete;
+  RowAppender& operator=(const RowAppender&) = delete;
+  void append(const std::string& line) {
+    if (!write_all(fd_, line)) {
+      const int error = errno;
+      if (end_ >= 0 && ::ftruncate(fd_, end_) != 0) {
+        // Nothing more to do: a resumed run drops a last row without its newline.
+      }
+      throw InputError(fmt::format("{}: cannot write ({}); the complete rows are kept: --resume {} finishes the batch",
+                                   path_.string(), std::strerror(error), path_.parent_path().string()));
+    }
+    end_ += static_cast<off_t>(line.size());
+  }
+
+ private:
+  fs::path path_;
+  int fd_ = -1;
+  off_t end_ = -1;
+};
+
+template <class Int>
+bool whole_number(const std::string& text, Int& value) {
+  if (text.empty() || text[0] < '0' || text[0] > '9') return false;
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  return ec == std::errc() && ptr == text.data() + text.size();
+}
+
+bool finite_number(const std::string& text, double& value) {
+  if (text.empty() || std::isspace(static_cast<unsigned char>(text[0]))) return false;
+  char* end = nullptr;
+  errno = 0;
+  value = std::strtod(text.c_str(), &end);
+  return errno == 0 && end == text.c_str() + text.size() && std::isfinite(value);
 }
 
 }  // namespace
@@ -124,37 +182,38 @@ json read_manifest(const fs::path& dir) {
 
 std::vector<BatchRow> read_trials_csv(const fs::path& file, const std::vector<std::string>& columns,
                                       const std::string& measure_name) {
-  std::vector<BatchRow> rows;
   std::ifstream in(file, std::ios::binary);
-  if (!in) return rows;
+  if (!in) return {};
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return parse_trials_csv(text, file.string(), columns, measure_name);
+}
+
+std::vector<BatchRow> parse_trials_csv(std::string_view text, const std::string& source,
+                                       const std::vector<std::string>& columns, const std::string& measure_name) {
+  std::vector<BatchRow> rows;
   std::size_t start = 0;
   bool first = true;
   const std::size_t expected = 5 + columns.size();
   while (start < text.size()) {
     const auto end = text.find('\n', start);
     if (end == std::string::npos) break;  // a row cut short by an interruption: dropped
-    const std::string line = text.substr(start, end - start);
+    const std::string line(text.substr(start, end - start));
     start = end + 1;
     if (first) {
       first = false;
       auto h = parse_csv_line(line);
       if (h.size() != expected || h[3] != measure_name)
-        throw InputError(fmt::format("{}: header does not match this simulator's columns", file.string()));
+        throw InputError(fmt::format("{}: header does not match this simulator's columns", source));
       continue;
     }
     auto cells = parse_csv_line(line);
     if (cells.size() != expected) continue;
+    // Only rows exactly as run_batch writes them count; anything else is run again.
     BatchRow r;
-    try {
-      r.index = std::stoull(cells[0]);
-      r.seed = std::stoull(cells[1]);
-      r.result.outcome = cells[2];
-      r.result.measure = std::stod(cells[3]);
-      r.wall_seconds = std::stod(cells[4]);
-    } catch (const std::exception&) {
+    if (!whole_number(cells[0], r.index) || !whole_number(cells[1], r.seed) || cells[2].empty() ||
+        !finite_number(cells[3], r.result.measure) || !finite_number(cells[4], r.wall_seconds))
       continue;
-    }
+    r.result.outcome = cells[2];
     r.result.fields.assign(cells.begin() + 5, cells.end());
     rows.push_back(std::move(r));
   }
@@ -195,12 +254,9 @@ BatchSummary run_batch(const BatchSpec& spec) {
   for (auto& r : done)
     if (r.index < spec.trials && r.seed == trial_seed(spec.master_seed, r.index) && have.insert(r.index).second)
       kept.push_back(std::move(r));
-  {
-    std::ofstream out(csv, std::ios::binary | std::ios::trunc);
-    out << csv_line(header(spec)) << '\n';
-    for (auto& r : kept) out << row_line(r) << '\n';
-  }
 
+  // The manifest is written before trials.csv exists, so a directory with rows always has the
+  // manifest that --resume needs (a batch killed before that is simply started again).
   if (!spec.resume) {
     manifest = {{"tool", "swarmform"},
                 {"version", SWARMFORM_VERSION},
@@ -217,13 +273,13 @@ BatchSummary run_batch(const BatchSpec& spec) {
   manifest["command_line"] = spec.command_line;
   if (spec.resume) manifest["resumed_at"].push_back(utc_now());
   write_json_atomic(manifest_path, manifest);
+  write_trials_atomic(csv, spec, kept);
 
   std::vector<std::size_t> pending;
   for (std::size_t i = 0; i < spec.trials; ++i)
     if (!have.count(i)) pending.push_back(i);
 
-  std::FILE* out = std::fopen(csv.c_str(), "ab");
-  if (!out) throw InputError(fmt::format("{}: cannot append ({})", csv.string(), std::strerror(errno)));
+  RowAppender out(csv);
   std::mutex mutex;
   std::atomic<std::size_t> next{0};
   std::vector<BatchRow> fresh;
@@ -251,9 +307,13 @@ BatchSummary run_batch(const BatchSpec& spec) {
       }
       row.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       std::lock_guard lock(mutex);
-      const std::string line = row_line(row) + '\n';
-      std::fwrite(line.data(), 1, line.size(), out);
-      std::fflush(out);
+      if (failure) return;
+      try {
+        out.append(row_line(row) + '\n');
+      } catch (...) {
+        failure = std::current_exception();
+        return;
+      }
       fresh.push_back(std::move(row));
       progress.advance(1, fmt::format("last: trial {} {}", fresh.back().index, fresh.back().result.outcome));
     }
@@ -262,7 +322,6 @@ BatchSummary run_batch(const BatchSpec& spec) {
   const int n_threads = std::max(1, std::min<int>(spec.threads, static_cast<int>(std::max<std::size_t>(1, pending.size()))));
   for (int t = 0; t < n_threads; ++t) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
-  std::fclose(out);
   progress.finish();
   if (failure) std::rethrow_exception(failure);
 
@@ -282,14 +341,7 @@ BatchSummary run_batch(const BatchSpec& spec) {
   summary.all = describe(all);
 
   // The finished batch, in trial order.
-  {
-    const fs::path tmp = csv.string() + ".tmp";
-    std::ofstream o(tmp, std::ios::binary);
-    o << csv_line(header(spec)) << '\n';
-    for (auto& r : summary.rows) o << row_line(r) << '\n';
-    o.close();
-    fs::rename(tmp, csv);
-  }
+  write_trials_atomic(csv, spec, summary.rows);
   json s = summary.to_json();
   s["measure"] = spec.measure_name;
   s["success_outcome"] = spec.success_outcome;

@@ -15,6 +15,7 @@
 #include <functional>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -75,6 +76,9 @@ nlohmann::json read_manifest(const std::filesystem::path& dir);
 // Reads trials.csv: complete rows only, any order. Missing file: no rows.
 std::vector<BatchRow> read_trials_csv(const std::filesystem::path& file, const std::vector<std::string>& columns,
                                       const std::string& measure_name);
+// The same from the file's text; `source` names it in errors.
+std::vector<BatchRow> parse_trials_csv(std::string_view text, const std::string& source,
+                                       const std::vector<std::string>& columns, const std::string& measure_name);
 // Joins cells into a CSV line (quoting where needed).
 std::string csv_line(const std::vector<std::string>& cells);
 std::vector<std::string> parse_csv_line(const std::string& line);

@@ -6,9 +6,9 @@
 
 #include <fmt/format.h>
 
+#include "core/core_json.hpp"
 #include "support/input_error.hpp"
 #include "support/text_file.hpp"
-#include "core/core_json.hpp"
 
 namespace swarmform::sim {
 

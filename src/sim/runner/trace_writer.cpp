@@ -5,9 +5,9 @@
 
 #include <fmt/format.h>
 
-#include "support/input_error.hpp"
 #include "core/core_json.hpp"
 #include "rules/rules_json.hpp"
+#include "support/input_error.hpp"
 
 namespace swarmform::sim {
 
