@@ -5,7 +5,7 @@ JOBS ?= $(shell nproc)
 PATTERN ?= patterns/triangle9.txt
 OUT ?= out
 
-.PHONY: all deps configure build run test bench asan clean
+.PHONY: all deps configure build run test bench asan fuzz clean
 
 all: build
 
@@ -36,5 +36,10 @@ asan: deps
 	cmake --build build-asan -j $(JOBS)
 	cd build-asan && ctest --output-on-failure -j $(JOBS)
 
+# Every fuzz target (clang, libFuzzer, ASan+UBSan) for FUZZ_SECONDS each (default 60);
+# docs/reliability.md. `make test` replays the saved corpus without a fuzzer.
+fuzz:
+	./scripts/fuzz.sh build-fuzz
+
 clean:
-	rm -rf $(BUILD) build-asan
+	rm -rf $(BUILD) build-asan build-fuzz

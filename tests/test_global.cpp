@@ -246,6 +246,13 @@ TEST(GlobalGraph, EdgesEqualBruteForceConstruction) {
     EXPECT_EQ(unsafe, 0);
     EXPECT_EQ(g.violation_count(), 0u);
     EXPECT_EQ(g.edge_count(), brute.size()) << c.preset;
+    // Every allowed move was checked (and, in a debug build, checked again by BFS).
+    EXPECT_EQ(g.checked_moves(), brute.size()) << c.preset;
+#ifdef NDEBUG
+    EXPECT_EQ(g.rechecked_moves(), 0u);
+#else
+    EXPECT_EQ(g.rechecked_moves(), brute.size());
+#endif
     EXPECT_TRUE(graph_moves(g) == brute) << c.preset << " " << c.layout.name();
   }
 }
@@ -260,6 +267,9 @@ TEST(GlobalGraph, UnsafeRulesAreCaught) {
   const PatternGraph g(space, rules, 1);
   EXPECT_GT(g.collision_count(), 0u);
   EXPECT_GT(g.violation_count() - g.collision_count(), 0u);  // separations
+  // Every robot of every arrangement may take all 8 actions: each one is checked.
+  EXPECT_EQ(g.checked_moves(), space.size() * 3 * 8);
+  EXPECT_EQ(g.checked_moves(), g.edge_count() + g.violation_count());
   ASSERT_FALSE(g.violations().empty());
   // Brute force count of unsafe state-action pairs over all arrangements.
   int unsafe = 0, collisions = 0;

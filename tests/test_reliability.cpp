@@ -22,8 +22,12 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"
+#include "core/pattern_file.hpp"
+#include "rules/rule_spec.hpp"
 #include "run_dir_helpers.hpp"
+#include "sim/grid/grid_trial.hpp"
 #include "sim/runner/batch.hpp"
+#include "support/input_error.hpp"
 
 using swarmform::testing::run_cli;
 using swarmform::testing::slurp;
@@ -417,4 +421,41 @@ TEST(TrialsCsv, OnlyWellFormedRowsAreTrusted) {
   EXPECT_THROW(swarmform::sim::parse_trials_csv("trial,seed,outcome,time_s,wall_s,start,final\n" + good, "t", columns,
                                                 "steps"),
                swarmform::support::InputError);
+}
+
+// Every executed grid move is counted as checked (collision, local separation); with full
+// checks, or in a debug build, every one is also checked by a global BFS.
+TEST(Invariants, GridCountsEveryCheckedMove) {
+  using namespace swarmform;
+  const auto pattern = core::parse_pattern_text(".#.\n###\n", "triangle4").pattern;
+  const rules::RuleSpec spec;
+  const auto rules = spec.build_rules(pattern);
+  const std::vector<core::Cell> start{{0, 0}, {1, 0}, {2, 0}, {3, 0}};
+  for (bool full : {false, true}) {
+    sim::grid::GridTrialOptions options;
+    options.full_checks = full;
+    const auto r = sim::grid::run_grid_trial(rules, pattern, start, 7, options);
+    EXPECT_GT(r.steps, 0u);
+    EXPECT_EQ(r.checked_moves, r.steps);
+#ifdef NDEBUG
+    EXPECT_EQ(r.globally_checked_moves, full ? r.steps : 0u);
+#else
+    EXPECT_EQ(r.globally_checked_moves, r.steps);
+#endif
+  }
+}
+
+// The batch output counts the moves checked: the sum of the steps of the trials run now.
+TEST(Invariants, GridBatchReportsTheMovesChecked) {
+  const auto dir = temp_dir("reliability-invariants");
+  const auto r = run_cli("grid triangle4 --trials 20 --seed 3 --quiet --out " + (dir / "r").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::uint64_t steps = 0;
+  for (const auto& row : complete_rows(slurp(dir / "r" / "trials.csv")))
+    steps += std::stoull(swarmform::sim::parse_csv_line(row).at(3));
+  EXPECT_GT(steps, 0u);
+  EXPECT_NE(r.out.find("safety     " + std::to_string(steps) + " moves checked"), std::string::npos) << r.out;
+  const auto again = run_cli("grid --resume " + (dir / "r").string() + " --quiet");
+  EXPECT_NE(again.out.find("safety     0 moves checked"), std::string::npos) << again.out;
+  fs::remove_all(dir);
 }

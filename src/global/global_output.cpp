@@ -72,7 +72,10 @@ std::string global_report_text(const GlobalResult& r, const RuleSet& rules, cons
   out += fmt::format("time       enumerate {:.2f} s, build G_P {:.2f} s, reachability {:.2f} s\n", r.timings.enumerate,
                      r.timings.build, r.timings.reachability);
   if (r.all_edges_safe()) {
-    out += "edges      every edge is safe (target empty, swarm connected after the move)\n";
+    out += fmt::format("edges      every edge is safe (target empty, swarm connected after the move): {} moves "
+                       "checked{}\n",
+                       g.checked_moves(),
+                       g.rechecked_moves() ? fmt::format(", {} again by BFS (debug build)", g.rechecked_moves()) : "");
   } else {
     out += fmt::format("edges      FAIL: {} unsafe edges (a bug in Q_safe)\n", g.violation_count());
     for (const auto& v : g.violations())
@@ -184,6 +187,7 @@ nlohmann::json global_report_json(const GlobalResult& r, const RuleSet& rules, c
     violations.push_back({{"node", v.node}, {"robot", v.mover}, {"action", v.action}, {"reason", v.reason},
                           {"arrangement", pattern_json(Pattern(space.cells(v.node)))}});
   j["unsafe_edges"] = {{"count", g.violation_count()}, {"examples", violations}};
+  j["checked_moves"] = {{"checked", g.checked_moves()}, {"rechecked_by_bfs", g.rechecked_moves()}};
   json statics = json::array();
   for (auto x : r.reach.static_nodes)
     if (x != r.reach.pattern_node && statics.size() < options.show) statics.push_back(arrangement_json(space, x, pattern));

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "core/pattern.hpp"
 #include "support/parallel.hpp"
 
 namespace swarmform::global {
@@ -15,6 +16,7 @@ using core::ActionSpace;
 using core::Cell;
 using core::Layout;
 using core::Offset;
+using core::Pattern;
 using core::State;
 using rules::RuleSet;
 
@@ -22,6 +24,11 @@ namespace {
 
 constexpr std::size_t kChunk = 2048;
 constexpr std::size_t kMaxViolationsKept = 10;
+#ifdef NDEBUG
+constexpr bool kRecheckMoves = false;
+#else
+constexpr bool kRecheckMoves = true;
+#endif
 
 int popcount_below(ArrangementKey key, int bit) {
   const ArrangementKey below = key & ((ArrangementKey{1} << bit) - 1);
@@ -55,6 +62,7 @@ class EdgeBuilder {
     std::vector<std::uint8_t> active;
     std::vector<EdgeViolation> violations;
     std::uint64_t violation_count = 0, collision_count = 0;
+    std::uint64_t checked_moves = 0, rechecked_moves = 0;
   };
 
   void build(std::size_t begin, std::size_t end, Result& out) {
@@ -81,6 +89,7 @@ class EdgeBuilder {
         for (int a = 0; a < A.size(); ++a) {
           if (!(mask >> a & 1)) continue;
           const int target = index_[r] + action_steps_[a];
+          ++out.checked_moves;
           const char* problem = nullptr;
           if (occupant_[target]) {
             problem = "target occupied";
@@ -96,6 +105,14 @@ class EdgeBuilder {
           }
           for (int i = 0; i < n; ++i) moved_[i] = cells_[i];
           moved_[r] = cells_[r] + A.move(a);
+          if (kRecheckMoves) {
+            // Debug builds: the component check is checked again on the cells after the move,
+            // by the plain BFS of core::Pattern (docs/reliability.md, "Invariants").
+            const std::vector<Cell> after(moved_.begin(), moved_.begin() + n);
+            if (!Pattern(after).is_connected(L))
+              throw std::logic_error("G_P: a move the component check passed disconnects the swarm");
+            ++out.rechecked_moves;
+          }
           std::optional<ArrangementKey> key;
           int bit = 0;
           if (space_.up_to_turns()) {
@@ -219,6 +236,8 @@ PatternGraph::PatternGraph(const ArrangementSpace& space, const RuleSet& rules, 
       if (violations_.size() < kMaxViolationsKept) violations_.push_back(v);
     violation_count_ += r.violation_count;
     collision_count_ += r.collision_count;
+    checked_moves_ += r.checked_moves;
+    rechecked_moves_ += r.rechecked_moves;
     r = {};
   }
 }

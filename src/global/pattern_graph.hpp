@@ -41,6 +41,11 @@ class PatternGraph {
   const std::vector<EdgeViolation>& violations() const { return violations_; }
   std::uint64_t violation_count() const { return violation_count_; }
   std::uint64_t collision_count() const { return collision_count_; }  // of which: target occupied
+  // Every move an active robot's rules allow, checked safe (target empty, swarm connected
+  // after it) before it becomes an edge: edge_count() + violation_count() (docs/reliability.md).
+  std::uint64_t checked_moves() const { return checked_moves_; }
+  // Of those, the moves checked again by a plain BFS on the cells (debug builds: all; release: 0).
+  std::uint64_t rechecked_moves() const { return rechecked_moves_; }
   // Local states of a node's robots, in its numbering.
   std::vector<core::State> states(std::size_t node, const core::Layout& layout) const;
 
@@ -61,6 +66,7 @@ class PatternGraph {
   std::vector<std::uint8_t> active_;
   std::vector<EdgeViolation> violations_;  // the first few
   std::uint64_t violation_count_ = 0, collision_count_ = 0;
+  std::uint64_t checked_moves_ = 0, rechecked_moves_ = 0;
   mutable Incoming incoming_;
   mutable bool incoming_built_ = false;
 };

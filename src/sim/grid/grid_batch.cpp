@@ -114,8 +114,11 @@ TrialResult run_grid_batch_trial(const GridBatchConfig& config, const fs::path& 
     options.trace = writer.get();
   }
   const auto r = run_grid_trial(rules, config.desired, cells, seed, options);
-  return TrialResult{to_string(r.outcome), static_cast<double>(r.steps),
+  TrialResult result{to_string(r.outcome), static_cast<double>(r.steps),
                      {arrangement_rows(cells), arrangement_rows(r.final_cells)}};
+  result.checked_moves = r.checked_moves;
+  result.globally_checked_moves = r.globally_checked_moves;
+  return result;
 }
 
 std::string grid_steps_histogram(const GridBatchConfig& config, const BatchSummary& summary) {

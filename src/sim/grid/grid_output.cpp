@@ -19,6 +19,13 @@ std::string grid_batch_text(const GridBatchConfig& config, const std::filesystem
     out += fmt::format("formed in  mean {:.1f} (s.e. {:.1f}), median {:.1f}, q1 {:.1f}, q3 {:.1f}, p95 {:.1f}, max {:.0f} "
                        "steps\n",
                        d.mean, d.std_error, d.median, d.q1, d.q3, d.p95, d.max);
+  // Every move of the trials run now passed the collision and separation checks (a failed
+  // check stops the batch as an internal error); docs/reliability.md.
+  out += fmt::format("safety     {} moves checked (target empty, the mover's neighbours connected){}\n",
+                     summary.checked_moves,
+                     summary.globally_checked_moves
+                         ? fmt::format(", {} also by a global connectivity BFS", summary.globally_checked_moves)
+                         : std::string());
   return out;
 }
 

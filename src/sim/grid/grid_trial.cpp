@@ -44,6 +44,8 @@ GridTrialResult run_grid_trial(const RuleSet& rules, const Pattern& desired, con
     result.outcome = world.active().empty() ? settled(world, desired) : GridOutcome::capped;
   result.steps = world.steps();
   result.final_cells = world.positions();
+  result.checked_moves = world.checked_moves();
+  result.globally_checked_moves = world.globally_checked_moves();
   if (!world.connected()) throw SimulationBug("grid simulator bug: the swarm is not connected at the end of a trial");
   if (options.trace) options.trace->end(to_string(result.outcome), result.steps, result.final_cells);
   return result;

@@ -28,6 +28,7 @@ struct GridTrialResult {
   GridOutcome outcome = GridOutcome::capped;
   std::uint64_t steps = 0;
   std::vector<core::Cell> final_cells;  // robot i's last cell
+  std::uint64_t checked_moves = 0, globally_checked_moves = 0;  // GridWorld's counts
 };
 
 // Runs from `start` with the step rule of docs/method.md §8, random numbers from GridRng(seed), until

@@ -12,6 +12,15 @@
 
 namespace swarmform::sim::grid {
 
+namespace {
+// Debug builds check the whole swarm's connectivity after every move (docs/reliability.md).
+#ifdef NDEBUG
+constexpr bool kCheckEveryMoveGlobally = false;
+#else
+constexpr bool kCheckEveryMoveGlobally = true;
+#endif
+}  // namespace
+
 using support::InputError;
 using core::ActionMask;
 using core::ActionSpace;
@@ -243,12 +252,17 @@ GridMove GridWorld::apply(int robot, int action) {
   refresh(robot);
   last_mover_ = robot;
   ++steps_;
+  ++checked_moves_;
   if (full_checks_) {
     try {
       verify();
     } catch (const SimulationBug& e) {
       bug(e.what(), move);
     }
+    ++globally_checked_moves_;
+  } else if (kCheckEveryMoveGlobally) {
+    if (!connected()) bug("separation: the swarm is not connected after the move (global BFS)", move);
+    ++globally_checked_moves_;
   }
   return move;
 }

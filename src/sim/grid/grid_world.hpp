@@ -10,7 +10,8 @@
 // plus the mover at its new cell are connected (the local separation check, done by an
 // independent BFS on the cells and remembered per state and action). With full checks on,
 // every step also recomputes every state from scratch and checks global connectivity by
-// BFS. A failed check throws SimulationBug with the arrangement.
+// BFS; so does every step of a debug build (NDEBUG unset). A failed check throws
+// SimulationBug with the arrangement. The checks are counted (docs/reliability.md).
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -61,6 +62,11 @@ class GridWorld {
   core::ActionMask world_actions(int robot) const;
   std::uint64_t steps() const { return steps_; }
   std::uint64_t recentres() const { return recentres_; }
+  // Moves that passed the collision and local separation checks (every move made).
+  std::uint64_t checked_moves() const { return checked_moves_; }
+  // Of those, the moves after which the whole swarm was checked connected by BFS (full
+  // checks, or a debug build).
+  std::uint64_t globally_checked_moves() const { return globally_checked_moves_; }
 
   // One step (docs/method.md §8): a uniformly random eligible mover (behaviour's no-repeat rule), then
   // a uniformly random action of its allowed set. Returns false (and does nothing) when no
@@ -110,6 +116,7 @@ class GridWorld {
   int last_mover_ = -1;
   std::uint64_t steps_ = 0;
   std::uint64_t recentres_ = 0;
+  std::uint64_t checked_moves_ = 0, globally_checked_moves_ = 0;
   // Local separation check per (state, action), filled on first use.
   std::vector<core::ActionMask> local_checked_, local_ok_;
 };

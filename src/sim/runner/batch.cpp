@@ -327,6 +327,10 @@ BatchSummary run_batch(const BatchSpec& spec) {
 
   BatchSummary summary;
   summary.run_now = fresh.size();
+  for (auto& r : fresh) {
+    summary.checked_moves += r.result.checked_moves;
+    summary.globally_checked_moves += r.result.globally_checked_moves;
+  }
   summary.rows = std::move(kept);
   for (auto& r : fresh) summary.rows.push_back(std::move(r));
   std::sort(summary.rows.begin(), summary.rows.end(), [](auto& a, auto& b) { return a.index < b.index; });

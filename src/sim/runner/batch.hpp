@@ -28,6 +28,8 @@ struct TrialResult {
   std::string outcome;              // e.g. "formed", "stuck", "capped"
   double measure = 0;               // steps, or simulated seconds
   std::vector<std::string> fields;  // the simulator's own columns (BatchSpec::columns), CSV-safe
+  // Safety checks of the trial's moves (docs/reliability.md), for the trials run now; not in trials.csv.
+  std::uint64_t checked_moves = 0, globally_checked_moves = 0;
 };
 
 struct BatchSummary;
@@ -61,6 +63,7 @@ struct BatchRow {
 struct BatchSummary {
   std::size_t trials = 0;
   std::size_t run_now = 0;  // trials this call ran (the rest came from a resumed file)
+  std::uint64_t checked_moves = 0, globally_checked_moves = 0;  // over the trials run now
   std::map<std::string, std::size_t> outcomes;
   Distribution formed;  // the measure over trials with the success outcome
   Distribution all;     // the measure over every trial
