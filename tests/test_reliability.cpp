@@ -152,7 +152,7 @@ KillReport kill_and_resume(const std::string& fresh, const std::string& resume, 
       seen_rows.insert(r);
     }
   }
-  const auto last = run_cli(resume + " --quiet");
+  const auto last = run_cli(resume);
   EXPECT_EQ(last.exit_code, 0) << last.err;
   const auto final_rows = complete_rows(slurp(out / "trials.csv"));
   const std::set<std::string> final_set(final_rows.begin(), final_rows.end());
@@ -194,7 +194,7 @@ std::chrono::milliseconds timed_run(const std::string& command) {
 // each followed by a resume: nothing lost, nothing doubled, the files of an uninterrupted run.
 TEST(KilledBatches, GridSurvivesTwentyKills) {
   const auto dir = temp_dir("reliability-grid-kill");
-  const std::string batch = "grid triangle9 --variant alt1 --trials 400 --seed 21 --trace --threads 2 --quiet --out ";
+  const std::string batch = "grid triangle9 --trials 600 --seed 21 --threads 2 --quiet --out ";
   const auto reference = timed_run(batch + (dir / "reference").string());
   const auto window = std::max(std::chrono::milliseconds(60), reference / 10);
   const auto out = dir / "killed";
@@ -205,13 +205,13 @@ TEST(KilledBatches, GridSurvivesTwentyKills) {
               report.killed, report.finished, report.before_manifest, report.most_rows,
               static_cast<long long>(reference.count()), static_cast<long long>(window.count()));
   EXPECT_GE(report.killed, 15) << "most runs must be killed, not finish first";
-  expect_same_results(out, dir / "reference", 400);
+  expect_same_results(out, dir / "reference", 600);
   fs::remove_all(dir);
 }
 
 TEST(KilledBatches, SimSurvivesTwentyKills) {
   const auto dir = temp_dir("reliability-sim-kill");
-  const std::string batch = "sim triangle4 --trials 24 --seed 5 --time-limit 150 --trace --threads 2 --quiet --out ";
+  const std::string batch = "sim triangle4 --trials 160 --seed 5 --time-limit 150 --trace --threads 2 --quiet --out ";
   const auto reference = timed_run(batch + (dir / "reference").string());
   const auto window = std::max(std::chrono::milliseconds(60), reference / 10);
   const auto out = dir / "killed";
@@ -222,7 +222,7 @@ TEST(KilledBatches, SimSurvivesTwentyKills) {
               report.killed, report.finished, report.before_manifest, report.most_rows,
               static_cast<long long>(reference.count()), static_cast<long long>(window.count()));
   EXPECT_GE(report.killed, 15) << "most runs must be killed, not finish first";
-  expect_same_results(out, dir / "reference", 24);
+  expect_same_results(out, dir / "reference", 160);
   fs::remove_all(dir);
 }
 

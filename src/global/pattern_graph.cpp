@@ -5,7 +5,6 @@
 #include <cstdlib>
 #include <stdexcept>
 
-#include "core/pattern.hpp"
 #include "support/parallel.hpp"
 
 namespace swarmform::global {
@@ -16,7 +15,6 @@ using core::ActionSpace;
 using core::Cell;
 using core::Layout;
 using core::Offset;
-using core::Pattern;
 using core::State;
 using rules::RuleSet;
 
@@ -106,10 +104,9 @@ class EdgeBuilder {
           for (int i = 0; i < n; ++i) moved_[i] = cells_[i];
           moved_[r] = cells_[r] + A.move(a);
           if (kRecheckMoves) {
-            // Debug builds: the component check is checked again on the cells after the move,
-            // by the plain BFS of core::Pattern (docs/reliability.md, "Invariants").
-            const std::vector<Cell> after(moved_.begin(), moved_.begin() + n);
-            if (!Pattern(after).is_connected(L))
+            // Debug builds: the component check is checked again by a plain flood fill of the
+            // arrangement after the move (docs/reliability.md, "Invariants").
+            if (!connected_after(r, target))
               throw std::logic_error("G_P: a move the component check passed disconnects the swarm");
             ++out.rechecked_moves;
           }
@@ -187,6 +184,30 @@ class EdgeBuilder {
     return count;
   }
 
+  // Whether the swarm is connected with robot `mover` moved to grid index `target`, by a flood
+  // fill over the occupancy grid (independent of the adjacency masks and components above).
+  bool connected_after(int mover, int target) {
+    const int n = space_.robots();
+    occupant_[index_[mover]] = 0;
+    occupant_[target] = static_cast<std::int16_t>(mover + 1);
+    std::uint32_t reached = 1u << mover;
+    flood_.assign(1, target);
+    while (!flood_.empty()) {
+      const int at = flood_.back();
+      flood_.pop_back();
+      for (int d : neighbour_steps_) {
+        const int j = occupant_[at + d];
+        if (j && !(reached >> (j - 1) & 1)) {
+          reached |= 1u << (j - 1);
+          flood_.push_back(at + d);
+        }
+      }
+    }
+    occupant_[target] = 0;
+    occupant_[index_[mover]] = static_cast<std::int16_t>(mover + 1);
+    return reached == (n == 32 ? ~0u : (1u << n) - 1);
+  }
+
   // Whether a robot at grid index `target` is linked to every component of the rest.
   bool touches_all_components(int target, int removed, int components) const {
     std::uint32_t linked = 0;
@@ -208,6 +229,7 @@ class EdgeBuilder {
   std::vector<Cell> cells_, moved_;
   std::vector<int> index_;
   std::vector<std::uint32_t> adjacency_, component_;
+  std::vector<int> flood_;  // grid indices still to visit (connected_after)
   std::vector<ArrangementKey> keys_;  // of this node's edges, looked up together
   std::vector<std::uint32_t> found_;
 };

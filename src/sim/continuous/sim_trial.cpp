@@ -134,6 +134,10 @@ SimTrialReport run_sim_trial(const SimTrialSetup& setup, std::size_t index, std:
                           {"final", nlohmann::json::parse(points_json(report.final_positions))}};
     if (report.stats.separation) end["separation"] = separation_json(*report.stats.separation);
     trace << end.dump() << '\n';
+    // A trace cut short by a full disk must not stand beside a row that says the trial ran.
+    trace.close();
+    if (!trace)
+      throw InputError(fmt::format("{}: cannot write the trace", (*setup.trace_dir / fmt::format("trial-{}.jsonl", index)).string()));
   }
   if (setup.forensics_dir && report.stats.separation) {
     nlohmann::json record = separation_json(*report.stats.separation);
