@@ -24,8 +24,9 @@ bool small_layout(const nlohmann::json& rules) {
          name.starts_with("offsets:") && name.size() < 64;
 }
 
-void check_pattern(const core::Pattern& p) {
+void check_pattern(const core::Pattern& p, const core::Layout& layout) {
   FUZZ_CHECK(p.size() >= 2 && p.size() <= core::PatternLimits::kMaxRobots);
+  FUZZ_CHECK(p.is_connected(layout));
   FUZZ_CHECK(static_cast<std::size_t>(p.width()) <= core::PatternLimits::kMaxColumns);
   FUZZ_CHECK(static_cast<std::size_t>(p.height()) <= core::PatternLimits::kMaxRows);
 }
@@ -45,7 +46,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   return fuzz::rejecting_bad_input([&] {
     if (grid) {
       const auto c = sim::grid::GridBatchConfig::from_manifest(manifest, "fuzz");
-      check_pattern(c.desired);
+      check_pattern(c.desired, c.rules->layout());
       FUZZ_CHECK(c.rules.has_value());
       if (c.start) FUZZ_CHECK(c.start->size() == c.desired.size());
       nlohmann::json again = manifest;
@@ -55,7 +56,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     } else {
       if (!configuration) return;  // the CLI's manifest.at("configuration") fails first: covered by its test
       const auto setup = sim::continuous::sim_setup_from_configuration(*configuration, "fuzz");
-      check_pattern(setup.pattern);
+      check_pattern(setup.pattern, core::Layout::moore());
       FUZZ_CHECK(setup.rules != nullptr);
     }
   });

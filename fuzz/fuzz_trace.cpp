@@ -23,7 +23,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       for (std::size_t k = 0; k < t.frames.size(); ++k) {
         FUZZ_CHECK(t.frames[k].pos.size() == t.robots);
         if (k) FUZZ_CHECK(t.frames[k].t >= t.frames[k - 1].t);
-        for (const auto& p : t.frames[k].pos) FUZZ_CHECK(std::isfinite(p.x) && std::isfinite(p.y));
+        for (const auto& p : t.frames[k].pos) FUZZ_CHECK(std::isfinite(p[0]) && std::isfinite(p[1]));
       }
     }
   });

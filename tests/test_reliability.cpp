@@ -92,6 +92,8 @@ std::vector<std::string> complete_rows(const std::string& csv) {
   return rows;
 }
 
+bool parses(const std::string& json_text) { return !nlohmann::json::parse(json_text, nullptr, false).is_discarded(); }
+
 std::string trial_of(const std::string& row) { return row.substr(0, row.find(',')); }
 
 // Files of a run directory that must not differ from an uninterrupted run: every file but
@@ -142,7 +144,7 @@ KillReport kill_and_resume(const std::string& fresh, const std::string& resume, 
       EXPECT_FALSE(fs::exists(out / "trials.csv")) << "trials.csv without a manifest after kill " << k;
       continue;
     }
-    EXPECT_NO_THROW((void)nlohmann::json::parse(slurp(out / "manifest.json"))) << "kill " << k;
+    EXPECT_TRUE(parses(slurp(out / "manifest.json"))) << "kill " << k;
     const auto csv = slurp(out / "trials.csv");
     const auto rows = complete_rows(csv);
     report.most_rows = std::max(report.most_rows, rows.size());
@@ -166,8 +168,11 @@ void expect_same_results(const fs::path& a, const fs::path& b, std::size_t trial
   for (auto& [k, v] : fa) na.push_back(k);
   for (auto& [k, v] : fb) nb.push_back(k);
   EXPECT_EQ(na, nb);
-  for (auto& [name, text] : fa)
-    if (fb.count(name)) EXPECT_TRUE(text == fb.at(name)) << name << " differs from the uninterrupted run";
+  for (auto& [name, text] : fa) {
+    if (fb.count(name)) {
+      EXPECT_TRUE(text == fb.at(name)) << name << " differs from the uninterrupted run";
+    }
+  }
   const auto rows = complete_rows(slurp(a / "trials.csv"));
   EXPECT_EQ(rows.size(), trials);
   std::set<std::string> distinct;
@@ -231,8 +236,11 @@ namespace {
 // A run directory left by a failed write: every JSON file parses, trials.csv ends with a
 // complete row, and its rows are rows of the uninterrupted run.
 void expect_nothing_half_written(const fs::path& dir, const fs::path& reference) {
-  for (const char* name : {"manifest.json", "summary.json"})
-    if (fs::exists(dir / name)) EXPECT_NO_THROW((void)nlohmann::json::parse(slurp(dir / name))) << name;
+  for (const char* name : {"manifest.json", "summary.json"}) {
+    if (fs::exists(dir / name)) {
+      EXPECT_TRUE(parses(slurp(dir / name))) << name;
+    }
+  }
   if (!fs::exists(dir / "trials.csv")) return;
   EXPECT_TRUE(fs::exists(dir / "manifest.json"));
   const auto csv = slurp(dir / "trials.csv");

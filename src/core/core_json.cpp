@@ -1,6 +1,8 @@
 #include "core/core_json.hpp"
 
 #include <bit>
+#include <climits>
+#include <cstdint>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -47,12 +49,24 @@ json cells_json(const std::vector<Cell>& cells) {
   return a;
 }
 
+namespace {
+
+// A JSON whole number that fits an int (a larger one would wrap silently in get<int>()).
+bool int_coordinate(const json& v) {
+  if (!v.is_number_integer()) return false;
+  if (v.is_number_unsigned()) return v.get<std::uint64_t>() <= static_cast<std::uint64_t>(INT_MAX);
+  const auto x = v.get<std::int64_t>();
+  return x >= INT_MIN && x <= INT_MAX;
+}
+
+}  // namespace
+
 std::optional<std::vector<Cell>> cells_from_json(const json& j) {
   if (!j.is_array()) return std::nullopt;
   std::vector<Cell> cells;
   cells.reserve(j.size());
   for (const auto& c : j) {
-    if (!c.is_array() || c.size() != 2 || !c[0].is_number_integer() || !c[1].is_number_integer()) return std::nullopt;
+    if (!c.is_array() || c.size() != 2 || !int_coordinate(c[0]) || !int_coordinate(c[1])) return std::nullopt;
     cells.push_back({c[0].get<int>(), c[1].get<int>()});
   }
   return cells;

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "core/core_json.hpp"
+#include "core/pattern_check.hpp"
 #include "rules/rule_table_file.hpp"
 #include "sim/continuous/trajectory_svg.hpp"
 #include "support/input_error.hpp"
@@ -61,9 +62,12 @@ std::shared_ptr<const rules::RuleSet> sim_batch_rules(const json& configuration,
 SimTrialSetup sim_setup_from_configuration(const json& configuration, const fs::path& out_dir) {
   SimTrialSetup setup;
   try {
-    std::vector<Cell> cells;
-    for (auto& c : configuration.at("pattern").at("cells")) cells.push_back({c.at(0).get<int>(), c.at(1).get<int>()});
-    setup.pattern = Pattern(cells);
+    const auto cells = core::cells_from_json(configuration.at("pattern").at("cells"));
+    if (!cells)
+      throw InputError(fmt::format("{}: manifest.json: the pattern's cells are not [x, y] pairs of whole numbers",
+                                   out_dir.string()));
+    setup.pattern = core::checked_pattern(*cells, core::Layout::moore(),
+                                          fmt::format("{}: manifest.json: the pattern", out_dir.string()));
     setup.config = SimConfig::from_json(configuration.at("sim"), "configuration");
     if (configuration.value("trace", false)) setup.trace_dir = out_dir / "traces";
     setup.forensics_dir = out_dir / "separations";

@@ -144,7 +144,10 @@ SimConfig SimConfig::from_json(const json& j, const std::string& where, SimConfi
       throw InputError(fmt::format("{}: \"profile\": {}", where, e.what()));
     }
   }
-  for (auto& [key, value] : j.items()) {
+  for (auto& item : j.items()) {
+    // Not a structured binding: lambdas cannot capture those before clang 16 (the fuzz build).
+    const std::string& key = item.key();
+    const json& value = item.value();
     auto num = [&](double& field) { field = number(value, key, where); };
     auto word = [&](std::string& field) { field = text(value, key, where); };
     if (key == "profile") continue;

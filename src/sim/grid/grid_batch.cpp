@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "core/core_json.hpp"
+#include "core/pattern_check.hpp"
 #include "rules/rules_json.hpp"
 #include "sim/grid/grid_rng.hpp"
 #include "sim/grid/grid_start.hpp"
@@ -29,10 +30,10 @@ using nlohmann::json;
 
 namespace {
 
-std::vector<Cell> cells_of(const json& j) {
-  std::vector<Cell> cells;
-  for (auto& c : j) cells.push_back({c.at(0).get<int>(), c.at(1).get<int>()});
-  return cells;
+std::vector<Cell> cells_of(const json& j, const std::string& dir) {
+  auto cells = core::cells_from_json(j);
+  if (!cells) throw InputError(fmt::format("--resume {}: manifest.json: cells are not [x, y] pairs of whole numbers", dir));
+  return *cells;
 }
 
 }  // namespace
@@ -72,11 +73,15 @@ GridBatchConfig GridBatchConfig::from_manifest(const json& manifest, const std::
   try {
     const json& j = manifest.at("configuration");
     c.pattern_source = j.at("pattern_source").get<std::string>();
-    c.desired = Pattern(cells_of(j.at("pattern").at("cells")));
     c.rule_spec = RuleSpec::from_json(j.at("rule_options"));
+    // The cells pass the checks of a pattern file (limits, distinct, connected).
+    const core::Layout layout = c.rule_spec.build_layout();
+    c.desired = core::checked_pattern(cells_of(j.at("pattern").at("cells"), dir), layout,
+                                      fmt::format("--resume {}: manifest.json: the pattern", dir));
     const json& init = j.at("init");
     if (init.at("kind") == "file") {
-      c.start = cells_of(init.at("cells"));
+      c.start = cells_of(init.at("cells"), dir);
+      (void)core::checked_pattern(*c.start, layout, fmt::format("--resume {}: manifest.json: the start", dir));
       c.start_source = init.at("source").get<std::string>();
     }
     c.max_steps = j.at("max_steps").get<std::uint64_t>();
