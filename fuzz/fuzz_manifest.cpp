@@ -21,7 +21,7 @@ bool small_layout(const nlohmann::json& rules) {
   if (!layout.is_string()) return true;
   const auto name = layout.get<std::string>();
   return name == "moore" || name == "vonneumann" || name == "von-neumann" || name == "moore:1" ||
-         name.starts_with("offsets:") && name.size() < 64;
+         (name.starts_with("offsets:") && name.size() < 64);
 }
 
 void check_pattern(const core::Pattern& p, const core::Layout& layout) {
