@@ -117,7 +117,7 @@ struct KillReport {
 };
 
 // Runs `fresh` (a command with --out DIR) killed `kills` times at uniformly random moments
-// in [0, window], each time resumed with `resume` (or started again when no manifest was
+// in [0, window] (every fourth in [0, 30 ms]), each time resumed with `resume` (or started again when no manifest was
 // written yet), then resumed to the end. Checks after every kill that the directory is
 // consistent (a manifest that parses whenever trials.csv exists; complete rows with distinct
 // trials) and at the end that every row seen at a kill is in the final file byte for byte.
@@ -125,12 +125,13 @@ KillReport kill_and_resume(const std::string& fresh, const std::string& resume, 
                            std::chrono::milliseconds window, std::uint32_t seed) {
   KillReport report;
   std::mt19937 rng(seed);
-  std::uniform_int_distribution<long> delay(0, window.count());
+  // Every fourth kill comes within 30 ms of the start, before or while the manifest is written.
+  std::uniform_int_distribution<long> delay(0, window.count()), early(0, 30);
   std::set<std::string> seen_rows;
   for (int k = 0; k < kills; ++k) {
     const bool started = fs::exists(out / "manifest.json");
     const pid_t pid = spawn(split(started ? resume : fresh));
-    std::this_thread::sleep_for(std::chrono::milliseconds(delay(rng)));
+    std::this_thread::sleep_for(std::chrono::milliseconds(k % 4 == 0 ? early(rng) : delay(rng)));
     ::kill(pid, SIGKILL);
     const int status = wait_for(pid);
     if (WIFSIGNALED(status)) {
