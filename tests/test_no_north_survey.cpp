@@ -1,14 +1,14 @@
 // The survey of docs/no-north.md, pinned: which condition of the local proof fails only
 // without North for every bundled pattern and preset (and which turns cause it), and the
 // uniqueness answers the page draws (docs/method.md §6, §7, §10).
-#include <gtest/gtest.h>
-
 #include <map>
 #include <string>
 
+#include <gtest/gtest.h>
+
+#include "cli_runner.hpp"
 #include "core/pattern_file.hpp"
 #include "core/rotation.hpp"
-#include "cli_runner.hpp"
 #include "global/global_analysis.hpp"
 #include "proof/local_proof.hpp"
 #include "proof/north_comparison.hpp"

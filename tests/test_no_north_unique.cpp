@@ -8,12 +8,12 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"
-#include "unique_brute_force.hpp"
 #include "core/pattern_file.hpp"
 #include "core/rotation.hpp"
 #include "global/arrangement_space.hpp"
 #include "rules/rule_set.hpp"
 #include "unique/uniqueness.hpp"
+#include "unique_brute_force.hpp"
 
 using namespace swarmform::core;
 using namespace swarmform::rules;
