@@ -327,6 +327,33 @@ TEST(FullDisk, EveryFailedWriteIsExitTwoAndResumable) {
   fs::remove_all(dir);
 }
 
+// The same for sim with traces: a trace that cannot be written whole stops the batch with
+// exit 2 naming it (no row says that trial ran), and --resume gives the uninterrupted result.
+TEST(FullDisk, SimTraceThatCannotBeWrittenIsExitTwoAndResumable) {
+  const auto dir = temp_dir("reliability-fsize-sim");
+  auto run_dir = [&](long n) { return dir / fmt_name(n); };
+  const std::string batch = "sim triangle4 --trials 12 --seed 2 --time-limit 100 --trace --quiet --out ";
+  const auto reference = run_dir(0);
+  ASSERT_EQ(run_cli(batch + reference.string()).exit_code, 0);
+  const long manifest_size = static_cast<long>(fs::file_size(reference / "manifest.json"));
+  long largest_trace = 0;
+  for (const auto& e : fs::directory_iterator(reference / "traces"))
+    largest_trace = std::max(largest_trace, static_cast<long>(fs::file_size(e.path())));
+  const long csv_size = static_cast<long>(fs::file_size(reference / "trials.csv"));
+  const long limit = std::max(manifest_size, csv_size) + 1;
+  ASSERT_GT(largest_trace, limit) << "the traces must be the files that hit the limit";
+  const auto out = run_dir(limit);
+  const auto [code, err] = run_with_file_limit(split(batch + out.string()), limit);
+  EXPECT_EQ(code, 2) << err;
+  EXPECT_NE(err.find((out / "traces").string()), std::string::npos) << err;
+  EXPECT_NE(err.find("cannot write the trace"), std::string::npos) << err;
+  expect_nothing_half_written(out, reference);
+  const auto again = run_cli("sim --resume " + out.string() + " --quiet");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  expect_same_results(out, reference, 12);
+  fs::remove_all(dir);
+}
+
 namespace {
 
 // Runs `script` in a new mount namespace (as root, or in a user namespace when allowed), so
