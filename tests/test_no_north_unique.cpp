@@ -1,20 +1,19 @@
 // Without North: the uniqueness search counts classes under rotation and translation
 // (docs/method.md §7, §10), checked against a plain enumeration and by hand.
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <map>
 #include <set>
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"
-#include "unique_brute_force.hpp"
 #include "core/pattern_file.hpp"
 #include "core/rotation.hpp"
 #include "global/arrangement_space.hpp"
 #include "rules/rule_set.hpp"
 #include "unique/uniqueness.hpp"
+#include "unique_brute_force.hpp"
 
 using namespace swarmform::core;
 using namespace swarmform::rules;

@@ -6,10 +6,10 @@
 #include <cmath>
 #include <numeric>
 
+#include "rules/movers.hpp"
 #include "support/limit_error.hpp"
 #include "global/sgs_solver.hpp"
 #include "support/parallel.hpp"
-#include "rules/movers.hpp"
 
 namespace swarmform::global {
 

@@ -15,6 +15,7 @@
 #include <functional>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -27,6 +28,8 @@ struct TrialResult {
   std::string outcome;              // e.g. "formed", "stuck", "capped"
   double measure = 0;               // steps, or simulated seconds
   std::vector<std::string> fields;  // the simulator's own columns (BatchSpec::columns), CSV-safe
+  // Safety checks of the trial's moves (docs/reliability.md), for the trials run now; not in trials.csv.
+  std::uint64_t checked_moves = 0, globally_checked_moves = 0;
 };
 
 struct BatchSummary;
@@ -60,6 +63,7 @@ struct BatchRow {
 struct BatchSummary {
   std::size_t trials = 0;
   std::size_t run_now = 0;  // trials this call ran (the rest came from a resumed file)
+  std::uint64_t checked_moves = 0, globally_checked_moves = 0;  // over the trials run now
   std::map<std::string, std::size_t> outcomes;
   Distribution formed;  // the measure over trials with the success outcome
   Distribution all;     // the measure over every trial
@@ -75,6 +79,9 @@ nlohmann::json read_manifest(const std::filesystem::path& dir);
 // Reads trials.csv: complete rows only, any order. Missing file: no rows.
 std::vector<BatchRow> read_trials_csv(const std::filesystem::path& file, const std::vector<std::string>& columns,
                                       const std::string& measure_name);
+// The same from the file's text; `source` names it in errors.
+std::vector<BatchRow> parse_trials_csv(std::string_view text, const std::string& source,
+                                       const std::vector<std::string>& columns, const std::string& measure_name);
 // Joins cells into a CSV line (quoting where needed).
 std::string csv_line(const std::vector<std::string>& cells);
 std::vector<std::string> parse_csv_line(const std::string& line);
