@@ -1,12 +1,11 @@
 // swarmform optimise (docs/optimise.md): policies, the exact objective against a dense solve
 // built from cell lists, the adjoint gradient against finite differences, the descent.
-#include <gtest/gtest.h>
-
 #include <map>
 #include <random>
 #include <set>
 
 #include <fmt/format.h>
+#include <gtest/gtest.h>
 
 #include "core/pattern.hpp"
 #include "optimise/exact_objective.hpp"

@@ -1,11 +1,10 @@
 // swarmform optimise and --policy through the real binary (docs/optimise.md): a uniform
 // policy file gives today's results bit for bit, the exact expected moves of an optimised
 // policy agree with a grid batch, and bad policy files are exit 2 with the state named.
-#include <gtest/gtest.h>
-
 #include <fstream>
 
 #include <fmt/format.h>
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"

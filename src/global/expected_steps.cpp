@@ -6,9 +6,9 @@
 #include <cmath>
 #include <numeric>
 
+#include "global/sgs_solver.hpp"
 #include "rules/movers.hpp"
 #include "support/limit_error.hpp"
-#include "global/sgs_solver.hpp"
 #include "support/parallel.hpp"
 
 namespace swarmform::global {

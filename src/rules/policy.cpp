@@ -1,5 +1,4 @@
 #include "rules/policy.hpp"
-#include "rules/policy_transfer.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -10,6 +9,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "rules/policy_transfer.hpp"
 #include "support/input_error.hpp"
 #include "support/text_file.hpp"
 
