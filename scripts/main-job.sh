@@ -45,7 +45,7 @@ echo "== swarmform grid $pattern (every preset, 100 trials each)"
 for v in baseline alt1 alt2 alt3 alt4; do
   rm -rf "$out/grid-$v"
   "$bin" grid "$pattern" --variant "$v" --trials 100 --seed 1 --threads "$threads" \
-      --max-steps 1000000 --quiet --out "$out/grid-$v" | tee "$out/grid-$v.txt"
+      --max-steps 1000000 --quiet --out "$out/grid-$v" | tee "$out/grid-$v.txt" || true
 done
 
 echo "== swarmform sim $pattern (every preset, 50 trials each)"
@@ -53,7 +53,7 @@ rm -rf "$out/sim"
 for v in baseline alt1 alt2 alt3 alt4; do
   rm -rf "$out/sim-$v"
   "$bin" sim "$pattern" --variant "$v" --trials 50 --seed 1 --threads "$threads" --trace --quiet \
-      --out "$out/sim-$v" | tee "$out/sim-$v.txt"
+      --out "$out/sim-$v" | tee "$out/sim-$v.txt" || true
 done
 
 echo "== swarmform report $pattern (every preset side by side)"

@@ -1,11 +1,16 @@
 #include "cli/cli_common.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
 #include <vector>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "support/input_error.hpp"
 
@@ -33,6 +38,18 @@ std::vector<std::filesystem::path> bundled_pattern_directories() {
   return {exe_dir / SWARMFORM_PATTERNS_FROM_BINARY, exe_dir / "patterns"};
 }
 
+std::vector<std::string> bundled_pattern_names() {
+  namespace fs = std::filesystem;
+  std::set<std::string> names;
+  for (const auto& dir : bundled_pattern_directories()) {
+    std::error_code ec;
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+      if (it->path().extension() == ".txt" && it->is_regular_file(ec)) names.insert(it->path().stem().string());
+    if (!names.empty()) break;  // the first directory that holds patterns is the one used
+  }
+  return {names.begin(), names.end()};
+}
+
 PatternFile load_pattern(const std::string& path, const Layout& layout) {
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -42,6 +59,13 @@ PatternFile load_pattern(const std::string& path, const Layout& layout) {
       const fs::path bundled = dir / file;
       if (fs::is_regular_file(bundled, ec)) return load_pattern_file(fs::weakly_canonical(bundled, ec).string(), layout);
     }
+    const auto names = bundled_pattern_names();
+    if (names.empty())
+      throw InputError(fmt::format("{}: no such pattern file, and no bundled patterns were found (looked next to the "
+                                   "binary; $SWARMFORM_PATTERNS names a directory of them)",
+                                   path));
+    throw InputError(fmt::format("{}: no such pattern file, nor a bundled pattern of that name (bundled: {})", path,
+                                 fmt::join(names, ", ")));
   }
   return load_pattern_file(path, layout);
 }
@@ -62,6 +86,36 @@ CLI::Option* add_threads_option(CLI::App& command, int& threads, const std::stri
 void reject_with_resume(const CLI::App& command, std::initializer_list<const char*> names, const std::string& reason) {
   for (const char* name : names)
     if (command.count(name) > 0) throw InputError(fmt::format("--resume: {} cannot be given; {}", name, reason));
+}
+
+RunDirectoryGuard::RunDirectoryGuard(std::filesystem::path dir) : dir_(std::move(dir)) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  existed_ = fs::exists(dir_, ec);
+  if (!existed_) return;
+  for (fs::directory_iterator it(dir_, ec), end; !ec && it != end; it.increment(ec)) before_.push_back(it->path());
+}
+
+RunDirectoryGuard::~RunDirectoryGuard() {
+  namespace fs = std::filesystem;
+  if (kept_) return;
+  std::error_code ec;
+  {
+    // A trial finished: the batch can be resumed, keep it.
+    std::ifstream csv(dir_ / "trials.csv");
+    std::string line;
+    int lines = 0;
+    while (lines < 2 && std::getline(csv, line)) lines += line.empty() ? 0 : 1;
+    if (lines >= 2) return;
+  }
+  if (!existed_) {
+    fs::remove_all(dir_, ec);
+    return;
+  }
+  std::vector<fs::path> created;
+  for (fs::directory_iterator it(dir_, ec), end; !ec && it != end; it.increment(ec))
+    if (std::find(before_.begin(), before_.end(), it->path()) == before_.end()) created.push_back(it->path());
+  for (const auto& p : created) fs::remove_all(p, ec);
 }
 
 }  // namespace swarmform::cli

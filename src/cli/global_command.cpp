@@ -4,6 +4,7 @@
 
 #include "cli/cli_common.hpp"
 #include "cli/command.hpp"
+#include "cli/option_checks.hpp"
 #include "cli/rule_options.hpp"
 #include "global/global_analysis.hpp"
 #include "global/global_output.hpp"
@@ -88,12 +89,12 @@ void register_global_command(CLI::App& app, CommandContext& context) {
   add_threads_option(*cmd, args->threads, "Worker threads (results do not depend on it)");
   cmd->add_flag("--no-expected", args->no_expected, "Skip the expected-steps solve");
   cmd->add_option("--tolerance", args->tolerance, "Relative residual the solve must reach")
-      ->check(CLI::PositiveNumber)
+      ->check(finite_positive())
       ->capture_default_str();
   cmd->add_option("--max-iterations", args->max_iterations, "Most solver iterations")
-      ->check(CLI::PositiveNumber)
+      ->check(whole_number(1, std::numeric_limits<int>::max()))
       ->capture_default_str();
-  cmd->add_option("--show", args->show, "Most arrangements drawn per list")->capture_default_str();
+  cmd->add_option("--show", args->show, "Most arrangements drawn per list")->check(whole_number(0))->capture_default_str();
   cmd->callback([args, cmd, &context] {
     run_global(*args, cmd->count("--max-iterations") + cmd->count("--tolerance") > 0, context);
   });

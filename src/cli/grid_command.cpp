@@ -1,10 +1,12 @@
 // swarmform grid: Monte Carlo batches in the discrete grid world (docs/method.md §8).
 #include <filesystem>
+#include <optional>
 
 #include <fmt/format.h>
 
 #include "cli/cli_common.hpp"
 #include "cli/command.hpp"
+#include "cli/option_checks.hpp"
 #include "cli/rule_options.hpp"
 #include "core/layout.hpp"
 #include "sim/grid/grid_batch.hpp"
@@ -46,7 +48,6 @@ struct GridArgs {
 
 GridBatchConfig config_from_args(const GridArgs& args) {
   if (args.pattern.empty()) throw InputError("grid: a PATTERN is needed (or --resume DIR)");
-  if (args.out.empty()) throw InputError("grid: --out DIR is needed (the run directory)");
   if (args.max_steps == 0) throw InputError("--max-steps: must be at least 1");
   GridBatchConfig c;
   c.rule_spec = args.rules;
@@ -84,7 +85,9 @@ void run_grid(const GridArgs& args, const CLI::App& cmd, CommandContext& context
     spec.resume = true;
   } else {
     config = config_from_args(args);
-    spec.out_dir = args.out;
+    // As sim: the default run directory is out/grid-<pattern>.
+    spec.out_dir = args.out.empty() ? fs::path("out") / fmt::format("grid-{}", fs::path(config.pattern_source).stem().string())
+                                    : fs::path(args.out);
     spec.master_seed = args.seed;
     spec.trials = args.trials;
     spec.threads = args.threads;
@@ -96,7 +99,13 @@ void run_grid(const GridArgs& args, const CLI::App& cmd, CommandContext& context
   spec.columns = {"start", "final"};
   spec.quiet = args.quiet;
   spec.command_line = context.command_line;
-  if (config.trace) fs::create_directories(spec.out_dir / "traces");
+  std::optional<RunDirectoryGuard> guard;
+  if (!spec.resume) guard.emplace(spec.out_dir);
+  if (config.trace) {
+    std::error_code ec;
+    fs::create_directories(spec.out_dir / "traces", ec);
+    if (ec) throw InputError(fmt::format("{}: cannot create ({})", (spec.out_dir / "traces").string(), ec.message()));
+  }
 
   const fs::path trace_dir = spec.out_dir / "traces";
   spec.run_trial = [&config, trace_dir](std::size_t index, std::uint64_t seed) {
@@ -104,9 +113,12 @@ void run_grid(const GridArgs& args, const CLI::App& cmd, CommandContext& context
   };
 
   const BatchSummary summary = run_batch(spec);
+  if (guard) guard->keep();
   write_text_file(spec.out_dir / "steps.svg", grid_steps_histogram(config, summary));
   fmt::print("{}", grid_batch_text(config, spec.out_dir, spec.master_seed, summary));
-  context.exit_code = 0;
+  // The check a batch makes: does the pattern form? Exit 1 when no trial formed it.
+  const auto formed = summary.outcomes.find("formed");
+  context.exit_code = formed != summary.outcomes.end() && formed->second > 0 ? 0 : 1;
 }
 
 }  // namespace
@@ -116,14 +128,17 @@ void register_grid_command(CLI::App& app, CommandContext& context) {
   auto* cmd = app.add_subcommand("grid", "Monte Carlo trials in the discrete grid world: steps until the pattern forms");
   add_pattern_argument(*cmd, args->pattern, false);
   args->rules.add_to(*cmd);
-  cmd->add_option("--trials", args->trials, "Number of trials")->capture_default_str();
-  cmd->add_option("--seed", args->seed, "Master seed (trial i runs with trial_seed(seed, i))")->capture_default_str();
+  cmd->add_option("--trials", args->trials, "Number of trials")->check(whole_number(1))->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Master seed (trial i runs with trial_seed(seed, i))")
+      ->check(whole_number(0))
+      ->capture_default_str();
   add_threads_option(*cmd, args->threads, "Worker threads (results do not depend on it)");
   cmd->add_option("--max-steps", args->max_steps, "Step cap per trial (then the outcome is capped)")
+      ->check(whole_number(1))
       ->capture_default_str();
   cmd->add_option("--init", args->init, "Start: random (connected growth, method §8) or a pattern FILE")
       ->capture_default_str();
-  cmd->add_option("--out", args->out, "Run directory: manifest.json, trials.csv, summary.json, steps.svg");
+  cmd->add_option("--out", args->out, "Run directory: manifest.json, trials.csv, summary.json, steps.svg (default out/grid-<pattern>)");
   cmd->add_option("--resume", args->resume, "Finish the interrupted batch in DIR (configuration from its manifest)");
   cmd->add_flag("--trace", args->trace, "Write traces/trial-<i>.jsonl (every move; large for long trials)");
   cmd->add_flag("--checked", args->full_checks,

@@ -8,6 +8,7 @@
 #include "cli/paper_notes.hpp"
 #include "cli/command.hpp"
 #include "cli/imported_rules.hpp"
+#include "cli/option_checks.hpp"
 #include "cli/rule_options.hpp"
 #include "support/input_error.hpp"
 #include "proof/dot_export.hpp"
@@ -128,8 +129,11 @@ void register_prove_command(CLI::App& app, CommandContext& context) {
       ->delimiter(',');
   cmd->add_option("--max-failures", args->max_failures,
                   "Stop each check after K failing states (0: never; layouts over 16 links default to 1000)")
+      ->check(whole_number(0))
       ->capture_default_str();
-  cmd->add_option("--witnesses", args->witnesses, "Witnesses explained per failing condition")->capture_default_str();
+  cmd->add_option("--witnesses", args->witnesses, "Witnesses explained per failing condition")
+      ->check(whole_number(0, std::numeric_limits<int>::max()))
+      ->capture_default_str();
   cmd->footer("Exit code: 0 proven (all four theorem conditions hold), 1 not proven, 2 bad input.");
   cmd->callback([args, &context] { run_prove(*args, context); });
 }

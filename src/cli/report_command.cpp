@@ -5,6 +5,7 @@
 
 #include "cli/cli_common.hpp"
 #include "cli/command.hpp"
+#include "cli/option_checks.hpp"
 #include "cli/paper_notes.hpp"
 #include "paper/paper_claims.hpp"
 #include "report/study.hpp"
@@ -143,9 +144,11 @@ void register_report_command(CLI::App& app, CommandContext& context) {
       ->check(CLI::IsMember({"proof", "unique"}));
   cmd->add_option("--unique-time-limit", args->unique_time_limit,
                   "Stop the uniqueness search after this many seconds (0: no limit); an unfinished search is shown as such")
+      ->check(finite_at_least(0))
       ->capture_default_str();
   cmd->add_option("--max-counter-examples", args->max_counter_examples,
                   "Counter-examples of the uniqueness search kept in the page (the count is always exact)")
+      ->check(whole_number(0))
       ->capture_default_str();
   add_threads_option(*cmd, args->threads, "Threads for the uniqueness search");
   cmd->callback([args, cmd, &context] {

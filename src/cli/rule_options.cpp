@@ -6,7 +6,9 @@ void RuleOptions::add_to(CLI::App& command) {
   command.add_option("--layout", layout, "Sensor layout: moore, vonneumann, moore:R, offsets:dx,dy;...")
       ->capture_default_str();
   command.add_option("--actions", actions, "Action space: moore, vonneumann, moves:dx,dy;... (default: the layout's)");
-  command.add_option("--variant", variant, "Behaviour preset: baseline, alt1, alt2, alt3, alt4")->capture_default_str();
+  command.add_option("--variant", variant, "Behaviour preset: baseline, alt1, alt2, alt3, alt4")
+      ->check(CLI::IsMember(rules::Behaviour::preset_names()))
+      ->capture_default_str();
   auto* nr = command.add_flag("--no-repeat", no_repeat, "The robot that just moved may not move next (alt1 rule)");
   auto* ar = command.add_flag("--allow-repeat", allow_repeat, "Turn the no-repeat rule off");
   nr->excludes(ar);

@@ -6,6 +6,7 @@
 
 #include "cli/cli_common.hpp"
 #include "cli/command.hpp"
+#include "cli/option_checks.hpp"
 #include "cli/rule_options.hpp"
 #include "support/input_error.hpp"
 #include "support/text_file.hpp"
@@ -90,6 +91,7 @@ void register_rules_command(CLI::App& app, CommandContext& context) {
   cmd->add_option("--import", args->import_path,
                   "Read a swarmulator rule table instead of deriving the rules (PATTERN, if given, names the desired states)");
   cmd->add_option("--table-limit", args->table_limit, "Most rows of the state-action table to print")
+      ->check(whole_number(0))
       ->capture_default_str();
   cmd->callback([args, &context] { run_rules(*args, context); });
 }

@@ -1,12 +1,14 @@
 // swarmform sim: batches of continuous-time, continuous-space trials with asynchronous
 // robots (docs/method.md §9). The simulator is in src/sim/continuous/, the batch runner in src/sim/runner/.
 #include <filesystem>
+#include <optional>
 
 #include <fmt/format.h>
 
 #include "cli/cli_common.hpp"
 #include "cli/paper_notes.hpp"
 #include "cli/command.hpp"
+#include "cli/option_checks.hpp"
 #include "cli/rule_options.hpp"
 #include "core/layout.hpp"
 #include "sim/continuous/sim_batch.hpp"
@@ -139,6 +141,8 @@ void run_sim(const SimArgs& args, CommandContext& context, const CLI::App& cmd) 
   }
 
   const SimTrialSetup setup = sim::continuous::sim_setup_from_configuration(configuration, out_dir);
+  std::optional<RunDirectoryGuard> guard;
+  if (!resume) guard.emplace(out_dir);
   for (const auto& dir : {setup.trace_dir, setup.forensics_dir}) {
     if (!dir) continue;
     std::error_code ec;
@@ -168,6 +172,7 @@ void run_sim(const SimArgs& args, CommandContext& context, const CLI::App& cmd) 
                                     forensics_dir);
   };
   const BatchSummary summary = run_batch(spec);
+  if (guard) guard->keep();
 
   // Figures and the simulator's own totals.
   const SimBatchTotals totals = sim::continuous::sim_batch_totals(summary);
@@ -180,7 +185,8 @@ void run_sim(const SimArgs& args, CommandContext& context, const CLI::App& cmd) 
                                                    out_dir, summary, totals));
   print_paper_lines(sim_paper_lines(setup.pattern, setup.rules->behaviour().label(), totals.formed_times.size(),
                                     summary.rows.size()));
-  context.exit_code = 0;
+  // As grid: exit 1 when no trial formed the pattern.
+  context.exit_code = totals.formed_times.empty() ? 1 : 0;
 }
 
 }  // namespace
@@ -198,10 +204,13 @@ void register_sim_command(CLI::App& app, CommandContext& context) {
   cmd->add_flag("--print-config", args->print_config,
                 "Print the resolved configuration (--profile, --config, --variant) as JSON (stdout) and what "
                 "every key means (stderr)");
-  cmd->add_option("--trials", args->trials, "Number of trials")->capture_default_str();
-  cmd->add_option("--seed", args->seed, "Master seed (trial i uses a seed derived from it)")->capture_default_str();
+  cmd->add_option("--trials", args->trials, "Number of trials")->check(whole_number(1))->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Master seed (trial i uses a seed derived from it)")
+      ->check(whole_number(0))
+      ->capture_default_str();
   add_threads_option(*cmd, args->threads, "Worker threads (results do not depend on it)");
-  cmd->add_option("--time-limit", args->time_limit, "Simulated seconds per trial (overrides the configuration's time_limit)");
+  cmd->add_option("--time-limit", args->time_limit, "Simulated seconds per trial (overrides the configuration's time_limit)")
+      ->check(finite_positive());
   cmd->add_option("--out", args->out, "Run directory (default out/sim-<pattern>)");
   cmd->add_option("--resume", args->resume, "Finish the batch in this run directory (its manifest gives the settings)");
   cmd->add_flag("--trace", args->trace, "Write traces/trial-<i>.jsonl and trajectories.svg");

@@ -8,6 +8,7 @@
 
 #include "cli/cli_common.hpp"
 #include "cli/command.hpp"
+#include "cli/option_checks.hpp"
 #include "cli/rule_options.hpp"
 #include "support/input_error.hpp"
 #include "support/text_file.hpp"
@@ -180,7 +181,8 @@ void register_unique_command(CLI::App& app, CommandContext& context) {
       "pattern is the only one (exit 0) or not (exit 1)");
   add_pattern_argument(*cmd, args->pattern, false);
   args->rules.add_to(*cmd);
-  cmd->add_option("-n,--robots", args->robots, "Number of robots N (default: the pattern's size)");
+  cmd->add_option("-n,--robots", args->robots, "Number of robots N, at least 2 (default: the pattern's size)")
+      ->check(whole_number(2, core::PatternLimits::kMaxRobots));
   add_threads_option(*cmd, args->threads, "Worker threads (the counts and the order do not depend on it)");
   cmd->add_option("--static-states", args->static_states,
                   "Use this S_static instead of the rules': ids separated by commas, @FILE, or a file of ids");
@@ -189,17 +191,22 @@ void register_unique_command(CLI::App& app, CommandContext& context) {
   cmd->add_option("--format", args->format, "Output: text or json")
       ->check(CLI::IsMember({"text", "json"}))
       ->capture_default_str();
-  cmd->add_option("--show", args->show, "Counter-examples drawn in the text output")->capture_default_str();
+  cmd->add_option("--show", args->show, "Counter-examples drawn in the text output")
+      ->check(whole_number(0))
+      ->capture_default_str();
   cmd->add_option("--max-listed", args->max_listed, "Most counter-examples listed in JSON (0: no limit)")
+      ->check(whole_number(0))
       ->capture_default_str();
   cmd->add_option("--time-limit", args->time_limit,
                   "Stop after this many seconds (0: no limit); a stopped search is reported as incomplete (exit 1)")
+      ->check(finite_at_least(0))
       ->capture_default_str();
   cmd->add_flag("--first", args->first,
                 "Stop at the first counter-example: settles 'not unique' quickly (counts are then lower bounds)");
   cmd->add_option("--estimate", args->estimate,
                   "Do not search: estimate the number of arrangements and search nodes from this many random "
-                  "descents (Knuth's estimator)");
+                  "descents (Knuth's estimator)")
+      ->check(whole_number(1));
   cmd->add_flag("-q,--quiet", args->quiet, "No progress on stderr");
   cmd->callback([args, &context] { run_unique(*args, context); });
 }

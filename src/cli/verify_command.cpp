@@ -8,6 +8,7 @@
 #include "cli/paper_notes.hpp"
 #include "cli/command.hpp"
 #include "cli/imported_rules.hpp"
+#include "cli/option_checks.hpp"
 #include "support/input_error.hpp"
 #include "proof/local_proof.hpp"
 #include "proof/north_comparison.hpp"
@@ -207,10 +208,13 @@ void register_verify_command(CLI::App& app, CommandContext& context) {
       ->check(CLI::IsMember({"text", "json"}))
       ->capture_default_str();
   cmd->add_flag("--details", args->details, "Print the whole proof with its witnesses (as `swarmform prove`)");
-  cmd->add_option("--examples", args->examples, "Counter-example arrangements shown")->capture_default_str();
+  cmd->add_option("--examples", args->examples, "Counter-example arrangements shown")
+      ->check(whole_number(0, std::numeric_limits<int>::max()))
+      ->capture_default_str();
   add_threads_option(*cmd, args->threads, "Threads for the uniqueness search");
   cmd->add_option("--unique-seconds", args->unique_seconds,
                   "Stop the uniqueness search after this long (0: never); a stopped search verifies nothing")
+      ->check(finite_at_least(0))
       ->capture_default_str();
   cmd->footer("Exit code: 0 proven and unique, 1 not, 2 bad input.");
   cmd->callback([args, &context] { run_verify(*args, context); });

@@ -28,6 +28,8 @@ std::string describe_byte(unsigned char c) {
 }  // namespace
 
 PatternFile parse_pattern_text(std::string_view text, const std::string& source) {
+  // A UTF-8 byte-order mark (some editors write one) is not part of the picture.
+  if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);
   if (text.empty()) throw InputError(fmt::format("{}: empty pattern file", source));
   std::vector<std::pair<Cell, SourcePosition>> robots;
   std::vector<std::string_view> lines;

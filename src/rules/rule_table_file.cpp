@@ -35,6 +35,7 @@ std::vector<std::pair<State, ActionMask>> parse_swarmulator_table(std::string_vi
   std::vector<std::pair<State, ActionMask>> table;
   std::set<State> seen;
   int line_no = 0;
+  if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);  // a UTF-8 byte-order mark
   for (std::size_t start = 0; start < text.size();) {
     auto end = text.find('\n', start);
     if (end == std::string_view::npos) end = text.size();
@@ -76,6 +77,12 @@ std::vector<std::pair<State, ActionMask>> parse_swarmulator_table(std::string_vi
     }
     table.push_back({id, mask});
   }
+  // An empty rule set is never what was meant (an empty file, or a pattern file, whose lines
+  // all start with '#', read as comments).
+  if (table.empty())
+    throw InputError(fmt::format("{}: no rule lines: not a swarmulator rule table (one line per state: the state id, "
+                                 "then its action numbers, e.g. \"3 0 4\"; '#' starts a comment)",
+                                 source));
   return table;
 }
 

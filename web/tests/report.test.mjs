@@ -164,7 +164,7 @@ test('report of a real swarmform grid run', async (t) => {
     return;
   }
   const run = join(work, 'grid-run');
-  runSwarmform(bin, ['grid', 'triangle4', '--trials', '5', '--seed', '2', '--out', run]);
+  runCheck(bin, ['grid', 'triangle4', '--trials', '5', '--seed', '2', '--out', run]);
   const summary = JSON.parse(readFileSync(join(run, 'summary.json'), 'utf8'));
   const { page } = await loadReport([run], 'grid-run');
   for (const [outcome, count] of Object.entries(summary.outcomes))
@@ -181,7 +181,7 @@ test('report of a real swarmform sim run: times and trajectories figures inlined
     return;
   }
   const run = join(work, 'sim-run');
-  runSwarmform(bin, ['sim', 'triangle4', '--trials', '2', '--seed', '4', '--trace', '--out', run]);
+  runCheck(bin, ['sim', 'triangle4', '--trials', '2', '--seed', '4', '--trace', '--out', run]);
   const summary = JSON.parse(readFileSync(join(run, 'summary.json'), 'utf8'));
   const { page } = await loadReport([run], 'sim-run');
   for (const [outcome, count] of Object.entries(summary.outcomes))

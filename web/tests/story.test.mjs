@@ -60,9 +60,9 @@ test('a study of triangle4: the report carries the numbers of global --format js
       global[v] = JSON.parse(text);
       writeFileSync(file, text);
       grid[v] = join(work, `grid-${v}`);
-      runSwarmform(bin, ['grid', pattern, '--variant', v, '--trials', '60', '--seed', '3', '--quiet', '--out', grid[v]]);
+      runCheck(bin, ['grid', pattern, '--variant', v, '--trials', '60', '--seed', '3', '--quiet', '--out', grid[v]]);
       sim[v] = join(work, `sim-${v}`);
-      runSwarmform(bin, ['sim', pattern, '--variant', v, '--trials', '4', '--seed', '2', '--trace', '--quiet',
+      runCheck(bin, ['sim', pattern, '--variant', v, '--trials', '4', '--seed', '2', '--trace', '--quiet',
                          '--time-limit', '1500', '--out', sim[v]]);
       args.push('--global-json', file, '--run', grid[v], '--run', sim[v]);
     }
@@ -160,7 +160,7 @@ test('a study of triangle4: the report carries the numbers of global --format js
 test('a report refuses a run or a global document of another pattern or behaviour', (t) => {
   if (!hasSubcommand(bin, 'grid') || !hasSubcommand(bin, 'global')) { t.skip('grid/global not in this build'); return; }
   const run = join(work, 'grid-line5');
-  runSwarmform(bin, ['grid', 'line5', '--trials', '3', '--seed', '1', '--quiet', '--out', run]);
+  runCheck(bin, ['grid', 'line5', '--trials', '3', '--seed', '1', '--quiet', '--out', run]);
   let r = spawnSync(bin, ['report', 'triangle4', '--run', run, '--out', join(work, 'x.html')], { encoding: 'utf8' });
   assert.equal(r.status, 2);
   assert.match(r.stderr, /another pattern/);
@@ -207,7 +207,7 @@ test('the viewer opens a failed continuous trial at the moment it failed, with t
 test('a real separated sim trial: the viewer opens where the simulator says the link broke', async (t) => {
   if (!hasSubcommand(bin, 'sim')) { t.skip('swarmform sim is not in this build'); return; }
   const run = join(work, 'sim-triangle9');
-  runSwarmform(bin, ['sim', 'triangle9', '--trials', '3', '--seed', '1', '--trace', '--quiet', '--out', run]);
+  runCheck(bin, ['sim', 'triangle9', '--trials', '3', '--seed', '1', '--trace', '--quiet', '--out', run]);
   const separated = readTrials(run).find((r) => r.outcome === 'separated');
   if (!separated) { t.skip('no trial of this batch separated (the model may have changed): nothing to open'); return; }
   const trace = join(run, 'traces', `trial-${separated.trial}.jsonl`);

@@ -6,7 +6,7 @@ import assert from 'node:assert/strict';
 import { readFileSync, readdirSync, rmSync, existsSync, writeFileSync } from 'node:fs';
 import { join, dirname, basename } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { launch, openPage, hasSubcommand, pngVariance, runSwarmform, testArgs, tempDir } from './browser.mjs';
+import { launch, openPage, hasSubcommand, pngVariance, runCheck, runSwarmform, testArgs, tempDir } from './browser.mjs';
 
 const { bin, dir: baseDir } = testArgs();
 const here = dirname(fileURLToPath(import.meta.url));
@@ -143,7 +143,7 @@ test('a trace of a real swarmform grid run', async (t) => {
     return;
   }
   const run = join(work, 'grid-run');
-  runSwarmform(bin, ['grid', 'triangle4', '--trials', '2', '--seed', '3', '--trace', '--out', run]);
+  runCheck(bin, ['grid', 'triangle4', '--trials', '2', '--seed', '3', '--trace', '--out', run]);
   const traceDir = join(run, 'traces');
   assert.ok(existsSync(traceDir), 'grid --trace wrote traces/');
   const files = readdirSync(traceDir).filter((f) => f.endsWith('.jsonl')).sort();
@@ -158,7 +158,7 @@ test('a trace of a real swarmform sim run', async (t) => {
     return;
   }
   const run = join(work, 'sim-run');
-  runSwarmform(bin, ['sim', 'triangle4', '--trials', '1', '--seed', '1', '--trace', '--out', run]);
+  runCheck(bin, ['sim', 'triangle4', '--trials', '1', '--seed', '1', '--trace', '--out', run]);
   const file = join(run, 'traces', 'trial-0.jsonl');
   assert.ok(existsSync(file), 'sim --trace wrote traces/trial-0.jsonl');
   const { page, expected } = await checkViewer(file);
