@@ -23,7 +23,7 @@ done
 echo "== swarmform verify $pattern (every preset)"
 for v in baseline alt1 alt2 alt3 alt4; do
   "$bin" verify "$pattern" --variant "$v" --threads "$threads" --unique-seconds 30 | tee "$out/verify-$v.txt" || true
-  "$bin" verify "$pattern" --variant "$v" --threads "$threads" --unique-seconds 30 --format json > "$out/verify-$v.json" || true
+  "$bin" verify "$pattern" --variant "$v" --threads "$threads" --unique-seconds 30 -q --format json > "$out/verify-$v.json" || true
 done
 
 echo "== swarmform unique $pattern (every preset)"

@@ -24,7 +24,8 @@ def main():
         name = os.path.splitext(os.path.basename(path))[0]
         for preset in PRESETS:
             run = subprocess.run([binary, "verify", path, "--variant", preset, "--format", "json",
-                                  "--unique-seconds", os.environ.get("UNIQUE_SECONDS", "60")],
+                                  "--unique-seconds", os.environ.get("UNIQUE_SECONDS", "60"),
+                                  "--global-limit", "0", "--quiet"],
                                  capture_output=True, text=True)
             if run.returncode not in (0, 1):
                 sys.exit(f"{path} {preset}: exit {run.returncode}: {run.stderr}")

@@ -56,12 +56,12 @@ TEST(CliVerify, BundledPatternsUnderEveryPresetMatchDocs) {
     for (const char* preset : {"baseline", "alt1", "alt2", "alt3", "alt4"}) {
       std::string cmd = "verify patterns/";
       cmd += pattern;
-      cmd += ".txt --format json --variant ";
+      cmd += ".txt --format json --global-limit 0 -q --variant ";
       cmd += preset;
       const auto r = run_cli(cmd);
       ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 1) << cmd << ": " << r.err;
       const auto j = nlohmann::json::parse(r.out);
-      // One verdict: 0 exactly when proven and unique.
+      // One verdict: with the global analysis off, 0 exactly when proven and unique.
       const bool verified = j["proof"]["proven"].get<bool>() && j["uniqueness"]["available"].get<bool>() &&
                             j["uniqueness"]["unique"].get<bool>();
       EXPECT_EQ(j["verified"].get<bool>(), verified) << cmd;
@@ -79,7 +79,7 @@ TEST(CliVerify, BundledPatternsUnderEveryPresetMatchDocs) {
 }
 
 TEST(CliVerify, TextHasOneVerdictLine) {
-  const auto r = run_cli("verify triangle4");
+  const auto r = run_cli("verify triangle4 --global-limit 0");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.out.find("\nproof\n"), std::string::npos);
   EXPECT_NE(r.out.find("\nuniqueness "), std::string::npos);
@@ -113,7 +113,7 @@ TEST(CliVerify, ProvenAndUniqueExitsZero) {
 }
 
 TEST(CliVerify, AStoppedUniquenessSearchVerifiesNothing) {
-  const auto r = run_cli("verify triangle25 --variant alt3 --unique-seconds 0.2 --format json");
+  const auto r = run_cli("verify triangle25 --variant alt3 --unique-seconds 0.2 --format json -q");
   EXPECT_EQ(r.exit_code, 1) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_FALSE(j["uniqueness"]["unique"].get<bool>());

@@ -4,6 +4,7 @@
 
 #include "cli/cli_common.hpp"
 #include "cli/command.hpp"
+#include "cli/imported_rules.hpp"
 #include "cli/option_checks.hpp"
 #include "cli/rule_options.hpp"
 #include "global/global_analysis.hpp"
@@ -23,6 +24,7 @@ namespace {
 struct GlobalArgs {
   std::string pattern;
   RuleOptions rules;
+  std::string import_path;
   std::string start;
   std::string format = "text";
   int threads = 1;
@@ -30,13 +32,15 @@ struct GlobalArgs {
   double tolerance = 1e-9;
   int max_iterations = 5000;
   std::size_t show = 5;
+  bool quiet = false;
 };
 
 void run_global(const GlobalArgs& args, bool solver_bounds_from_user, CommandContext& context) {
   const Layout layout = args.rules.build_layout();
   const auto pattern = load_pattern(args.pattern, layout);
-  const RuleSet rules = args.rules.build_rules(pattern.pattern);
+  const RuleSet rules = rules_or_import(args.rules, args.import_path, pattern.pattern);
   GlobalOptions options;
+  options.progress = !args.quiet;
   options.threads = args.threads;
   options.expected_steps = !args.no_expected;
   options.solver.tolerance = args.tolerance;
@@ -82,6 +86,8 @@ void register_global_command(CLI::App& app, CommandContext& context) {
       "default bounds (a limit of swarmform).");
   add_pattern_argument(*cmd, args->pattern);
   args->rules.add_to(*cmd);
+  cmd->add_option("--import", args->import_path,
+                  "Analyse a swarmulator rule table instead of derived rules (PATTERN names the desired states)");
   cmd->add_option("--start", args->start, "A start arrangement (pattern file) for the expected steps");
   cmd->add_option("--format", args->format, "Output: text or json")
       ->check(CLI::IsMember({"text", "json"}))
@@ -95,6 +101,7 @@ void register_global_command(CLI::App& app, CommandContext& context) {
       ->check(whole_number(1, std::numeric_limits<int>::max()))
       ->capture_default_str();
   cmd->add_option("--show", args->show, "Most arrangements drawn per list")->check(whole_number(0))->capture_default_str();
+  cmd->add_flag("-q,--quiet", args->quiet, "No progress on stderr");
   cmd->callback([args, cmd, &context] {
     run_global(*args, cmd->count("--max-iterations") + cmd->count("--tolerance") > 0, context);
   });

@@ -8,6 +8,7 @@
 
 #include "cli/cli_common.hpp"
 #include "cli/command.hpp"
+#include "cli/imported_rules.hpp"
 #include "cli/option_checks.hpp"
 #include "cli/rule_options.hpp"
 #include "support/input_error.hpp"
@@ -44,6 +45,7 @@ namespace {
 struct UniqueArgs {
   std::string pattern;
   RuleOptions rules;
+  std::string import_path;
   long long robots = 0;
   int threads = 1;
   std::string static_states;
@@ -77,6 +79,10 @@ void run_unique(const UniqueArgs& args, CommandContext& context) {
   if (args.all_static && !args.static_states.empty())
     throw InputError("unique: give --static-states or --all-static, not both");
   const bool own_set = args.all_static || !args.static_states.empty();
+  if (own_set && !args.import_path.empty())
+    throw InputError("--import: the imported rules give S_static; --static-states and --all-static give their own");
+  if (args.pattern.empty() && !args.import_path.empty())
+    throw InputError("--import: a PATTERN is needed too (it names the desired states)");
   if (args.pattern.empty() && !own_set)
     throw InputError("unique: a PATTERN is needed (or --static-states / --all-static with -n N)");
   if (args.pattern.empty() && args.robots == 0)
@@ -97,9 +103,9 @@ void run_unique(const UniqueArgs& args, CommandContext& context) {
     statics.emplace(StaticSet::from_ids(layout, read_static_ids(args.static_states)));
     source = "--static-states " + args.static_states;
   } else {
-    rules.emplace(args.rules.build_rules(pattern->pattern));
+    rules.emplace(rules_or_import(args.rules, args.import_path, pattern->pattern));
     statics.emplace(StaticSet::from_rules(*rules));
-    source = "rules";
+    source = args.import_path.empty() ? "rules" : "rules imported from " + args.import_path;
   }
 
   std::optional<MatchMatrices> matrices;
@@ -181,6 +187,8 @@ void register_unique_command(CLI::App& app, CommandContext& context) {
       "pattern is the only one (exit 0) or not (exit 1)");
   add_pattern_argument(*cmd, args->pattern, false);
   args->rules.add_to(*cmd);
+  cmd->add_option("--import", args->import_path,
+                  "Use a swarmulator rule table instead of derived rules (PATTERN names the desired states)");
   cmd->add_option("-n,--robots", args->robots, "Number of robots N, at least 2 (default: the pattern's size)")
       ->check(whole_number(2, core::PatternLimits::kMaxRobots));
   add_threads_option(*cmd, args->threads, "Worker threads (the counts and the order do not depend on it)");

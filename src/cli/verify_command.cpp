@@ -1,7 +1,12 @@
-// swarmform verify: rules + local proof + uniqueness of the all-static pattern, one verdict.
+// swarmform verify: rules + local proof + uniqueness of the all-static pattern and, for
+// swarms small enough, the exact global analysis: one verdict (docs/proof.md, "verify").
 // Exit 0 when the local proof holds and the desired pattern is the unique all-static
-// arrangement of its size; 1 otherwise; 2 bad input.
+// arrangement of its size, or when the global analysis shows that the pattern forms from
+// every start; 1 otherwise; 2 bad input.
+#include <cmath>
+
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "cli/cli_common.hpp"
 #include "core/rotation.hpp"
@@ -14,6 +19,8 @@
 #include "proof/north_comparison.hpp"
 #include "proof/proof_output.hpp"
 #include "core/core_json.hpp"
+#include "global/global_analysis.hpp"
+#include "support/limit_error.hpp"
 #include "rules/rules_json.hpp"
 
 #if __has_include("unique/uniqueness.hpp")
@@ -50,7 +57,83 @@ struct VerifyArgs {
   int examples = 5;
   int threads = 1;
   double unique_seconds = 0;
+  std::size_t global_limit = 9;  // the exact global analysis up to this many robots
+  bool quiet = false;
 };
+
+// The exact global analysis as a verdict: does the pattern form, with probability 1, from
+// every connected start? Baseline: every arrangement has a path to the pattern in G_P (every
+// edge has a positive probability). No-repeat behaviours: the chain of (arrangement, last
+// mover) decides, so the expected-steps solve runs and no start may have an infinite time.
+struct GlobalVerdict {
+  bool ran = false;
+  std::string skipped;  // why it did not run
+  bool holds = false;
+  std::uint64_t arrangements = 0, edges = 0;
+  std::uint64_t unsafe_edges = 0;
+  std::uint64_t other_static = 0;   // arrangements with no active robot besides the pattern
+  std::uint64_t unreachable = 0;    // arrangements with no path to the pattern
+  bool chain = false;               // the chain (no-repeat) was solved
+  std::uint64_t failing_starts = 0; // starts that may never form it (chain), or cannot (G_P)
+  std::optional<double> line_steps; // exact expected steps from the West-East line
+  std::string summary;
+};
+
+GlobalVerdict global_verdict(const RuleSet& rules, const Pattern& pattern, const VerifyArgs& args) {
+  GlobalVerdict g;
+  const std::size_t robots = pattern.size();
+  if (robots > args.global_limit) {
+    g.skipped = fmt::format("skipped: {} robots, more than --global-limit {} (it enumerates every connected "
+                            "arrangement: about 1 million for 9 robots, 6 million for 10, 39 million for 11)",
+                            robots, args.global_limit);
+    return g;
+  }
+  global::GlobalOptions options;
+  options.threads = args.threads;
+  options.expected_steps = rules.behaviour().no_repeat;
+  options.progress = !args.quiet;
+  options.show = 0;
+  global::GlobalResult r;
+  try {
+    r = global::run_global_analysis(rules, pattern, options);
+  } catch (const support::LimitError& e) {
+    g.skipped = fmt::format("skipped: {}", e.what());
+    return g;
+  }
+  g.ran = true;
+  g.arrangements = r.graph->node_count();
+  g.edges = r.graph->edge_count();
+  g.unsafe_edges = r.graph->violation_count();
+  g.other_static = r.reach.static_nodes.size() - 1;
+  g.unreachable = r.reach.unreachable;
+  g.failing_starts = r.reach.unreachable;
+  if (r.steps) {
+    g.chain = true;
+    g.failing_starts = r.uniform ? r.uniform->infinite_starts : 0;
+    if (r.line_node) {
+      const double h = r.steps->from_start(*r.graph, *r.line_node);
+      if (std::isfinite(h) && r.steps->converged) g.line_steps = h;
+    }
+  }
+  g.holds = g.unsafe_edges == 0 && g.other_static == 0 && g.unreachable == 0 && g.failing_starts == 0;
+  const std::string what = rules.no_north() ? "rotation classes of connected arrangements" : "connected arrangements";
+  if (g.holds) {
+    g.summary = fmt::format("forms from every start: all {} {} of {} robots checked (exact{})", g.arrangements, what,
+                            robots, g.chain ? ", over the chain of (arrangement, last mover)" : "");
+    if (g.line_steps) g.summary += fmt::format("; expected steps from the line start {:.1f}", *g.line_steps);
+  } else {
+    std::vector<std::string> why;
+    if (g.unsafe_edges) why.push_back(fmt::format("{} unsafe moves", g.unsafe_edges));
+    if (g.other_static) why.push_back(fmt::format("{} other arrangements with no active robot", g.other_static));
+    if (g.unreachable) why.push_back(fmt::format("{} arrangements cannot reach the pattern", g.unreachable));
+    if (g.chain && g.failing_starts)
+      why.push_back(fmt::format("{} starts may never form it (no-repeat chain)", g.failing_starts));
+    g.summary = fmt::format("does not form from every start: {} (exact, {} {} of {} robots checked; `swarmform global` "
+                            "draws them)",
+                            fmt::join(why, ", "), g.arrangements, what, robots);
+  }
+  return g;
+}
 
 struct Uniqueness {
   bool available = false;
@@ -70,6 +153,7 @@ Uniqueness uniqueness_of(const RuleSet& rules, const Pattern& desired, const Ver
 #if SWARMFORM_HAVE_UNIQUE
   UniqueSearchOptions options{};
   options.threads = args.threads;
+  options.progress = !args.quiet;
   options.max_seconds = args.unique_seconds;
   const UniqueSearchResult r = check_uniqueness(rules, desired, options);
   u.available = true;
@@ -121,7 +205,13 @@ void run_verify(const VerifyArgs& args, CommandContext& context) {
   std::optional<proof::NorthComparisonReport> north;
   if (rules.no_north()) north = proof::compare_with_north(rules, report);
   const Uniqueness u = uniqueness_of(rules, pattern.pattern, args);
-  const bool verified = report.proven && u.available && u.unique;
+  const bool local_verified = report.proven && u.available && u.unique;
+  const GlobalVerdict g = global_verdict(rules, pattern.pattern, args);
+  // The local conditions are sufficient: when they hold, the exact analysis must agree.
+  if (local_verified && g.ran && !g.holds)
+    throw std::logic_error("verify: the local proof holds but the exact global analysis finds starts that do not form "
+                           "the pattern: " + g.summary);
+  const bool verified = local_verified || (g.ran && g.holds);
 
   std::size_t active = 0, blocked = 0;
   for (State s = 1; s <= layout.full_mask(); ++s) {
@@ -135,9 +225,22 @@ void run_verify(const VerifyArgs& args, CommandContext& context) {
     why += std::string(why.empty() ? "" : "; ") + "uniqueness not checked";
   else if (!u.unique)
     why += std::string(why.empty() ? "" : "; ") + "uniqueness: " + u.outcome;
+  if (g.ran)
+    why += "; the exact global analysis finds starts that do not form it (see global)";
+  else
+    why += fmt::format("; the exact global analysis did not run ({} robots; --global-limit {})", pattern.pattern.size(),
+                       args.global_limit);
+  std::string verified_by;
+  if (local_verified && g.ran && g.holds)
+    verified_by = "by the local proof and by the exact global analysis";
+  else if (local_verified)
+    verified_by = "by the local proof";
+  else if (verified)
+    verified_by = "by the exact global analysis (the local conditions, which are only sufficient, do not prove it)";
   const std::string verdict =
-      verified ? "VERIFIED: the pattern forms from every connected start of " + std::to_string(pattern.pattern.size()) +
-                     " robots, and it is the only arrangement in which every robot is static"
+      verified ? fmt::format("VERIFIED {}: the pattern forms from every connected start of {} robots, and it is the "
+                             "only arrangement in which every robot is static",
+                             verified_by, pattern.pattern.size())
                : "NOT VERIFIED: " + why;
 
   if (args.format == "json") {
@@ -160,7 +263,23 @@ void run_verify(const VerifyArgs& args, CommandContext& context) {
                         {"proof", proof::proof_json(rules, report)},
                         {"uniqueness", uj},
                         {"north_comparison", north ? proof::north_comparison_json(*north) : nlohmann::json(nullptr)},
+                        {"global",
+                         {{"ran", g.ran},
+                          {"limit", args.global_limit},
+                          {"skipped", g.ran ? nlohmann::json(nullptr) : nlohmann::json(g.skipped)},
+                          {"holds", g.holds},
+                          {"arrangements", g.arrangements},
+                          {"edges", g.edges},
+                          {"unsafe_edges", g.unsafe_edges},
+                          {"other_static", g.other_static},
+                          {"unreachable", g.unreachable},
+                          {"chain", g.chain},
+                          {"failing_starts", g.failing_starts},
+                          {"expected_steps_line", g.line_steps ? nlohmann::json(*g.line_steps) : nlohmann::json(nullptr)},
+                          {"summary", g.ran ? g.summary : g.skipped}}},
+                        {"local_verified", local_verified},
                         {"verified", verified},
+                        {"verified_by", verified ? nlohmann::json(verified_by) : nlohmann::json(nullptr)},
                         {"verdict", verdict},
                         {"paper_differences", proof_paper_lines(pattern.pattern, rules.behaviour().label(),
                                                                 proof::proof_json(rules, report))}};
@@ -189,6 +308,7 @@ void run_verify(const VerifyArgs& args, CommandContext& context) {
     fmt::print("\n");
     for (std::size_t i = 0; i < u.counter_examples.size(); ++i)
       fmt::print("  counter-example {}:\n{}", i + 1, indent(u.counter_examples[i], "    "));
+    fmt::print("global     {}\n", g.ran ? g.summary : g.skipped);
     fmt::print("verdict    {}\n", verdict);
     print_paper_lines(proof_paper_lines(pattern.pattern, rules.behaviour().label(), proof::proof_json(rules, report)));
   }
@@ -211,12 +331,19 @@ void register_verify_command(CLI::App& app, CommandContext& context) {
   cmd->add_option("--examples", args->examples, "Counter-example arrangements shown")
       ->check(whole_number(0, std::numeric_limits<int>::max()))
       ->capture_default_str();
-  add_threads_option(*cmd, args->threads, "Threads for the uniqueness search");
+  add_threads_option(*cmd, args->threads, "Threads for the uniqueness search and the global analysis");
+  cmd->add_option("--global-limit", args->global_limit,
+                  "Run the exact global analysis (swarmform global) for swarms of up to this many robots (0: never)")
+      ->check(whole_number(0, 64))
+      ->capture_default_str();
+  cmd->add_flag("-q,--quiet", args->quiet, "No progress on stderr");
   cmd->add_option("--unique-seconds", args->unique_seconds,
                   "Stop the uniqueness search after this long (0: never); a stopped search verifies nothing")
       ->check(finite_at_least(0))
       ->capture_default_str();
-  cmd->footer("Exit code: 0 proven and unique, 1 not, 2 bad input.");
+  cmd->footer(
+      "Exit code: 0 verified (the local proof holds and the pattern is unique, or the exact global analysis shows that "
+      "it forms from every start), 1 not, 2 bad input.");
   cmd->callback([args, &context] { run_verify(*args, context); });
 }
 

@@ -3,6 +3,8 @@
 #include <chrono>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -19,6 +21,15 @@ namespace {
 
 double since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+// Progress: a line on stderr as each step starts and ends (the steps take from milliseconds
+// to minutes; the line says which one is running).
+template <class... Args>
+void note(const GlobalOptions& options, fmt::format_string<Args...> format, Args&&... args) {
+  if (!options.progress) return;
+  fmt::print(stderr, "global: {}\n", fmt::format(format, std::forward<Args>(args)...));
+  std::fflush(stderr);
 }
 
 std::uint32_t node_of(const ArrangementSpace& space, const Pattern& p, const std::string& what) {
@@ -60,9 +71,11 @@ GlobalResult::Average average(const GlobalResult& r, Weight&& weight) {
 GlobalResult run_global_analysis(const RuleSet& rules, const Pattern& pattern, const GlobalOptions& options) {
   GlobalResult r;
   auto t = std::chrono::steady_clock::now();
+  note(options, "enumerating the connected arrangements of {} robots ...", pattern.size());
   r.space = std::make_unique<ArrangementSpace>(
       ArrangementSpace::enumerate(rules.layout(), static_cast<int>(pattern.size()), rules.no_north()));
   r.timings.enumerate = since(t);
+  note(options, "{} arrangements ({:.1f} s); building G_P ...", r.space->size(), r.timings.enumerate);
   const std::uint32_t pattern_node = node_of(*r.space, pattern, "pattern");
   if (options.start) r.start_node = node_of(*r.space, *options.start, options.start_source);
   {
@@ -81,13 +94,17 @@ GlobalResult run_global_analysis(const RuleSet& rules, const Pattern& pattern, c
   t = std::chrono::steady_clock::now();
   r.graph = std::make_unique<PatternGraph>(*r.space, rules, options.threads);
   r.timings.build = since(t);
+  note(options, "G_P has {} edges ({:.1f} s); reachability ...", r.graph->edge_count(), r.timings.build);
   t = std::chrono::steady_clock::now();
   r.reach = analyse_reachability(*r.graph, pattern_node);
   r.timings.reachability = since(t);
+  note(options, "reachability done ({:.1f} s)", r.timings.reachability);
   if (options.expected_steps) {
     auto solver = options.solver;
     solver.threads = options.threads;
+    note(options, "solving for the exact expected steps ...");
     r.steps = solve_expected_steps(*r.graph, r.reach, rules.behaviour(), solver);
+    note(options, "solved ({:.1f} s, {} iterations); averaging over the starts ...", r.steps->seconds, r.steps->iterations);
     // Uniform over the arrangements up to translation: without North a class weighs as many
     // arrangements as it holds.
     r.uniform = average(r, [&](std::uint32_t x) { return static_cast<double>(r.space->orbit_size(x)); });
@@ -95,6 +112,7 @@ GlobalResult run_global_analysis(const RuleSet& rules, const Pattern& pattern, c
     const auto growth = growth_distribution(rules.layout(), *r.space);
     r.timings.growth = since(t);
     r.growth = average(r, [&](std::uint32_t x) { return growth[x]; });
+    note(options, "done");
   }
   return r;
 }

@@ -20,6 +20,7 @@ struct GlobalOptions {
   std::optional<core::Pattern> start;  // a start arrangement for the expected steps
   std::string start_source;
   std::size_t show = 5;          // most arrangements drawn per list
+  bool progress = false;         // one line on stderr as each step starts and ends
 };
 
 struct GlobalTimings {
