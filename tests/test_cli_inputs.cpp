@@ -162,9 +162,9 @@ TEST(CliInputs, ByteOrderMarkIsAccepted) {
 
 TEST(CliInputs, FailedStartLeavesNoRunDirectory) {
   const auto dir = temp_dir("cli-inputs-failed-start");
-  // Robots at least 2 m apart but linked only within 1 m: no connected placement exists.
+  // Robots at least 0.5 m apart but linked only within 0.3 m: no connected placement exists.
   const auto config = write_file(dir, "c.json",
-                                 R"({"placement": {"kind": "disc", "min_spacing": 2.0, "connect_range": 1.0,
+                                 R"({"placement": {"kind": "random", "min_spacing": 0.5, "connect_range": 0.3,
                                      "max_redraws": 2}})");
   const std::string cmd = "sim triangle4 --config " + config + " --trials 2 --trace --quiet --out ";
   auto r = run_cli(cmd + (dir / "run").string());

@@ -182,7 +182,7 @@ TEST(GridCli, StartFromFileAndBadInput) {
   EXPECT_NE(r.err.find("5 robots"), std::string::npos) << r.err;
   EXPECT_EQ(run_cli("grid no-such-pattern --out " + (dir / "y").string()).exit_code, 2);
   EXPECT_EQ(run_cli("grid triangle4 --variant alt9 --out " + (dir / "z").string()).exit_code, 2);
-  EXPECT_EQ(run_cli("grid triangle4").exit_code, 2);  // no --out
+  EXPECT_EQ(run_cli("grid --quiet").exit_code, 2);  // no pattern
   const auto help = run_cli("grid --help");
   EXPECT_EQ(help.exit_code, 0);
   EXPECT_NE(help.out.find("--resume"), std::string::npos);
@@ -193,7 +193,8 @@ TEST(GridCli, CappedAndCheckedRuns) {
   const auto dir = temp_dir("gridcli-capped");
   const auto r = run_cli("grid hexagon --variant alt3 --trials 3 --max-steps 20000 --checked --quiet --out " +
                          (dir / "r").string());
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // No trial formed the pattern: the batch ran, but its check failed (exit 1).
+  ASSERT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.out.find("outcomes   capped 3"), std::string::npos) << r.out;
   EXPECT_NE(slurp(dir / "r" / "steps.svg").find("3 capped at 20000 steps"), std::string::npos);
 }
