@@ -139,7 +139,8 @@ def main():
                 key = "n" if north else "nn"
                 tag = f"{name}-{preset}-{'north' if north else 'no-north'}"
                 v, sec = run(binary, ["verify", path, "--variant", preset, "--format", "json", "--examples", "4",
-                                      "--unique-seconds", unique_seconds] + flag, json_dir, "verify-" + tag)
+                                      "--unique-seconds", unique_seconds, "--global-limit", "0", "-q"] + flag,
+                                 json_dir, "verify-" + tag)
                 row["verify_" + key] = v
                 row["verify_seconds_" + key] = sec
                 robots = len(v["pattern"]["cells"]) if "cells" in v["pattern"] else v["pattern"].get("robots")
