@@ -106,11 +106,11 @@ TEST(CliInputs, ImportOfSomethingElseIsExit2NamingTheFile) {
 
 TEST(CliInputs, GlobalAndUniqueTakeAnImportedTable) {
   const auto dir = temp_dir("cli-inputs-import-global");
-  const auto table = write_file(dir, "t.txt", run_cli("rules triangle4 --variant alt2 --format swarmulator").out);
-  // The table of alt2 imported: the same graph and reachability as the derived alt2 rules
+  const auto table = write_file(dir, "t.txt", run_cli("rules triangle4 --variant alt4 --format swarmulator").out);
+  // The table of alt4 imported: the same graph and reachability as the derived alt4 rules
   // without their no-repeat rule (an imported table has none).
   const auto imported = run_cli("global triangle4 --import " + table + " --format json -q");
-  const auto derived = run_cli("global triangle4 --variant alt2 --allow-repeat --format json -q");
+  const auto derived = run_cli("global triangle4 --variant alt4 --allow-repeat --format json -q");
   ASSERT_EQ(derived.exit_code, imported.exit_code) << imported.err;
   const auto a = nlohmann::json::parse(imported.out), b = nlohmann::json::parse(derived.out);
   EXPECT_EQ(a["nodes"], b["nodes"]);
@@ -118,12 +118,12 @@ TEST(CliInputs, GlobalAndUniqueTakeAnImportedTable) {
   EXPECT_EQ(a["reachability"], b["reachability"]);
   EXPECT_EQ(a["static"], b["static"]);
   EXPECT_EQ(a["behaviour"]["preset"], "imported");
-  // And a table with every action removed from the pattern's neighbours differs: it is used.
+  // And the baseline rules give another graph: the table is used.
   const auto base = run_cli("global triangle4 --format json -q");
   EXPECT_NE(nlohmann::json::parse(base.out)["edges"], a["edges"]);
 
   const auto u_imported = run_cli("unique triangle4 --import " + table + " --format json -q");
-  const auto u_derived = run_cli("unique triangle4 --variant alt2 --format json -q");
+  const auto u_derived = run_cli("unique triangle4 --variant alt4 --format json -q");
   ASSERT_EQ(u_imported.exit_code, u_derived.exit_code) << u_imported.err;
   const auto ui = nlohmann::json::parse(u_imported.out), ud = nlohmann::json::parse(u_derived.out);
   EXPECT_EQ(ui["outcome"], ud["outcome"]);

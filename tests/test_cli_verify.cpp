@@ -101,14 +101,25 @@ TEST(CliVerify, ProvenAndUniqueExitsZero) {
       out << '\n';
     }
   }
-  std::string cmd = "verify square4 --format json --import ";
+  std::string cmd = "verify square4 --format json -q --import ";
   cmd += path.string();
-  const auto r = run_cli(cmd);
+  const auto r = run_cli(cmd + " --global-limit 0");
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_TRUE(j["verified"].get<bool>());
+  EXPECT_EQ(j["verified_by"], "by the local proof");
   EXPECT_TRUE(j["uniqueness"]["unique"].get<bool>());
   EXPECT_EQ(j["uniqueness"]["count"], 1);
+  EXPECT_FALSE(j["global"]["ran"].get<bool>());
+  // The exact global analysis sees what the local proof assumes away: this table lets robots
+  // step off the swarm (unsafe moves), so it verifies nothing.
+  const auto g = run_cli(cmd);
+  EXPECT_EQ(g.exit_code, 1) << g.err;
+  const auto jg = nlohmann::json::parse(g.out);
+  EXPECT_FALSE(jg["verified"].get<bool>());
+  EXPECT_TRUE(jg["global"]["ran"].get<bool>());
+  EXPECT_GT(jg["global"]["unsafe_edges"].get<std::uint64_t>(), 0u);
+  EXPECT_NE(jg["verdict"].get<std::string>().find("assumes safe actions"), std::string::npos) << jg["verdict"];
   std::filesystem::remove_all(dir);
 }
 
@@ -120,6 +131,43 @@ TEST(CliVerify, AStoppedUniquenessSearchVerifiesNothing) {
   if (!j["uniqueness"]["complete"].get<bool>()) {
     EXPECT_EQ(j["uniqueness"]["outcome"].get<std::string>().rfind("not ", 0), 0u);
   }
+}
+
+TEST(CliVerify, GlobalVerdictSideBySide) {
+  // triangle4 baseline: the local conditions fail, the exact analysis proves it (110 arrangements).
+  auto r = run_cli("verify triangle4 --format json -q");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_FALSE(j["local_verified"].get<bool>());
+  EXPECT_TRUE(j["global"]["ran"].get<bool>());
+  EXPECT_TRUE(j["global"]["holds"].get<bool>());
+  EXPECT_EQ(j["global"]["arrangements"], 110);
+  EXPECT_TRUE(j["verified"].get<bool>());
+  EXPECT_EQ(j["verified_by"].get<std::string>().rfind("by the exact global analysis", 0), 0u);
+  // The same numbers as `swarmform global`.
+  const auto global = nlohmann::json::parse(run_cli("global triangle4 --format json -q --no-expected").out);
+  EXPECT_EQ(j["global"]["arrangements"], global["nodes"]);
+  EXPECT_EQ(j["global"]["edges"], global["edges"]);
+  // A no-repeat preset: the chain decides, and the line start's expected steps are exact.
+  r = run_cli("verify triangle4 --variant alt1 --format json -q");
+  j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["global"]["chain"].get<bool>());
+  const auto g1 = nlohmann::json::parse(run_cli("global triangle4 --variant alt1 --format json -q").out);
+  EXPECT_EQ(j["global"]["holds"].get<bool>(), g1["expected_steps"]["uniform"]["infinite_starts"] == 0 &&
+                                                   g1["reachability"]["all_reach"].get<bool>());
+  EXPECT_NEAR(j["global"]["expected_steps_line"].get<double>(), g1["expected_steps"]["line"]["steps"].get<double>(), 1e-9);
+  // hexagon alt3: some arrangements never reach it (docs/global.md): NOT VERIFIED, exit 1.
+  r = run_cli("verify hexagon --variant alt3 -q");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.out.find("\nglobal     does not form from every start: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("cannot reach the pattern"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\nverdict    NOT VERIFIED"), std::string::npos) << r.out;
+  // Beyond --global-limit it says so, and why.
+  r = run_cli("verify triangle4 --global-limit 3 -q");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.out.find("\nglobal     skipped: 4 robots, more than --global-limit 3"), std::string::npos) << r.out;
+  r = run_cli("verify triangle16 -q --unique-seconds 5");
+  EXPECT_NE(r.out.find("\nglobal     skipped: 16 robots, more than --global-limit 9"), std::string::npos) << r.out;
 }
 
 TEST(CliVerify, BadInputExitsTwo) {

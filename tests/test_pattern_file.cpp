@@ -28,6 +28,17 @@ TEST(PatternFile, ParsesRobotsCommentsAndSpaces) {
   EXPECT_EQ(p.positions[0].column, 2);
 }
 
+TEST(PatternFile, ByteOrderMarkIsNotPartOfThePicture) {
+  const auto plain = parse_pattern_text(".#.\n###\n", "p.txt", Layout::moore());
+  const auto bom = parse_pattern_text("\xEF\xBB\xBF.#.\n###\n", "p.txt", Layout::moore());
+  EXPECT_EQ(bom.pattern, plain.pattern);
+  EXPECT_EQ(bom.pattern.ascii(), plain.pattern.ascii());
+  // Only at the start: elsewhere its bytes are not allowed.
+  EXPECT_THROW(parse_pattern_text(".#.\n\xEF\xBB\xBF###\n", "p.txt", Layout::moore()), InputError);
+  // A mark and nothing else is an empty file.
+  EXPECT_THROW(parse_pattern_text("\xEF\xBB\xBF", "p.txt", Layout::moore()), InputError);
+}
+
 TEST(PatternFile, EqualUpToTranslation) {
   const auto a = parse_pattern_text("..#\n.##\n", "a", Layout::moore());
   const auto b = parse_pattern_text(".#\n##\n\n\n", "b", Layout::moore());

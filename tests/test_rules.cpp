@@ -266,6 +266,12 @@ TEST(RuleTable, BadTablesNameLineAndColumn) {
   EXPECT_EQ(message("3 1\n3 2\n"), "f.txt:2:1: state 3 is listed twice");
   EXPECT_EQ(message("3 x\n"), "f.txt:1:3: expected a whole number");
   EXPECT_EQ(message("7\n"), "f.txt:1:1: state 7 has no actions (leave such states out)");
+  // No rule line at all: an empty file, or a pattern whose rows read as comments.
+  EXPECT_EQ(message("").rfind("f.txt: no rule lines: not a swarmulator rule table", 0), 0u) << message("");
+  EXPECT_EQ(message("##\n##\n").rfind("f.txt: no rule lines", 0), 0u);
+  EXPECT_EQ(message("..#..\n.###.\n"), "f.txt:1:1: expected a whole number");
+  // A byte-order mark at the start is skipped.
+  EXPECT_EQ(parse_swarmulator_table("\xEF\xBB\xBF" "3 1\n", "f.txt", m, a).size(), 1u);
 }
 
 TEST(Rules, LargeLayoutComputedOnDemandMatchesTable) {

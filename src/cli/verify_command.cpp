@@ -205,9 +205,14 @@ void run_verify(const VerifyArgs& args, CommandContext& context) {
   std::optional<proof::NorthComparisonReport> north;
   if (rules.no_north()) north = proof::compare_with_north(rules, report);
   const Uniqueness u = uniqueness_of(rules, pattern.pattern, args);
-  const bool local_verified = report.proven && u.available && u.unique;
+  const bool local_holds = report.proven && u.available && u.unique;
   const GlobalVerdict g = global_verdict(rules, pattern.pattern, args);
-  // The local conditions are sufficient: when they hold, the exact analysis must agree.
+  // The local proof assumes safe actions (method §3). Derived rules always are; an imported
+  // table may not be, and then the global analysis's unsafe moves void the local proof.
+  const bool unsafe = g.ran && g.unsafe_edges > 0;
+  const bool local_verified = local_holds && !unsafe;
+  // The local conditions are sufficient: when they hold for safe rules, the exact analysis
+  // must agree.
   if (local_verified && g.ran && !g.holds)
     throw std::logic_error("verify: the local proof holds but the exact global analysis finds starts that do not form "
                            "the pattern: " + g.summary);
@@ -221,6 +226,9 @@ void run_verify(const VerifyArgs& args, CommandContext& context) {
   }
   std::string why;
   if (!report.proven) why += "the local proof does not hold";
+  if (local_holds && unsafe)
+    why += fmt::format("the local proof holds, but it assumes safe actions and these rules allow {} unsafe moves",
+                       g.unsafe_edges);
   if (!u.available)
     why += std::string(why.empty() ? "" : "; ") + "uniqueness not checked";
   else if (!u.unique)
