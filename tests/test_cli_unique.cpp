@@ -87,7 +87,7 @@ TEST(CliUnique, BadInputExitsTwo) {
   EXPECT_EQ(r.exit_code, 2);
   r = run_cli("unique patterns/triangle9.txt -n 1");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("at least 2"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--robots: must be a whole number from 2"), std::string::npos) << r.err;
   r = run_cli("unique --all-static");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("-n"), std::string::npos) << r.err;

@@ -185,8 +185,8 @@ void run_sim(const SimArgs& args, CommandContext& context, const CLI::App& cmd) 
                                                    out_dir, summary, totals));
   print_paper_lines(sim_paper_lines(setup.pattern, setup.rules->behaviour().label(), totals.formed_times.size(),
                                     summary.rows.size()));
-  // As grid: exit 1 when no trial formed the pattern.
-  context.exit_code = totals.formed_times.empty() ? 1 : 0;
+  // A batch of measurements: exit 0 whatever the outcomes (docs/sim.md; unlike grid).
+  context.exit_code = 0;
 }
 
 }  // namespace
