@@ -1,11 +1,10 @@
 // The CLI never misleads: every wrong input is exit 2 with a message naming the option or
 // the file (docs/architecture.md, exit codes), through the real binary.
-#include <gtest/gtest.h>
-
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"

@@ -8,10 +8,10 @@
 #include "cli/command.hpp"
 #include "cli/option_checks.hpp"
 #include "cli/rule_options.hpp"
-#include "support/input_error.hpp"
-#include "support/text_file.hpp"
 #include "report/rules_summary.hpp"
 #include "rules/rule_table_file.hpp"
+#include "support/input_error.hpp"
+#include "support/text_file.hpp"
 
 namespace swarmform::cli {
 

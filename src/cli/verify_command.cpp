@@ -9,19 +9,19 @@
 #include <fmt/ranges.h>
 
 #include "cli/cli_common.hpp"
-#include "core/rotation.hpp"
-#include "cli/paper_notes.hpp"
 #include "cli/command.hpp"
 #include "cli/imported_rules.hpp"
 #include "cli/option_checks.hpp"
-#include "support/input_error.hpp"
+#include "cli/paper_notes.hpp"
+#include "core/core_json.hpp"
+#include "core/rotation.hpp"
+#include "global/global_analysis.hpp"
 #include "proof/local_proof.hpp"
 #include "proof/north_comparison.hpp"
 #include "proof/proof_output.hpp"
-#include "core/core_json.hpp"
-#include "global/global_analysis.hpp"
-#include "support/limit_error.hpp"
 #include "rules/rules_json.hpp"
+#include "support/input_error.hpp"
+#include "support/limit_error.hpp"
 
 #if __has_include("unique/uniqueness.hpp")
 #include "unique/uniqueness.hpp"
