@@ -1,6 +1,7 @@
 #pragma once
 // What several subcommands share: the PATTERN argument and the bundled-pattern lookup, the
 // --threads option, and the guard of --resume against options a batch takes from its manifest.
+#include <exception>
 #include <filesystem>
 #include <initializer_list>
 #include <string>
@@ -46,6 +47,18 @@ class RunDirectoryGuard {
   RunDirectoryGuard& operator=(const RunDirectoryGuard&) = delete;
   ~RunDirectoryGuard();
   void keep() { kept_ = true; }
+  // Runs the batch: an error that names a file of the run directory (a write that failed,
+  // e.g. a full disk) keeps the directory for --resume; any other error (the configuration's,
+  // such as a placement that cannot be drawn) leaves it to the destructor.
+  template <class Run>
+  auto run(Run&& batch) {
+    try {
+      return batch();
+    } catch (const std::exception& e) {
+      if (std::string(e.what()).find(dir_.string()) != std::string::npos) keep();
+      throw;
+    }
+  }
 
  private:
   std::filesystem::path dir_;

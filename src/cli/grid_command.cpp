@@ -112,7 +112,7 @@ void run_grid(const GridArgs& args, const CLI::App& cmd, CommandContext& context
     return run_grid_batch_trial(config, trace_dir, index, seed);
   };
 
-  const BatchSummary summary = run_batch(spec);
+  const BatchSummary summary = guard ? guard->run([&] { return run_batch(spec); }) : run_batch(spec);
   if (guard) guard->keep();
   write_text_file(spec.out_dir / "steps.svg", grid_steps_histogram(config, summary));
   fmt::print("{}", grid_batch_text(config, spec.out_dir, spec.master_seed, summary));

@@ -171,7 +171,7 @@ void run_sim(const SimArgs& args, CommandContext& context, const CLI::App& cmd) 
     sim::continuous::add_sim_totals(summary_json, sim::continuous::sim_batch_totals(summary), summary, time_limit,
                                     forensics_dir);
   };
-  const BatchSummary summary = run_batch(spec);
+  const BatchSummary summary = guard ? guard->run([&] { return run_batch(spec); }) : run_batch(spec);
   if (guard) guard->keep();
 
   // Figures and the simulator's own totals.
