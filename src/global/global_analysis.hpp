@@ -25,6 +25,7 @@ struct GlobalOptions {
   // the uniform choice of docs/method.md §8, bit for bit.
   std::optional<rules::Policy> policy;
   std::string policy_source;
+  bool progress = false;         // one line on stderr as each step starts and ends
 };
 
 struct GlobalTimings {
