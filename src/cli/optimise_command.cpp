@@ -8,6 +8,7 @@
 
 #include "cli/cli_common.hpp"
 #include "cli/command.hpp"
+#include "cli/option_checks.hpp"
 #include "cli/rule_options.hpp"
 #include "core/local_state.hpp"
 #include "optimise/exact_objective.hpp"
@@ -271,7 +272,7 @@ void register_optimise_command(CLI::App& app, CommandContext& context) {
   cmd->add_option("--start", args->start, "Start distribution: growth, uniform, line, or a pattern FILE")
       ->capture_default_str();
   cmd->add_option("--min-probability", args->min_probability, "Every probability stays at least this")
-      ->check(CLI::PositiveNumber)
+      ->check(finite_positive())
       ->capture_default_str();
   cmd->add_option("--from", args->from, "Start from this policy file (resume from an --out file)");
   cmd->add_option("--out", args->out, "Write the policy as JSON (after every accepted iteration)");
@@ -280,18 +281,25 @@ void register_optimise_command(CLI::App& app, CommandContext& context) {
   cmd->add_option("--format", args->format, "Output: text or json")
       ->check(CLI::IsMember({"text", "json"}))
       ->capture_default_str();
-  cmd->add_option("--max-iterations", args->max_iterations, "Most descent iterations")->capture_default_str();
+  cmd->add_option("--max-iterations", args->max_iterations, "Most descent iterations")
+      ->check(whole_number(0, 1'000'000))
+      ->capture_default_str();
   cmd->add_option("--tolerance", args->tolerance, "Stop when an iteration improves the objective by less (relative)")
+      ->check(finite_at_least(0))
       ->capture_default_str();
   cmd->add_option("--solver-tolerance", args->solver_tolerance, "Relative residual of every solve")
-      ->check(CLI::PositiveNumber)
+      ->check(finite_positive())
       ->capture_default_str();
   cmd->add_option("--step", args->step, "First descent step (RMS-scaled logits)")
-      ->check(CLI::PositiveNumber)
+      ->check(finite_positive())
       ->capture_default_str();
   add_threads_option(*cmd, args->threads, "Worker threads (results do not depend on it)");
-  cmd->add_option("--seed", args->seed, "Seed (the exact objective draws no random numbers)")->capture_default_str();
-  cmd->add_option("--show", args->show, "States drawn in the list of the most changed")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Seed (the exact objective draws no random numbers)")
+      ->check(whole_number(0))
+      ->capture_default_str();
+  cmd->add_option("--show", args->show, "States drawn in the list of the most changed")
+      ->check(whole_number(0))
+      ->capture_default_str();
   cmd->add_flag("--quiet", args->quiet, "No progress lines on stderr");
   cmd->callback([args, &context] { run_optimise(*args, context); });
 }
