@@ -39,6 +39,7 @@ asan: deps
 # Every fuzz target (clang, libFuzzer, ASan+UBSan) for FUZZ_SECONDS each (default 60);
 # docs/reliability.md. `make test` replays the saved corpus without a fuzzer.
 fuzz:
+	SWARMFORM_EXTRA_PACKAGES=clang ./scripts/install-deps.sh
 	./scripts/fuzz.sh build-fuzz
 
 clean:

@@ -17,6 +17,16 @@ RUNS=${FUZZ_RUNS:--1}
 JOBS=${FUZZ_JOBS:-1}
 TARGETS=${FUZZ_TARGETS:-$(sed -n 's/^set(SWARMFORM_FUZZ_TARGETS \(.*\))$/\1/p' fuzz/CMakeLists.txt)}
 
+# libFuzzer comes with Debian's clang (package clang, and libclang-rt-N-dev for its runtime).
+probe=$(mktemp -d)
+echo 'extern "C" int LLVMFuzzerTestOneInput(const char*, unsigned long) { return 0; }' >"$probe/p.cpp"
+if ! clang++ -fsanitize=fuzzer "$probe/p.cpp" -o "$probe/p" >/dev/null 2>&1; then
+  rm -rf "$probe"
+  echo "fuzz: clang++ with libFuzzer is needed (apt-get install clang and libclang-rt-VERSION-dev)" >&2
+  exit 2
+fi
+rm -rf "$probe"
+
 if [ ! -f "$BUILD/CMakeCache.txt" ]; then
   cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS=-O1 \
     -DSWARMFORM_FUZZ=ON -DSWARMFORM_BUILD_TESTS=OFF -DSWARMFORM_BUILD_BENCH=OFF
@@ -29,15 +39,19 @@ for t in $TARGETS; do
   mkdir -p "$BUILD/corpus/$t" "$BUILD/artifacts/$t"
   log="$BUILD/fuzz-$t.log"
   echo "fuzz: $t for ${SECONDS_PER_TARGET}s (log $log)"
+  # -jobs N > 1 forks N fuzzing processes writing fuzz-<k>.log here; 1 runs in this process.
+  parallel=""
+  [ "$JOBS" -gt 1 ] && parallel="-jobs=$JOBS -workers=$JOBS"
+  # shellcheck disable=SC2086
   if "$BUILD/fuzz/fuzz_$t" -max_total_time="$SECONDS_PER_TARGET" -runs="$RUNS" -max_len=4096 -timeout=10 \
-       -rss_limit_mb=2048 -print_final_stats=1 -jobs="$JOBS" -workers="$JOBS" \
+       -rss_limit_mb=2048 -print_final_stats=1 $parallel \
        -artifact_prefix="$BUILD/artifacts/$t/" "$BUILD/corpus/$t" "fuzz/corpus/$t" >"$log" 2>&1; then
     result=ok
   else
     result=FAILED
     status=1
   fi
-  [ "$JOBS" -gt 1 ] && cat fuzz-*.log >>"$log" 2>/dev/null && rm -f fuzz-*.log
+  if [ "$JOBS" -gt 1 ]; then cat fuzz-*.log >>"$log" 2>/dev/null || true; rm -f fuzz-*.log; fi
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | awk '{s+=$1} END {print s+0}')
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | awk '{s+=$1} END {print s+0}')
   cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | cut -d' ' -f2)

@@ -87,7 +87,8 @@ SimTrialSetup sim_setup_from_configuration(const json& configuration, const fs::
 
 json read_sim_manifest(const fs::path& dir) {
   json manifest = read_manifest(dir);
-  if (manifest.value("command", "") != "sim")
+  const auto command = manifest.find("command");
+  if (command == manifest.end() || !command->is_string() || *command != "sim")
     throw InputError(fmt::format("{}: not a swarmform sim run directory", dir.string()));
   return manifest;
 }

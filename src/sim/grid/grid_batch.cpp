@@ -68,7 +68,9 @@ json GridBatchConfig::configuration() const {
 }
 
 GridBatchConfig GridBatchConfig::from_manifest(const json& manifest, const std::string& dir) {
-  if (manifest.value("command", "") != "grid") throw InputError(fmt::format("--resume {}: not a grid run directory", dir));
+  const auto command = manifest.find("command");
+  if (command == manifest.end() || !command->is_string() || *command != "grid")
+    throw InputError(fmt::format("--resume {}: not a grid run directory", dir));
   GridBatchConfig c;
   try {
     const json& j = manifest.at("configuration");

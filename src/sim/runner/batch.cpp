@@ -173,11 +173,24 @@ json read_manifest(const fs::path& dir) {
   const auto path = dir / "manifest.json";
   std::ifstream in(path);
   if (!in) throw InputError(fmt::format("{}: no manifest.json: not a swarmform run directory", dir.string()));
+  json manifest;
   try {
-    return json::parse(in);
+    manifest = json::parse(in);
   } catch (const json::exception& e) {
     throw InputError(fmt::format("{}: malformed manifest ({})", path.string(), e.what()));
   }
+  // The fields every reader uses, with their types: a manifest edited by hand is the user's.
+  auto has = [&](const char* key, bool (json::*is)() const noexcept) {
+    return manifest.contains(key) && (manifest[key].*is)();
+  };
+  if (!manifest.is_object() || !has("command", &json::is_string) || !has("master_seed", &json::is_number_unsigned) ||
+      !has("trials", &json::is_number_unsigned) || !has("configuration", &json::is_object))
+    throw InputError(fmt::format("{}: malformed manifest (it needs \"command\", \"master_seed\", \"trials\" and "
+                                 "\"configuration\" of their types)",
+                                 path.string()));
+  if (manifest.contains("threads") && !manifest["threads"].is_number_integer())
+    throw InputError(fmt::format("{}: malformed manifest (\"threads\" is not a whole number)", path.string()));
+  return manifest;
 }
 
 std::vector<BatchRow> read_trials_csv(const fs::path& file, const std::vector<std::string>& columns,
