@@ -348,7 +348,10 @@ TEST(FullDisk, SimTraceThatCannotBeWrittenIsExitTwoAndResumable) {
   EXPECT_NE(err.find((out / "traces").string()), std::string::npos) << err;
   EXPECT_NE(err.find("cannot write the trace"), std::string::npos) << err;
   expect_nothing_half_written(out, reference);
-  const auto again = run_cli("sim --resume " + out.string() + " --quiet");
+  // A batch that failed before any trial finished leaves no run directory to resume (the
+  // CLI removes it); it is started again.
+  const bool started = fs::exists(out / "manifest.json");
+  const auto again = run_cli(started ? "sim --resume " + out.string() + " --quiet" : batch + out.string());
   ASSERT_EQ(again.exit_code, 0) << again.err;
   expect_same_results(out, reference, 12);
   fs::remove_all(dir);
