@@ -49,9 +49,10 @@ GridBatchConfig config_from_args(const GridArgs& args) {
   if (args.out.empty()) throw InputError("grid: --out DIR is needed (the run directory)");
   if (args.max_steps == 0) throw InputError("--max-steps: must be at least 1");
   GridBatchConfig c;
-  c.rule_spec = args.rules;
   const Layout layout = args.rules.build_layout();
   const auto file = load_pattern(args.pattern, layout);
+  // --exempt auto is resolved once here; the manifest records the list.
+  c.rule_spec = resolve_auto_exempt(args.rules, file.pattern);
   c.pattern_source = file.source;
   c.desired = file.pattern;
   if (args.init != "random") {
@@ -72,7 +73,7 @@ void run_grid(const GridArgs& args, const CLI::App& cmd, CommandContext& context
   if (!args.resume.empty()) {
     reject_with_resume(cmd,
                        {"pattern", "--layout", "--actions", "--variant", "--no-repeat", "--allow-repeat",
-                        "--max-neighbours", "--require-cardinal", "--allow-non-cardinal", "--exempt", "--no-north", "--trials",
+                        "--max-neighbours", "--require-cardinal", "--allow-non-cardinal", "--cardinal-connected", "--allow-disconnected", "--exempt", "--no-north", "--trials",
                         "--seed", "--max-steps", "--init", "--out", "--trace", "--checked"},
                        fmt::format("the configuration comes from {}/manifest.json", args.resume));
     const json manifest = read_manifest(args.resume);

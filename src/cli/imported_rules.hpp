@@ -14,10 +14,7 @@ namespace swarmform::cli {
 
 inline rules::RuleSet rules_or_import(const RuleOptions& options, const std::string& import_path, const core::Pattern& pattern) {
   if (import_path.empty()) return options.build_rules(pattern);
-  const RuleOptions defaults;
-  if (options.variant != defaults.variant || options.no_repeat || options.allow_repeat ||
-      !options.max_neighbours.empty() || options.require_cardinal || options.allow_non_cardinal ||
-      !options.exempt.empty())
+  if (options.has_behaviour_options())
     throw support::InputError("--import: behaviour options do not apply to an imported rule table");
   const core::Layout layout = options.build_layout();
   const core::ActionSpace actions = options.build_actions(layout);

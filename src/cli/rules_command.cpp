@@ -45,10 +45,7 @@ void run_rules(const RulesArgs& args, CommandContext& context) {
 
   std::optional<RuleSet> rules;
   if (!args.import_path.empty()) {
-    const auto preset_rules = RuleOptions{};
-    if (args.rules.variant != preset_rules.variant || args.rules.no_repeat || args.rules.allow_repeat ||
-        !args.rules.max_neighbours.empty() || args.rules.require_cardinal || args.rules.allow_non_cardinal ||
-        !args.rules.exempt.empty())
+    if (args.rules.has_behaviour_options())
       throw InputError("--import: behaviour options do not apply to an imported rule table");
     const auto text = read_text_file(args.import_path, "rule table");
     const ActionSpace actions = args.rules.build_actions(layout);

@@ -77,7 +77,7 @@ void resolve_placement(SimConfig& config, std::size_t robots) {
 
 // The configuration from --profile, --config, --variant and --time-limit, in that order.
 SimConfig resolved_config(const SimArgs& args, const CLI::App& cmd) {
-  SimConfig config = args.profile.empty() ? SimConfig{} : sim::continuous::sim_profile(args.profile);
+  SimConfig config = sim::continuous::sim_profile(args.profile.empty() ? sim::continuous::kDefaultSimProfile : args.profile);
   if (!args.config_path.empty())
     config = SimConfig::from_json(read_json_file(args.config_path, "configuration"), args.config_path, config);
   if (cmd.count("--variant") > 0) {
@@ -94,7 +94,7 @@ SimConfig resolved_config(const SimArgs& args, const CLI::App& cmd) {
 // Whether any behaviour option was given (they do not apply to an imported table).
 bool rules_options_given(const CLI::App& cmd) {
   for (const char* name : {"--variant", "--no-repeat", "--allow-repeat", "--max-neighbours", "--require-cardinal",
-                           "--allow-non-cardinal", "--exempt"})
+                           "--allow-non-cardinal", "--cardinal-connected", "--allow-disconnected", "--exempt"})
     if (cmd.count(name) > 0) return true;
   return false;
 }
@@ -113,7 +113,7 @@ void run_sim(const SimArgs& args, CommandContext& context, const CLI::App& cmd) 
   if (resume) {
     reject_with_resume(cmd,
                        {"pattern", "--config", "--profile", "--import", "--layout", "--actions", "--variant", "--no-repeat",
-                        "--allow-repeat", "--max-neighbours", "--require-cardinal", "--allow-non-cardinal", "--exempt", "--no-north",
+                        "--allow-repeat", "--max-neighbours", "--require-cardinal", "--allow-non-cardinal", "--cardinal-connected", "--allow-disconnected", "--exempt", "--no-north",
                         "--trials", "--seed", "--time-limit", "--out", "--trace"},
                        "the batch's own settings are in its manifest");
     out_dir = args.resume;
@@ -133,6 +133,12 @@ void run_sim(const SimArgs& args, CommandContext& context, const CLI::App& cmd) 
         throw InputError("--import: behaviour options do not apply to an imported rule table");
       rules.table_source = args.import_path;
       rules.table_text = support::read_text_file(args.import_path, "rule table");
+    } else {
+      // The configuration's exemption list unless --exempt names one; "auto" is resolved
+      // once here and the manifest records the list.
+      rules.spec.variant = config.variant;
+      if (rules.spec.exempt.empty()) rules.spec.exempt = config.exempt;
+      rules.spec = resolve_auto_exempt(rules.spec, file.pattern, args.threads);
     }
     configuration = sim::continuous::sim_batch_configuration(file.source, file.pattern, config, rules, args.trace);
     out_dir = args.out.empty() ? fs::path("out") / fmt::format("sim-{}", fs::path(file.source).stem().string()) : fs::path(args.out);
@@ -193,7 +199,7 @@ void register_sim_command(CLI::App& app, CommandContext& context) {
   cmd->add_option("--import", args->import_path,
                   "Use a swarmulator rule table instead of derived rules (PATTERN names the desired states)");
   cmd->add_option("--profile", args->profile,
-                  "Named simulator model the --config file overrides: paper (default), swarmulator-si");
+                  "Named simulator model the --config file overrides: robust (default), paper, swarmulator-si");
   cmd->add_option("--config", args->config_path, "JSON file of simulator parameters (any subset; see --print-config)");
   cmd->add_flag("--print-config", args->print_config,
                 "Print the resolved configuration (--profile, --config, --variant) as JSON (stdout) and what "

@@ -12,7 +12,7 @@ using core::Layout;
 using core::State;
 
 const std::vector<std::string>& Behaviour::preset_names() {
-  static const std::vector<std::string> names{"baseline", "alt1", "alt2", "alt3", "alt4"};
+  static const std::vector<std::string> names{"baseline", "alt1", "alt2", "alt3", "alt4", "alt4c"};
   return names;
 }
 
@@ -28,7 +28,9 @@ Behaviour Behaviour::from_preset(std::string_view name) {
   if (name == "alt3") return b;
   b.max_neighbours = 4;
   if (name == "alt4") return b;
-  throw InputError(fmt::format("variant: unknown behaviour '{}' (use baseline, alt1, alt2, alt3 or alt4)", name));
+  b.cardinal_connected = true;
+  if (name == "alt4c") return b;
+  throw InputError(fmt::format("variant: unknown behaviour '{}' (use baseline, alt1, alt2, alt3, alt4 or alt4c)", name));
 }
 
 std::vector<State> default_exempt_states(const Layout& layout) {
@@ -57,7 +59,9 @@ std::string Behaviour::describe(const Layout& layout) const {
   std::string out = preset + ":";
   out += no_repeat ? " no-repeat" : " repeat allowed";
   out += max_neighbours ? fmt::format(", max-neighbours {}", *max_neighbours) : ", no neighbour limit";
-  if (require_cardinal)
+  if (cardinal_connected)
+    out += fmt::format(", cardinal-connected (exempt {}: fewest pieces)", join_states(exempt_states(*this, layout)));
+  else if (require_cardinal)
     out += fmt::format(", require-cardinal (exempt {})", join_states(exempt_states(*this, layout)));
   if (no_north) out += ", no North (rules on rotation classes)";
   return out;
@@ -77,6 +81,8 @@ std::string Behaviour::label() const {
     out += max_neighbours ? fmt::format("+max-neighbours={}", *max_neighbours) : "+no-max-neighbours";
   if (require_cardinal != base.require_cardinal)
     out += require_cardinal ? "+require-cardinal" : "+allow-non-cardinal";
+  if (cardinal_connected != base.cardinal_connected)
+    out += cardinal_connected ? "+cardinal-connected" : "+allow-disconnected";
   if (exempt != base.exempt) out += "+exempt=" + (exempt ? join_states(*exempt) : std::string("default"));
   if (no_north) out += "+no-north";
   return out;

@@ -21,7 +21,11 @@ struct Behaviour {
   // Keep an action only if, after the move, every robot of the local group has a N/E/S/W
   // neighbour inside the group.
   bool require_cardinal = false;
-  // States that keep their actions despite require_cardinal. Unset: the layout's default
+  // Stricter (docs/rules.md, "alt4c"): keep an action only if, after the move, the local group
+  // (the neighbours and the mover) is one piece under N/E/S/W adjacency. Exempt states keep
+  // instead their safe actions with the fewest such pieces.
+  bool cardinal_connected = false;
+  // States that keep their actions despite require_cardinal (or cardinal_connected). Unset: the layout's default
   // (the state with neighbours N, E and W: id 162 for moore).
   std::optional<std::vector<core::State>> exempt;
   // The robots have no compass (docs/method.md §10): a robot cannot tell a state from its

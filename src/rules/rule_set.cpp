@@ -121,6 +121,25 @@ RuleSet RuleSet::from_table(Layout layout, ActionSpace actions, std::vector<Stat
   return rules;
 }
 
+int cardinal_pieces(const Layout& L, State group) {
+  int pieces = 0;
+  State left = group;
+  while (left) {
+    // Flood one piece from the highest remaining link.
+    State piece = State{1} << (std::bit_width(left) - 1), grown = 0;
+    while (piece != grown) {
+      grown = piece;
+      for (State m = grown; m; m &= m - 1) {
+        const int link = L.size() - 1 - std::countr_zero(m);
+        piece |= L.cardinal_adjacency(link) & group;
+      }
+    }
+    left &= ~piece;
+    ++pieces;
+  }
+  return pieces;
+}
+
 bool RuleSet::is_desired(State s) const { return std::binary_search(desired_.begin(), desired_.end(), s); }
 
 ActionMask RuleSet::compute_actions(State s) const {
@@ -136,6 +155,23 @@ ActionMask RuleSet::behaviour_filter(State s, ActionMask safe) const {
   if (!safe) return 0;
   const Layout& L = layout();
   if (behaviour_.max_neighbours && std::popcount(s) > *behaviour_.max_neighbours) return 0;
+  if (behaviour_.cardinal_connected) {
+    // docs/rules.md, "alt4c": the group after the move in one piece; an exempt state keeps
+    // the moves that leave the fewest pieces.
+    const bool exempt = std::binary_search(exempt_.begin(), exempt_.end(), s);
+    int best = exempt ? L.size() + 1 : 1;
+    ActionMask kept = 0;
+    for (ActionMask rest = safe; rest; rest &= rest - 1) {
+      const int a = std::countr_zero(rest);
+      const int pieces = cardinal_pieces(L, s | L.bit(safety_->target_link(a)));
+      if (pieces < best) {
+        best = pieces;
+        kept = 0;
+      }
+      if (pieces == best) kept |= ActionMask{1} << a;
+    }
+    return kept;
+  }
   if (behaviour_.require_cardinal && !std::binary_search(exempt_.begin(), exempt_.end(), s)) {
     ActionMask kept = 0;
     for (ActionMask rest = safe; rest; rest &= rest - 1) {

@@ -14,6 +14,9 @@
 
 namespace swarmform::rules {
 
+// The number of pieces of a set of links under N/E/S/W adjacency (0 for the empty set).
+int cardinal_pieces(const core::Layout& layout, core::State group);
+
 enum class StateClass : unsigned char { desired, blocked, active };
 const char* to_string(StateClass c);
 

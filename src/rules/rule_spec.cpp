@@ -55,7 +55,11 @@ Behaviour RuleSpec::build_behaviour() const {
   }
   if (require_cardinal) b.require_cardinal = true;
   if (allow_non_cardinal) b.require_cardinal = false;
+  if (cardinal_connected) b.cardinal_connected = true;
+  if (allow_disconnected) b.cardinal_connected = false;
   if (!exempt.empty()) {
+    if (exempt == "auto")
+      throw InputError("--exempt auto: the list is found by the uniqueness search, which this command does not run");
     if (exempt == "default")
       b.exempt.reset();
     else
@@ -63,6 +67,12 @@ Behaviour RuleSpec::build_behaviour() const {
   }
   b.no_north = no_north;
   return b;
+}
+
+bool RuleSpec::has_behaviour_options() const {
+  const RuleSpec defaults;
+  return variant != defaults.variant || no_repeat || allow_repeat || !max_neighbours.empty() || require_cardinal ||
+         allow_non_cardinal || cardinal_connected || allow_disconnected || !exempt.empty();
 }
 
 RuleSet RuleSpec::build_rules(const Pattern& pattern) const {
@@ -81,6 +91,8 @@ nlohmann::json RuleSpec::to_json() const {
           {"max_neighbours", max_neighbours},
           {"require_cardinal", require_cardinal},
           {"allow_non_cardinal", allow_non_cardinal},
+          {"cardinal_connected", cardinal_connected},
+          {"allow_disconnected", allow_disconnected},
           {"exempt", exempt},
           {"no_north", no_north}};
 }
@@ -97,6 +109,8 @@ RuleSpec RuleSpec::from_json(const nlohmann::json& o) {
   r.allow_non_cardinal = o.at("allow_non_cardinal").get<bool>();
   r.exempt = o.at("exempt").get<std::string>();
   r.no_north = o.value("no_north", false);
+  r.cardinal_connected = o.value("cardinal_connected", false);
+  r.allow_disconnected = o.value("allow_disconnected", false);
   return r;
 }
 

@@ -23,8 +23,13 @@ struct RuleSpec {
   bool no_repeat = false, allow_repeat = false;
   std::string max_neighbours;  // "" unset, "none", or K
   bool require_cardinal = false, allow_non_cardinal = false;
-  std::string exempt;  // "" unset, "none", "default", or ids
+  bool cardinal_connected = false, allow_disconnected = false;
+  std::string exempt;  // "" unset, "none", "default", "auto" (resolved by unique::resolve_auto_exempt), or ids
   bool no_north = false;  // robots without a compass (docs/method.md §10)
+
+  // Whether any option that changes the behaviour preset was given (they do not apply to an
+  // imported rule table).
+  bool has_behaviour_options() const;
 
   // Each throws InputError naming the option (--layout, --max-neighbours, ...) it rejects.
   core::Layout build_layout() const;
@@ -33,7 +38,7 @@ struct RuleSpec {
   RuleSet build_rules(const core::Pattern& pattern) const;
 
   // Every field by name; from_json throws nlohmann::json::exception when one is missing
-  // (no_north, added later, defaults to false so that older manifests still read).
+  // (no_north and cardinal_connected, added later, default to false so that older manifests still read).
   nlohmann::json to_json() const;
   static RuleSpec from_json(const nlohmann::json& j);
 };

@@ -1,5 +1,6 @@
 #include "sim/continuous/alignment_law.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -29,7 +30,10 @@ AlignmentLaw::AlignmentLaw(const SimConfig& c)
       rho_nearest_(c.rho_align_nearest),
       state_set_(c.alignment_set == "state"),
       mean_(c.alignment_mean),
-      rho_far_(c.rho_align_far) {
+      rho_far_(c.rho_align_far),
+      rho_sensor_(c.rho_sensor),
+      barrier_gain_(c.range_barrier_gain),
+      barrier_start_(c.range_barrier_start) {
   bool seen[4] = {false, false, false, false};
   for (double deg : c.beta_des_deg) {
     beta_des_.push_back(deg * std::numbers::pi / 180.0);
@@ -64,7 +68,10 @@ double AlignmentLaw::closest_bearing(double bearing, bool* diagonal) const {
 
 inline Vec2 AlignmentLaw::term_with(Vec2 offset, double rho, int k) const {
   const double s = offset.x / rho, c = offset.y / rho;  // sin, cos of the bearing
-  const double v_r = (k % 2 == 1 ? diagonal_ : cardinal_).speed(rho);
+  double v_r = (k % 2 == 1 ? diagonal_ : cardinal_).speed(rho);
+  // The range barrier (a safeguard, docs/sim.md): stronger attraction near the sensing range.
+  if (barrier_gain_ > 0 && rho > barrier_start_)
+    v_r += barrier_gain_ * (rho - barrier_start_) / std::max(rho_sensor_ - rho, 1e-6);
   // u(2b - beta) via angle differences: sin(2b - beta), cos(2b - beta).
   const double sin_m = sin2_[k] * c - cos2_[k] * s, cos_m = cos2_[k] * c + sin2_[k] * s;
   return {(v_r + v_b_) * s - v_b_ * sin_m, (v_r + v_b_) * c - v_b_ * cos_m};

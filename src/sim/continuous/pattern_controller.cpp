@@ -1,6 +1,7 @@
 #include "sim/continuous/pattern_controller.hpp"
 
 #include <bit>
+#include <algorithm>
 #include <cmath>
 
 namespace swarmform::sim::continuous {
@@ -27,7 +28,8 @@ PatternController::PatternController(std::shared_ptr<const RuleSet> rules, const
       slot_reset_(c.slot_reset),
       push_gain_(c.push_gain),
       push_duration_(c.push_duration),
-      link_guard_(c.link_guard) {}
+      link_guard_(c.link_guard),
+      keep_links_(c.keep_links) {}
 
 void PatternController::init(std::uint64_t seed, double time) {
   seed_ = seed;
@@ -43,6 +45,7 @@ void PatternController::reset() {
   action_ = -1;
   action_start_ = init_time_;
   target_ = direction_ = {};
+  kept_.clear();
   // The slot counter starts at a uniformly random phase (drawn only when slots are on, so
   // that the paper-timing controller's random choices are unchanged).
   slot_time_ = init_time_;
@@ -51,6 +54,25 @@ void PatternController::reset() {
 
 double PatternController::slot_counter(double t) const {
   return std::fmod(slot_value_ + (t - slot_time_), slot_period_);
+}
+
+bool PatternController::kept_link_lost(const SensorReading& r) const {
+  if (keep_links_ <= 0) return false;
+  // A robot is found again within this distance of where it was seen.
+  constexpr double kMatch = 0.5;
+  for (const Vec2& p : kept_) {
+    double best = kMatch;
+    double distance = 0;
+    for (const auto& n : r.neighbours) {
+      const double d = norm(r.odometry + n.offset - p);
+      if (d < best) {
+        best = d;
+        distance = n.distance;
+      }
+    }
+    if (best >= kMatch || distance > keep_links_) return true;
+  }
+  return false;
 }
 
 bool PatternController::motion_seen(const SensorReading& r) const {
@@ -104,7 +126,7 @@ ActuatorCommand PatternController::control_step(const SensorReading& r, ControlE
       done = norm(to_target) <= tolerance_ || dot(to_target, direction_) <= 0;
       if (!done) going = {(v_action_ / norm(to_target)) * to_target, true};
     }
-    const bool interrupted = motion || (clearance_ && r.nearest_distance < rho_safe_);
+    const bool interrupted = motion || (clearance_ && r.nearest_distance < rho_safe_) || kept_link_lost(r);
     if (!done && !interrupted) return going;
     if (event) *event = done && !interrupted ? ControlEvent::action_completed : ControlEvent::action_interrupted;
     action_ = -1;
@@ -138,6 +160,16 @@ ActuatorCommand PatternController::control_step(const SensorReading& r, ControlE
       const Offset move = rules_->actions().move(action_);
       direction_ = Vec2{static_cast<double>(move.x), static_cast<double>(move.y)};
       target_ = r.odometry + rho_des_ * direction_;
+      kept_.clear();
+      if (keep_links_ > 0) {
+        // The state robots whose lattice cell will be next to the mover's.
+        for (int k : r.nearest) {
+          if (k < 0) continue;
+          const Vec2 o = r.neighbours[static_cast<std::size_t>(k)].offset;
+          const double dx = std::round(o.x / rho_des_) - move.x, dy = std::round(o.y / rho_des_) - move.y;
+          if (std::max(std::abs(dx), std::abs(dy)) == 1) kept_.push_back(r.odometry + o);
+        }
+      }
       action_start_ = t;
       phase_ = Phase::acting;
       if (event) *event = ControlEvent::action_started;

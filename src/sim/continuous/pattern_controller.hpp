@@ -17,12 +17,17 @@
 //      - action_kind "push": the command push_gain * move (per axis, then bounded) for
 //        push_duration, and with slots only while the counter is in its window.
 //    Interrupted at the first tick that sees motion or (with action_clearance) a neighbour
-//    nearer than rho_safe.
+//    nearer than rho_safe, or (keep_links > 0, a safeguard beyond the paper) when a robot that
+//    will neighbour the target is farther than keep_links or no longer sensed. Those robots
+//    are the state robots whose lattice cell is next to the target's when the action starts;
+//    the mover finds them again by where it saw them (its odometry plus their offset), which
+//    needs no identities: they hold still while it moves.
 //  - settling ("paper" timing only): after an action (completed or interrupted) align for
 //    t_adj2, then quiet.
 // Aligning means the alignment law while no motion is seen; while motion is seen a robot that
 // is not acting itself holds still (zero commanded velocity).
 #include <memory>
+#include <vector>
 
 #include "rules/rule_set.hpp"
 #include "sim/continuous/alignment_law.hpp"
@@ -46,6 +51,10 @@ class PatternController final : public Controller {
   Vec2 target() const { return target_; }
   // The slot counter at time t, in [0, slot_period) (action_timing "slots").
   double slot_counter(double t) const;
+  // Where the robots that will neighbour the target were seen (odometry frame).
+  const std::vector<Vec2>& kept_links() const { return kept_; }
+  // Whether one of them is farther than keep_links or not sensed (false when keep_links is 0).
+  bool kept_link_lost(const SensorReading& reading) const;
 
  private:
   ActuatorCommand align(const SensorReading& reading, bool motion) const;
@@ -56,7 +65,8 @@ class PatternController final : public Controller {
   AlignmentLaw law_;
   double rho_des_, rho_safe_, t_adj1_, t_adj2_, v_action_, tolerance_;
   bool slots_, push_, state_motion_, clearance_;
-  double slot_period_, slot_window_, slot_reset_, push_gain_, push_duration_, link_guard_;
+  double slot_period_, slot_window_, slot_reset_, push_gain_, push_duration_, link_guard_, keep_links_;
+  std::vector<Vec2> kept_;
   std::uint64_t seed_ = 0;
   double init_time_ = 0;
   Rng rng_{0};

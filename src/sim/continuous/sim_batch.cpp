@@ -27,6 +27,7 @@ json sim_batch_configuration(const std::string& pattern_source, const Pattern& p
                              const SimRulesSource& rules, bool trace) {
   rules::RuleSpec spec = rules.spec;
   spec.variant = config.variant;
+  if (spec.exempt.empty()) spec.exempt = config.exempt;
   json c = {{"pattern", {{"source", pattern_source}, {"cells", pattern_json(pattern)["cells"]}}},
             {"rules", spec.to_json()},
             {"sim", config.to_json()},
@@ -43,6 +44,7 @@ std::shared_ptr<const rules::RuleSet> sim_batch_rules(const json& configuration,
   rules::RuleSpec spec;
   if (configuration.contains("rules")) spec = rules::RuleSpec::from_json(configuration.at("rules"));
   spec.variant = config.variant;
+  if (spec.exempt.empty()) spec.exempt = config.exempt;
   const core::Layout layout = spec.build_layout();
   const core::ActionSpace actions = spec.build_actions(layout);
   if (layout.name() != "moore" || actions.name() != "moore")
@@ -55,6 +57,9 @@ std::shared_ptr<const rules::RuleSet> sim_batch_rules(const json& configuration,
     return std::make_shared<const rules::RuleSet>(
         rules::RuleSet::from_table(layout, actions, pattern.desired_states(layout), table, spec.no_north));
   }
+  if (spec.exempt == "auto")
+    throw InputError("sim: \"exempt\": \"auto\" must be resolved before the run (swarmform sim does it; "
+                     "a library caller uses the list of unique::auto_exempt)");
   return std::make_shared<const rules::RuleSet>(spec.build_rules(pattern));
 }
 

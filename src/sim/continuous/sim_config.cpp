@@ -8,6 +8,7 @@
 #include "core/core_json.hpp"
 #include "support/input_error.hpp"
 #include "rules/behaviour.hpp"
+#include "rules/rule_spec.hpp"
 
 namespace swarmform::sim::continuous {
 
@@ -94,6 +95,7 @@ json SimConfig::to_json() const {
           {"v_b", v_b},
           {"beta_des_deg", beta_des_deg},
           {"variant", variant},
+          {"exempt", exempt},
           {"k_v", k_v},
           {"v_max", v_max},
           {"controller_rate_hz", controller_rate_hz},
@@ -124,8 +126,14 @@ json SimConfig::to_json() const {
           {"push_gain", push_gain},
           {"push_duration", push_duration},
           {"action_clearance", action_clearance},
-          {"link_guard", link_guard},
-          {"rho_align_far", rho_align_far}};
+          {"keep_links", "m, a mover ends its action when a robot that will neighbour its target is farther than this or lost (0: off; a safeguard beyond the paper)"},
+      {"range_barrier_gain", "extra attraction gain (rho - start) / (rho_sensor - rho) beyond range_barrier_start (0: off; a safeguard beyond the paper)"},
+      {"range_barrier_start", "m, where the range barrier starts"},
+      {"link_guard", link_guard},
+          {"rho_align_far", rho_align_far},
+          {"keep_links", keep_links},
+          {"range_barrier_gain", range_barrier_gain},
+          {"range_barrier_start", range_barrier_start}};
 }
 
 static bool boolean(const json& j, const std::string& key, const std::string& where) {
@@ -164,6 +172,10 @@ SimConfig SimConfig::from_json(const json& j, const std::string& where, SimConfi
     else if (key == "action_clearance") c.action_clearance = boolean(value, key, where);
     else if (key == "link_guard") num(c.link_guard);
     else if (key == "rho_align_far") num(c.rho_align_far);
+    else if (key == "keep_links") num(c.keep_links);
+    else if (key == "range_barrier_gain") num(c.range_barrier_gain);
+    else if (key == "range_barrier_start") num(c.range_barrier_start);
+    else if (key == "exempt") word(c.exempt);
     else if (key == "rho_sensor") num(c.rho_sensor);
     else if (key == "rho_des") num(c.rho_des);
     else if (key == "rho_safe") num(c.rho_safe);
@@ -206,7 +218,7 @@ SimConfig SimConfig::from_json(const json& j, const std::string& where, SimConfi
 SimConfig SimConfig::defaults() { return SimConfig{}; }
 
 const std::vector<std::string>& sim_profile_names() {
-  static const std::vector<std::string> names{"paper", "swarmulator-si"};
+  static const std::vector<std::string> names{"robust", "paper", "swarmulator-si"};
   return names;
 }
 
@@ -234,6 +246,19 @@ SimConfig sim_profile(const std::string& name) {
     c.placement.sigma = 0.5;
     c.placement.min_spacing = 0.2;  // point robots of the authors may overlap at the start; ours would collide
     c.placement.connect_range = 0;  // connected within rho_sensor
+    return c;
+  }
+  if (name == "robust") {
+    // swarmform's default (docs/sim.md, "The default model"): the authors' mechanisms, rules
+    // whose moves keep the local group in one N/E/S/W piece, exempt until the pattern is
+    // unique, and the two safeguards that measurably keep links inside the sensing range.
+    c = sim_profile("swarmulator-si");
+    c.profile = name;
+    c.variant = "alt4c";
+    c.exempt = "auto";
+    c.keep_links = 1.55;
+    c.range_barrier_gain = 0.5;
+    c.range_barrier_start = 1.45;
     return c;
   }
   std::string list;
@@ -306,6 +331,18 @@ void SimConfig::validate(const std::string& where) const {
   positive(push_gain, "push_gain");
   require(rho_align_far >= 0 && rho_align_far < rho_sensor, where, "rho_align_far", "must be in [0, rho_sensor) (0: off)");
   require(link_guard >= 0 && link_guard < rho_sensor, where, "link_guard", "must be in [0, rho_sensor) (0: off)");
+  require(keep_links == 0 || (keep_links > std::sqrt(2.0) * rho_des && keep_links < rho_sensor), where, "keep_links",
+          "must be 0 (off) or between sqrt(2) rho_des and rho_sensor");
+  require(range_barrier_gain >= 0, where, "range_barrier_gain", "must be >= 0 (0: off)");
+  require(range_barrier_start > std::sqrt(2.0) * rho_des && range_barrier_start < rho_sensor, where,
+          "range_barrier_start", "must be between sqrt(2) rho_des and rho_sensor");
+  if (!exempt.empty() && exempt != "auto" && exempt != "default") {
+    try {
+      (void)rules::parse_state_ids(exempt, "exempt");
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("{}: \"exempt\": {} (or \"auto\", \"default\", \"\")", where, e.what()));
+    }
+  }
   positive(push_duration, "push_duration");
   // The stepped update v <- k_v h (v_cmd - v) stays bounded only for k_v h < 1.
   if (dynamics == "stepped")
@@ -334,7 +371,8 @@ const std::vector<std::pair<std::string, std::string>>& sim_config_documentation
       {"v_action", "m/s, speed of an action (paper: 1)"},
       {"v_b", "m/s, bearing alignment gain (paper: 10)"},
       {"beta_des_deg", "allowed bearings in degrees, modulo 180, subset of 0,45,90,135 (paper: all four)"},
-      {"variant", "behaviour preset of the rules: baseline, alt1..alt4 (paper: alt4)"},
+      {"variant", "behaviour preset of the rules: baseline, alt1..alt4, alt4c (paper: alt4)"},
+      {"exempt", "exemption list of the rules: \"\" (the variant's), none, auto (grown until the pattern is unique) or ids"},
       {"k_v", "1/s, velocity tracking gain: dv/dt = k_v (v_cmd - v)"},
       {"v_max", "m/s, the commanded velocity is scaled down to this length"},
       {"controller_rate_hz", "mean controller rate"},
@@ -359,7 +397,7 @@ const std::vector<std::pair<std::string, std::string>>& sim_config_documentation
       {"placement.file", "pattern file of the start (kind pattern); read into cells"},
       {"placement.cells", "lattice points of the start (kind pattern), x East, y North"},
       {"placement.jitter", "m, each start coordinate moved by uniform [-jitter, jitter]"},
-      {"profile", "named set of values the other keys override: paper, swarmulator-si (--profile)"},
+      {"profile", "named set of values the other keys override: robust (default), paper, swarmulator-si (--profile)"},
       {"dynamics", "continuous (dv/dt = k_v (v_cmd - v), exact) or stepped (one update per tick, h = 1/rate, as the authors' agent)"},
       {"saturation", "length (|v_cmd| <= v_max) or per_axis (each axis within +-v_max)"},
       {"alignment_set", "all (every robot within rho_sensor) or state (the nearest robot of each sector)"},
@@ -375,6 +413,9 @@ const std::vector<std::pair<std::string, std::string>>& sim_config_documentation
       {"push_duration", "s, longest push; with slots a push also ends when the window closes (push)"},
       {"action_clearance", "true: start only with every neighbour farther than rho_safe, interrupt when one comes nearer"},
       {"rho_align_far", "m, when the farthest neighbour is farther than this only it is aligned to (0: off; a safeguard beyond the paper)"},
+      {"keep_links", "m, a mover ends its action when a robot that will neighbour its target is farther than this or lost (0: off; a safeguard beyond the paper)"},
+      {"range_barrier_gain", "extra attraction gain (rho - start) / (rho_sensor - rho) beyond range_barrier_start (0: off; a safeguard beyond the paper)"},
+      {"range_barrier_start", "m, where the range barrier starts"},
       {"link_guard", "m, while aligning never move away from a neighbour farther than this (0: off; a safeguard beyond the paper)"},
   };
   return doc;

@@ -41,6 +41,9 @@ struct SimConfig {
   double v_b = 10.0;         // m/s, bearing alignment gain
   std::vector<double> beta_des_deg{0, 45, 90, 135};  // allowed bearings (mod 180)
   std::string variant = "alt4";  // behaviour preset of the rules
+  // The rules' exemption list: "" (the variant's own), "none", "auto" (grown until the pattern
+  // is unique; resolved by the command before the run) or state ids "162,25".
+  std::string exempt;
   // Robot model and controller clocks (not in the paper).
   double k_v = 15.0;                 // 1/s, dv/dt = k_v (v_cmd - v)
   double v_max = 1.0;                // m/s, bound on |v_cmd| (alignment and action)
@@ -105,6 +108,15 @@ struct SimConfig {
   // is nearer than rho_align_nearest), only it is aligned to, so a stretched link recovers
   // first. 0: off.
   double rho_align_far = 0;
+  // Safeguard (beyond the paper): at the start of an action the mover notes the robots of its
+  // state that will be its lattice neighbours at the target; it ends the action as soon as
+  // one of them is farther than this or no longer sensed. 0: off.
+  double keep_links = 0;
+  // Safeguard (beyond the paper): a neighbour farther than range_barrier_start adds
+  // range_barrier_gain (rho - start) / (rho_sensor - rho) to its attraction, so alignment
+  // pulls harder the nearer a link comes to the sensing range. 0: off.
+  double range_barrier_gain = 0;
+  double range_barrier_start = 1.45;
 
   // Defaults as JSON (what --print-config prints).
   static SimConfig defaults();
@@ -116,9 +128,13 @@ struct SimConfig {
   void validate(const std::string& where) const;
 };
 
-// The named profiles: "paper" (the paper-literal model, also the field defaults above) and
-// "swarmulator-si" (the mechanisms of the authors' simulator). Unknown names: InputError.
+// The named profiles: "robust" (swarmform's default: the authors' mechanisms, the alt4c rules
+// exempt until unique, and both safeguards; docs/sim.md), "paper" (the paper-literal model,
+// also the field defaults above) and "swarmulator-si" (the mechanisms of the authors'
+// simulator). Unknown names: InputError.
 const std::vector<std::string>& sim_profile_names();
+// The profile `swarmform sim` starts from when none is named.
+inline constexpr const char* kDefaultSimProfile = "robust";
 SimConfig sim_profile(const std::string& name);
 
 // A description of every key (for --print-config comments and docs).

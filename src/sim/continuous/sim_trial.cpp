@@ -12,6 +12,7 @@
 #include "support/input_error.hpp"
 #include "core/layout.hpp"
 #include "core/rotation.hpp"
+#include "rules/rule_spec.hpp"
 #include "sim/runner/headings.hpp"
 #include "support/seeds.hpp"
 
@@ -29,8 +30,12 @@ using rules::RuleSet;
 std::shared_ptr<const RuleSet> sim_rules(const Pattern& pattern, const SimConfig& config) {
   Layout layout = Layout::moore();
   auto desired = pattern.desired_states(layout);
-  return std::make_shared<const RuleSet>(layout, ActionSpace::moore(), std::move(desired),
-                                         Behaviour::from_preset(config.variant));
+  Behaviour behaviour = Behaviour::from_preset(config.variant);
+  if (config.exempt == "auto")
+    throw support::InputError("sim: \"exempt\": \"auto\" must be resolved first (unique::auto_exempt)");
+  if (!config.exempt.empty() && config.exempt != "default")
+    behaviour.exempt = rules::parse_state_ids(config.exempt, "exempt");
+  return std::make_shared<const RuleSet>(layout, ActionSpace::moore(), std::move(desired), std::move(behaviour));
 }
 
 
