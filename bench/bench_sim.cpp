@@ -1,7 +1,9 @@
 // Speed of the continuous simulator: simulated seconds per wall second.
-//  - Sim9: the 9-robot triangle with the default configuration (goal >= 10,000x real time).
+//  - Sim9: the 9-robot triangle with the paper-literal configuration; Sim9Robust with the
+//    default profile "robust" (goal >= 10,000x real time).
 //  - Sim1000: 1,000 robots on a jittered 40 x 25 lattice, baseline rules (goal >= 100x);
-//    Sim1000_10Hz the same with 10 Hz controllers and a 0.05 s world step.
+//    Sim1000_10Hz the same with 10 Hz controllers and a 0.05 s world step; Sim1000Robust
+//    the same scene with the robust profile's mechanics.
 // Trial ends are recorded but do not stop the run, so every iteration simulates the same span.
 #include <benchmark/benchmark.h>
 
@@ -9,6 +11,7 @@
 #include "sim/continuous/placement.hpp"
 #include "sim/continuous/sim_trial.hpp"
 #include "sim/continuous/simulation.hpp"
+#include "unique/auto_exempt.hpp"
 
 using namespace swarmform::support;
 using namespace swarmform::core;
@@ -47,6 +50,26 @@ void BM_Sim9(benchmark::State& state) {
 }
 BENCHMARK(BM_Sim9)->Unit(benchmark::kMillisecond);
 
+void BM_Sim9Robust(benchmark::State& state) {
+  SimConfig config = sim_profile("robust");
+  config.time_limit = 1e9;
+  const Pattern pattern = bundled("triangle9");
+  // The profile's "exempt": "auto", resolved as swarmform sim does.
+  SimConfig plain = config;
+  plain.exempt = "";
+  std::string ids;
+  for (auto s : swarmform::unique::auto_exempt(*sim_rules(pattern, plain), pattern).exempt) {
+    if (!ids.empty()) ids += ',';
+    ids += std::to_string(s);
+  }
+  config.exempt = ids;
+  auto rules = sim_rules(pattern, config);
+  Rng rng(7);
+  const auto start = place_robots(config, pattern.size(), rng).positions;
+  run_span(state, config, rules, start, 200.0);
+}
+BENCHMARK(BM_Sim9Robust)->Unit(benchmark::kMillisecond);
+
 void sim1000(benchmark::State& state, SimConfig config) {
   config.time_limit = 1e9;
   config.variant = "baseline";
@@ -70,5 +93,12 @@ void BM_Sim1000_10Hz(benchmark::State& state) {
   sim1000(state, config);
 }
 BENCHMARK(BM_Sim1000_10Hz)->Unit(benchmark::kMillisecond);
+
+void BM_Sim1000Robust(benchmark::State& state) {
+  SimConfig config = sim_profile("robust");
+  config.exempt = "";  // baseline rules have no exemption list
+  sim1000(state, config);
+}
+BENCHMARK(BM_Sim1000Robust)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -126,10 +126,7 @@ json SimConfig::to_json() const {
           {"push_gain", push_gain},
           {"push_duration", push_duration},
           {"action_clearance", action_clearance},
-          {"keep_links", "m, a mover ends its action when a robot that will neighbour its target is farther than this or lost (0: off; a safeguard beyond the paper)"},
-      {"range_barrier_gain", "extra attraction gain (rho - start) / (rho_sensor - rho) beyond range_barrier_start (0: off; a safeguard beyond the paper)"},
-      {"range_barrier_start", "m, where the range barrier starts"},
-      {"link_guard", link_guard},
+          {"link_guard", link_guard},
           {"rho_align_far", rho_align_far},
           {"keep_links", keep_links},
           {"range_barrier_gain", range_barrier_gain},
@@ -257,7 +254,7 @@ SimConfig sim_profile(const std::string& name) {
     c.variant = "alt4c";
     c.exempt = "auto";
     c.keep_links = 1.55;
-    c.range_barrier_gain = 0.5;
+    c.range_barrier_gain = 1.0;
     c.range_barrier_start = 1.45;
     return c;
   }
