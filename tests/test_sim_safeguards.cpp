@@ -138,6 +138,11 @@ TEST(SimSafeguards, TheRobustProfileIsTheCommandsDefaultAndRecordsTheResolvedLis
   ASSERT_EQ(printed.exit_code, 0) << printed.err;
   EXPECT_NE(printed.out.find("\"profile\": \"robust\""), std::string::npos);
   const auto dir = temp_dir("sim-robust");
+  // The printed default round-trips through --config.
+  const auto file = swarmform::testing::write_file(dir, "robust.json", printed.out);
+  const auto again = run_cli("sim --config " + file + " --print-config");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(again.out, printed.out);
   const auto run = run_cli("sim triangle9 --trials 1 --time-limit 5 --quiet --out " + (dir / "run").string());
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.err.find("--exempt auto: 162,"), std::string::npos) << run.err;

@@ -11,7 +11,7 @@ import { spawnSync } from 'node:child_process';
 import { launch, openPage, hasSubcommand, pngVariance, runCheck, runSwarmform, testArgs, tempDir } from './browser.mjs';
 
 const { bin, dir: baseDir } = testArgs();
-const PRESETS = ['baseline', 'alt1', 'alt2', 'alt3', 'alt4'];
+const PRESETS = ['baseline', 'alt1', 'alt2', 'alt3', 'alt4', 'alt4c'];
 let work, chrome;
 
 before(async () => {
@@ -150,7 +150,7 @@ test('a study of triangle4: the report carries the numbers of global --format js
 
     // Run sections: no mean over all trials, one configuration table per run, collapsed.
     assert.equal(await page.locator('tr[data-row="all"]').count(), 0);
-    assert.equal(await page.locator('details.configuration').count(), 10);
+    assert.equal(await page.locator('details.configuration').count(), 2 * PRESETS.length);
     assert.equal(await page.locator('details.configuration[open]').count(), 0);
     const stats = await pngVariance(chrome.browser, await page.screenshot({ fullPage: false }));
     assert.ok(stats.variance > 100 && stats.colours >= 8, 'screenshot not blank');
