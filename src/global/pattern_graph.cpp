@@ -22,6 +22,11 @@ namespace {
 
 constexpr std::size_t kChunk = 2048;
 constexpr std::size_t kMaxViolationsKept = 10;
+#ifdef NDEBUG
+constexpr bool kRecheckMoves = false;
+#else
+constexpr bool kRecheckMoves = true;
+#endif
 
 int popcount_below(ArrangementKey key, int bit) {
   const ArrangementKey below = key & ((ArrangementKey{1} << bit) - 1);
@@ -55,6 +60,7 @@ class EdgeBuilder {
     std::vector<std::uint8_t> active;
     std::vector<EdgeViolation> violations;
     std::uint64_t violation_count = 0, collision_count = 0;
+    std::uint64_t checked_moves = 0, rechecked_moves = 0;
   };
 
   void build(std::size_t begin, std::size_t end, Result& out) {
@@ -81,6 +87,7 @@ class EdgeBuilder {
         for (int a = 0; a < A.size(); ++a) {
           if (!(mask >> a & 1)) continue;
           const int target = index_[r] + action_steps_[a];
+          ++out.checked_moves;
           const char* problem = nullptr;
           if (occupant_[target]) {
             problem = "target occupied";
@@ -96,6 +103,13 @@ class EdgeBuilder {
           }
           for (int i = 0; i < n; ++i) moved_[i] = cells_[i];
           moved_[r] = cells_[r] + A.move(a);
+          if (kRecheckMoves) {
+            // Debug builds: the component check is checked again by a plain flood fill of the
+            // arrangement after the move (docs/reliability.md, "Invariants").
+            if (!connected_after(r, target))
+              throw std::logic_error("G_P: a move the component check passed disconnects the swarm");
+            ++out.rechecked_moves;
+          }
           std::optional<ArrangementKey> key;
           int bit = 0;
           if (space_.up_to_turns()) {
@@ -170,6 +184,30 @@ class EdgeBuilder {
     return count;
   }
 
+  // Whether the swarm is connected with robot `mover` moved to grid index `target`, by a flood
+  // fill over the occupancy grid (independent of the adjacency masks and components above).
+  bool connected_after(int mover, int target) {
+    const int n = space_.robots();
+    occupant_[index_[mover]] = 0;
+    occupant_[target] = static_cast<std::int16_t>(mover + 1);
+    std::uint32_t reached = 1u << mover;
+    flood_.assign(1, target);
+    while (!flood_.empty()) {
+      const int at = flood_.back();
+      flood_.pop_back();
+      for (int d : neighbour_steps_) {
+        const int j = occupant_[at + d];
+        if (j && !(reached >> (j - 1) & 1)) {
+          reached |= 1u << (j - 1);
+          flood_.push_back(at + d);
+        }
+      }
+    }
+    occupant_[target] = 0;
+    occupant_[index_[mover]] = static_cast<std::int16_t>(mover + 1);
+    return reached == (n == 32 ? ~0u : (1u << n) - 1);
+  }
+
   // Whether a robot at grid index `target` is linked to every component of the rest.
   bool touches_all_components(int target, int removed, int components) const {
     std::uint32_t linked = 0;
@@ -191,6 +229,7 @@ class EdgeBuilder {
   std::vector<Cell> cells_, moved_;
   std::vector<int> index_;
   std::vector<std::uint32_t> adjacency_, component_;
+  std::vector<int> flood_;  // grid indices still to visit (connected_after)
   std::vector<ArrangementKey> keys_;  // of this node's edges, looked up together
   std::vector<std::uint32_t> found_;
 };
@@ -219,6 +258,8 @@ PatternGraph::PatternGraph(const ArrangementSpace& space, const RuleSet& rules, 
       if (violations_.size() < kMaxViolationsKept) violations_.push_back(v);
     violation_count_ += r.violation_count;
     collision_count_ += r.collision_count;
+    checked_moves_ += r.checked_moves;
+    rechecked_moves_ += r.rechecked_moves;
     r = {};
   }
 }

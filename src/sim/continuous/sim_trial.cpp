@@ -6,15 +6,14 @@
 
 #include <fmt/format.h>
 
-#include "support/text_file.hpp"
-
 #include "core/action_space.hpp"
-#include "support/input_error.hpp"
 #include "core/layout.hpp"
 #include "core/rotation.hpp"
 #include "rules/rule_spec.hpp"
 #include "sim/runner/headings.hpp"
+#include "support/input_error.hpp"
 #include "support/seeds.hpp"
+#include "support/text_file.hpp"
 
 namespace swarmform::sim::continuous {
 
@@ -140,6 +139,10 @@ SimTrialReport run_sim_trial(const SimTrialSetup& setup, std::size_t index, std:
                           {"final", nlohmann::json::parse(points_json(report.final_positions))}};
     if (report.stats.separation) end["separation"] = separation_json(*report.stats.separation);
     trace << end.dump() << '\n';
+    // A trace cut short by a full disk must not stand beside a row that says the trial ran.
+    trace.close();
+    if (!trace)
+      throw InputError(fmt::format("{}: cannot write the trace", (*setup.trace_dir / fmt::format("trial-{}.jsonl", index)).string()));
   }
   if (setup.forensics_dir && report.stats.separation) {
     nlohmann::json record = separation_json(*report.stats.separation);
