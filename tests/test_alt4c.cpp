@@ -1,17 +1,17 @@
 // The alt4c behaviour (docs/rules.md, "alt4c: cardinal-connected") and --exempt auto
 // (docs/rules.md, "Exempt until unique"): the rule against an independent flood fill over
 // cells, and the exemption search against the uniqueness search it composes.
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <bit>
 #include <set>
 
+#include <gtest/gtest.h>
+
 #include "cli_runner.hpp"
 #include "core/pattern_file.hpp"
 #include "rules/rule_set.hpp"
-#include "unique/auto_exempt.hpp"
 #include "support/input_error.hpp"
+#include "unique/auto_exempt.hpp"
 #include "unique/uniqueness.hpp"
 
 using namespace swarmform::core;

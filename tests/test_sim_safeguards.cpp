@@ -1,8 +1,8 @@
-// The continuous simulator's safeguards beyond the paper (docs/sim.md, "Safeguards") and the
+// The continuous simulator's safeguards beyond the paper (docs/sim.md, "The default model") and the
 // default profile: the range barrier, keep_links, and the robust profile's rules.
-#include <gtest/gtest.h>
-
 #include <cmath>
+
+#include <gtest/gtest.h>
 
 #include "cli_runner.hpp"
 #include "sim/continuous/alignment_law.hpp"

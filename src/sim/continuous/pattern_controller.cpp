@@ -1,7 +1,7 @@
 #include "sim/continuous/pattern_controller.hpp"
 
-#include <bit>
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 namespace swarmform::sim::continuous {
