@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "cli_runner.hpp"
+#include "sensed_neighbour.hpp"
 #include "sim/continuous/alignment_law.hpp"
 #include "sim/continuous/pattern_controller.hpp"
 #include "sim/continuous/sensor.hpp"
@@ -17,19 +18,11 @@ using namespace swarmform::core;
 using namespace swarmform::rules;
 using namespace swarmform::sim;
 using namespace swarmform::sim::continuous;
+using swarmform::testing::neighbour;
 using swarmform::testing::run_cli;
 using swarmform::testing::temp_dir;
 
 namespace {
-
-SensedNeighbour neighbour(Vec2 offset, bool acting = false) {
-  SensedNeighbour n;
-  n.offset = offset;
-  n.distance = norm(offset);
-  n.sector = sector_of(offset);
-  n.acting = acting;
-  return n;
-}
 
 int action_of(const ActionSpace& actions, Offset move) {
   for (int a = 0; a < actions.size(); ++a)

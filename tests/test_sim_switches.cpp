@@ -8,6 +8,7 @@
 
 #include "cli_runner.hpp"
 #include "core/pattern_file.hpp"
+#include "sensed_neighbour.hpp"
 #include "sim/continuous/alignment_law.hpp"
 #include "sim/continuous/formed_check.hpp"
 #include "sim/continuous/pattern_controller.hpp"
@@ -23,6 +24,7 @@ using namespace swarmform::core;
 using namespace swarmform::rules;
 using namespace swarmform::sim;
 using namespace swarmform::sim::continuous;
+using swarmform::testing::neighbour;
 using swarmform::testing::run_cli;
 using swarmform::testing::slurp;
 using swarmform::testing::temp_dir;
@@ -31,15 +33,6 @@ namespace {
 
 Pattern bundled(const std::string& name) {
   return load_pattern_file(swarmform::testing::source_path("patterns/" + name + ".txt"), Layout::moore()).pattern;
-}
-
-SensedNeighbour neighbour(Vec2 offset, bool acting = false) {
-  SensedNeighbour n;
-  n.offset = offset;
-  n.distance = norm(offset);
-  n.sector = sector_of(offset);
-  n.acting = acting;
-  return n;
 }
 
 bool near(Vec2 a, Vec2 b, double tol = 1e-12) { return std::abs(a.x - b.x) <= tol && std::abs(a.y - b.y) <= tol; }
