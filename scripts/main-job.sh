@@ -27,7 +27,7 @@ done
 echo "== swarmform verify $pattern (every preset)"
 for v in $presets; do
   "$bin" verify "$pattern" $(rule_args "$v") --threads "$threads" --unique-seconds 30 | tee "$out/verify-$v.txt" || true
-  "$bin" verify "$pattern" $(rule_args "$v") --threads "$threads" --unique-seconds 30 --format json > "$out/verify-$v.json" || true
+  "$bin" verify "$pattern" $(rule_args "$v") --threads "$threads" --unique-seconds 30 -q --format json > "$out/verify-$v.json" || true
 done
 
 echo "== swarmform unique $pattern (every preset)"
@@ -49,7 +49,7 @@ echo "== swarmform grid $pattern (every preset, 100 trials each)"
 for v in $presets; do
   rm -rf "$out/grid-$v"
   "$bin" grid "$pattern" $(rule_args "$v") --trials 100 --seed 1 --threads "$threads" \
-      --max-steps 1000000 --quiet --out "$out/grid-$v" | tee "$out/grid-$v.txt"
+      --max-steps 1000000 --quiet --out "$out/grid-$v" | tee "$out/grid-$v.txt" || true
 done
 
 echo "== swarmform sim $pattern (every preset, 50 trials each)"
@@ -57,7 +57,7 @@ rm -rf "$out/sim"
 for v in $presets; do
   rm -rf "$out/sim-$v"
   "$bin" sim "$pattern" $(rule_args "$v") --trials 50 --seed 1 --threads "$threads" --trace --quiet \
-      --out "$out/sim-$v" | tee "$out/sim-$v.txt"
+      --out "$out/sim-$v" | tee "$out/sim-$v.txt" || true
 done
 
 echo "== swarmform report $pattern (every preset side by side)"
