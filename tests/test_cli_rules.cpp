@@ -118,7 +118,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"single", ";c\n..#\n", "rules {}", "{}:2:3: the pattern has a single robot"},
         BadInput{"disconnected", "##..#\n", "rules {}", "{}:1:5: the pattern is not connected under layout moore"},
         BadInput{"toolarge", many_robots(), "rules {}", "more than 1024 robots; the limit is 1024 robots"},
-        BadInput{"variant", "##\n", "rules {} --variant alt9", "--variant: alt9 not in {baseline,alt1,alt2,alt3,alt4}"},
+        BadInput{"variant", "##\n", "rules {} --variant alt9", "--variant: alt9 not in {baseline,alt1,alt2,alt3,alt4,alt4c}"},
         BadInput{"layout", "##\n", "rules {} --layout hex", "unknown layout 'hex'"},
         BadInput{"exempt", "##\n", "rules {} --variant alt3 --exempt 999", "state id 999 does not exist"},
         BadInput{"exemptsyntax", "##\n", "rules {} --exempt 1,x", "'x' is not a state id"},
