@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <random>
+#include <set>
+
 #include "core/pattern_file.hpp"
 #include "support/input_error.hpp"
 
@@ -15,6 +18,24 @@ std::string error_of(const std::string& text, const Layout& layout = Layout::moo
     return e.what();
   }
   return "no error";
+}
+
+// The obviously correct connectivity check: grow the set reached from cells()[0] by trying
+// every pair of robots, until nothing is added; the first robot not reached, or -1.
+int first_unconnected_by_pairs(const Pattern& p, const Layout& layout) {
+  const auto& cells = p.cells();
+  if (cells.empty()) return -1;
+  std::vector<bool> reached(cells.size(), false);
+  reached[0] = true;
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (std::size_t i = 0; i < cells.size(); ++i)
+      for (std::size_t j = 0; j < cells.size(); ++j)
+        if (reached[i] && !reached[j] && layout.linked(cells[i], cells[j])) reached[j] = grew = true;
+  }
+  for (std::size_t j = 0; j < cells.size(); ++j)
+    if (!reached[j]) return static_cast<int>(j);
+  return -1;
 }
 
 }  // namespace
@@ -86,4 +107,40 @@ TEST(PatternFile, MissingFile) {
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(), "/nonexistent/x.txt: pattern file not found");
   }
+}
+
+TEST(PatternFile, ConnectivityAgreesWithPairwiseSearch) {
+  const Layout layouts[] = {Layout::moore(), Layout::von_neumann(), Layout::moore(2),
+                            Layout::parse("offsets:1,0;0,2;-1,1")};  // one that is not symmetric
+  std::mt19937 rng(16);
+  int connected = 0, unconnected = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    std::set<Cell> cells;
+    if (trial % 4 == 3) {
+      // Every fourth: a long diagonal, maybe with a gap, whose box is large against its robots
+      // (the check then searches the sorted cells instead of indexing the box).
+      const int length = 80 + trial % 40;
+      for (int i = 0; i < length; ++i) cells.insert({i, (trial % 8 == 3 ? 2 : 1) * i});
+      if (rng() % 2) cells.erase(Cell{length / 2, (trial % 8 == 3 ? 2 : 1) * (length / 2)});
+    } else {
+      const int side = 2 + trial % 9;
+      std::uniform_int_distribution<int> coord(0, side - 1);
+      const int robots = 2 + static_cast<int>(rng() % static_cast<unsigned>(side * side - 1));
+      while (static_cast<int>(cells.size()) < robots) cells.insert({coord(rng), coord(rng)});
+    }
+    const Pattern p(std::vector<Cell>(cells.begin(), cells.end()));
+    for (const auto& layout : layouts) {
+      const int expected = first_unconnected_by_pairs(p, layout);
+      ASSERT_EQ(p.first_unconnected(layout), expected) << layout.name() << "\n" << p.ascii();
+      ++(expected < 0 ? connected : unconnected);
+    }
+  }
+  EXPECT_GT(connected, 100);  // both answers are exercised
+  EXPECT_GT(unconnected, 100);
+}
+
+TEST(PatternFile, AsciiDrawsNorthRowFirst) {
+  const auto file = parse_pattern_text("; a comment\n.#.\n##\n..#\n", "p.txt");
+  EXPECT_EQ(file.pattern.ascii(), ".#.\n##.\n..#\n");
+  EXPECT_EQ(Pattern().ascii(), "");
 }

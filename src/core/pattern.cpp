@@ -1,6 +1,7 @@
 #include "core/pattern.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <unordered_set>
@@ -44,19 +45,41 @@ std::vector<State> Pattern::desired_states(const Layout& layout) const {
 
 int Pattern::first_unconnected(const Layout& layout) const {
   if (cells_.empty()) return -1;
-  std::vector<bool> seen(cells_.size(), false);
+  // A depth-first search from cells()[0]. Robots at a and b are linked when b - a or a - b
+  // is an offset of the layout, so the robots linked to a are at a + o and a - o, each looked
+  // up: O(n k) for n robots and k offsets. The cells are normalised, so all lie in the
+  // width x height box: a dense index of the box when it is small against n, else a binary
+  // search of the sorted cells (O(n k log n)).
+  const std::size_t n = cells_.size();
+  const std::size_t w = static_cast<std::size_t>(width_), h = static_cast<std::size_t>(height_);
+  const bool dense = w * h <= 16 * n + 4096;  // width and height are at most 2^31 each: no overflow
+  std::vector<std::int32_t> box(dense ? w * h : 0, -1);
+  if (dense)
+    for (std::size_t i = 0; i < n; ++i)
+      box[static_cast<std::size_t>(cells_[i].y) * w + static_cast<std::size_t>(cells_[i].x)] = static_cast<std::int32_t>(i);
+  const auto index_of = [&](long long x, long long y) -> std::ptrdiff_t {
+    if (x < 0 || y < 0 || x >= width_ || y >= height_) return -1;
+    if (dense) return box[static_cast<std::size_t>(y) * w + static_cast<std::size_t>(x)];
+    const Cell c{static_cast<int>(x), static_cast<int>(y)};
+    const auto it = std::lower_bound(cells_.begin(), cells_.end(), c);
+    return it != cells_.end() && *it == c ? it - cells_.begin() : -1;
+  };
+  std::vector<char> seen(n, 0);
   std::vector<std::size_t> stack{0};
-  seen[0] = true;
+  seen[0] = 1;
   while (!stack.empty()) {
-    const auto i = stack.back();
+    const Cell a = cells_[stack.back()];
     stack.pop_back();
-    for (std::size_t j = 0; j < cells_.size(); ++j)
-      if (!seen[j] && layout.linked(cells_[i], cells_[j])) {
-        seen[j] = true;
-        stack.push_back(j);
+    for (const Offset o : layout.offsets())
+      for (const int sign : {1, -1}) {
+        const auto j = index_of(static_cast<long long>(a.x) + sign * o.x, static_cast<long long>(a.y) + sign * o.y);
+        if (j >= 0 && !seen[static_cast<std::size_t>(j)]) {
+          seen[static_cast<std::size_t>(j)] = 1;
+          stack.push_back(static_cast<std::size_t>(j));
+        }
       }
   }
-  for (std::size_t j = 0; j < cells_.size(); ++j)
+  for (std::size_t j = 0; j < n; ++j)
     if (!seen[j]) return static_cast<int>(j);
   return -1;
 }
@@ -64,13 +87,12 @@ int Pattern::first_unconnected(const Layout& layout) const {
 bool Pattern::is_connected(const Layout& layout) const { return first_unconnected(layout) < 0; }
 
 std::string Pattern::ascii() const {
-  std::string out;
-  for (int y = height_ - 1; y >= 0; --y) {
-    std::string row(static_cast<std::size_t>(width_), '.');
-    for (auto c : cells_)
-      if (c.y == y) row[static_cast<std::size_t>(c.x)] = '#';
-    out += row + '\n';
-  }
+  // Rows of width '.' and a newline, North row (y = height - 1) first; then each robot's '#'.
+  const auto row_length = static_cast<std::size_t>(width_) + 1;
+  std::string out(row_length * static_cast<std::size_t>(height_), '.');
+  for (std::size_t r = 1; r <= static_cast<std::size_t>(height_); ++r) out[r * row_length - 1] = '\n';
+  for (auto c : cells_)
+    out[static_cast<std::size_t>(height_ - 1 - c.y) * row_length + static_cast<std::size_t>(c.x)] = '#';
   return out;
 }
 
