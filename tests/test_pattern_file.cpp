@@ -117,8 +117,7 @@ TEST(PatternFile, ConnectivityAgreesWithPairwiseSearch) {
   for (int trial = 0; trial < 400; ++trial) {
     std::set<Cell> cells;
     if (trial % 4 == 3) {
-      // Every fourth: a long diagonal, maybe with a gap, whose box is large against its robots
-      // (the check then searches the sorted cells instead of indexing the box).
+      // Every fourth: a long diagonal, maybe with a gap.
       const int length = 80 + trial % 40;
       for (int i = 0; i < length; ++i) cells.insert({i, (trial % 8 == 3 ? 2 : 1) * i});
       if (rng() % 2) cells.erase(Cell{length / 2, (trial % 8 == 3 ? 2 : 1) * (length / 2)});

@@ -47,22 +47,23 @@ int Pattern::first_unconnected(const Layout& layout) const {
   if (cells_.empty()) return -1;
   // A depth-first search from cells()[0]. Robots at a and b are linked when b - a or a - b
   // is an offset of the layout, so the robots linked to a are at a + o and a - o, each looked
-  // up: O(n k) for n robots and k offsets. The cells are normalised, so all lie in the
-  // width x height box: a dense index of the box when it is small against n, else a binary
-  // search of the sorted cells (O(n k log n)).
+  // up in a hash table of the cells (open addressing, at most half full): O(n k) for n robots
+  // and k offsets.
   const std::size_t n = cells_.size();
-  const std::size_t w = static_cast<std::size_t>(width_), h = static_cast<std::size_t>(height_);
-  const bool dense = w * h <= 16 * n + 4096;  // width and height are at most 2^31 each: no overflow
-  std::vector<std::int32_t> box(dense ? w * h : 0, -1);
-  if (dense)
-    for (std::size_t i = 0; i < n; ++i)
-      box[static_cast<std::size_t>(cells_[i].y) * w + static_cast<std::size_t>(cells_[i].x)] = static_cast<std::int32_t>(i);
-  const auto index_of = [&](long long x, long long y) -> std::ptrdiff_t {
-    if (x < 0 || y < 0 || x >= width_ || y >= height_) return -1;
-    if (dense) return box[static_cast<std::size_t>(y) * w + static_cast<std::size_t>(x)];
+  std::size_t slots = 4;
+  while (slots < 2 * n) slots *= 2;
+  std::vector<std::int32_t> table(slots, -1);
+  const CellHash hash;
+  for (std::size_t i = 0; i < n; ++i) {
+    std::size_t k = hash(cells_[i]) & (slots - 1);
+    while (table[k] >= 0) k = (k + 1) & (slots - 1);
+    table[k] = static_cast<std::int32_t>(i);
+  }
+  const auto index_of = [&](long long x, long long y) -> std::int32_t {
+    if (x < 0 || y < 0 || x >= width_ || y >= height_) return -1;  // normalised: all in the box
     const Cell c{static_cast<int>(x), static_cast<int>(y)};
-    const auto it = std::lower_bound(cells_.begin(), cells_.end(), c);
-    return it != cells_.end() && *it == c ? it - cells_.begin() : -1;
+    for (std::size_t k = hash(c) & (slots - 1);; k = (k + 1) & (slots - 1))
+      if (table[k] < 0 || cells_[static_cast<std::size_t>(table[k])] == c) return table[k];
   };
   std::vector<char> seen(n, 0);
   std::vector<std::size_t> stack{0};
