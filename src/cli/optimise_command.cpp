@@ -10,17 +10,21 @@
 #include "cli/command.hpp"
 #include "cli/option_checks.hpp"
 #include "cli/rule_options.hpp"
+#include "core/core_json.hpp"
 #include "core/local_state.hpp"
 #include "optimise/evolution.hpp"
 #include "optimise/exact_objective.hpp"
 #include "optimise/grid_objective.hpp"
+#include "optimise/grid_search.hpp"
 #include "optimise/optimiser.hpp"
 #include "optimise/pagerank_objective.hpp"
 #include "rules/policy.hpp"
 #include "rules/rules_json.hpp"
 #include "support/input_error.hpp"
 #include "support/limit_error.hpp"
+#include "support/shard.hpp"
 #include "support/text_file.hpp"
+#include "support/work_pool.hpp"
 
 namespace swarmform::cli {
 
@@ -65,6 +69,10 @@ struct OptimiseArgs {
   std::size_t trials = 200;
   std::uint64_t max_steps = 1'000'000;
   bool no_exact = false;
+  // grid beyond one machine (docs/cluster.md): the step directory of shards.
+  std::string shard;
+  std::string run_dir;
+  double wait = 0;
 };
 
 std::string number(double v) { return std::isfinite(v) ? fmt::format("{:.2f}", v) : "infinite"; }
@@ -262,6 +270,13 @@ void report(const OptimiseArgs& args, CommandContext& context, const Layout& lay
 }
 
 void run_optimise(const OptimiseArgs& args, CommandContext& context) {
+  if (args.objective != "grid" && (!args.shard.empty() || !args.run_dir.empty()))
+    throw InputError("optimise: --shard and --run-dir are for --objective grid only (docs/cluster.md)");
+  if (!args.shard.empty() && args.run_dir.empty())
+    throw InputError("optimise: --shard needs --run-dir DIR (the step directory every shard shares; docs/cluster.md)");
+  if (args.objective != "grid" && support::rank_count() > 1)
+    throw InputError(fmt::format("optimise: under mpirun only --objective grid spreads over the ranks (not {})",
+                                 args.objective));
   const Layout layout = args.rules.build_layout();
   const auto pattern = load_pattern(args.pattern, layout);
   const RuleSet rules = args.rules.build_rules(pattern.pattern);
@@ -328,11 +343,6 @@ void run_optimise(const OptimiseArgs& args, CommandContext& context) {
           "grid Monte Carlo mean moves to form over {} fixed trials (seed {}, common random numbers), minimised by "
           "the evolutionary search on the fitness 1 / mean",
           args.trials, args.seed);
-      fitness = [&](const std::vector<double>& p) {
-        const Policy pol = pl.policy(start_policy, p);
-        const auto e = grid->evaluate(&pol);
-        return e.mean > 0 ? 1.0 / e.mean : 1.0;
-      };
     }
     auto progress = [&](const optimise::GenerationRecord& r) {
       const double shown_best = args.objective == "grid" ? 1.0 / r.best : r.best;
@@ -343,9 +353,51 @@ void run_optimise(const OptimiseArgs& args, CommandContext& context) {
                    r.generation, args.objective == "grid" ? "mean moves" : "fitness", shown_best, r.mean, r.stddev,
                    r.seconds);
     };
-    const auto result = optimise::evolve(pl, from, args.min_probability, mutable_blocks, fitness, eo, progress);
-    write_log("generation,best,mean_fitness,sd_fitness,seconds");
+    std::optional<optimise::GridStepDirectory> steps;
+    if (grid && !args.run_dir.empty() && support::is_root()) {
+      optimise::GridStepOptions so;
+      so.dir = args.run_dir;
+      if (!args.shard.empty()) so.shard = support::parse_shard(args.shard);
+      so.wait_seconds = args.wait;
+      so.quiet = args.quiet;
+      // What the search's result depends on (not the exact measure's --start, not --threads).
+      so.configuration = {{"pattern", core::pattern_json(pattern.pattern)},
+                          {"rules", rules::rules_config_json(rules)},
+                          {"from", rules::policy_json(start_policy)},
+                          {"min_probability", args.min_probability},
+                          {"population", args.population},
+                          {"generations", args.generations},
+                          {"trials", args.trials},
+                          {"seed", args.seed},
+                          {"max_steps", args.max_steps}};
+      steps.emplace(so);
+    }
+    const bool root = support::is_root();
+    const auto result =
+        grid ? optimise::evolve_generations(
+                   pl, from, args.min_probability, mutable_blocks,
+                   optimise::grid_generation_fitness(
+                       *grid, [&](const std::vector<double>& p) { return pl.policy(start_policy, p); }, args.threads,
+                       steps ? &*steps : nullptr),
+                   eo, root ? std::function<void(const optimise::GenerationRecord&)>(progress) : nullptr)
+             : optimise::evolve(pl, from, args.min_probability, mutable_blocks, fitness, eo, progress);
+    if (!result.finished) {
+      // A shard's share is written and the generation waits for others (docs/cluster.md).
+      write_log("generation,best,mean_fitness,sd_fitness,seconds");
+      context.exit_code = 0;
+      return;
+    }
     const Policy best = pl.policy(start_policy, result.probabilities);
+    if (grid && !root) {
+      // An MPI worker rank: its part of the final measurements, then the root reports.
+      optimise::evaluate_over_ranks(*grid, {&start_policy, &best}, args.threads);
+      optimise::GridObjectiveOptions vo = grid->options();
+      vo.seed = args.seed + 1;
+      optimise::evaluate_over_ranks(optimise::GridObjective(rules, pattern.pattern, vo), {&start_policy, &best},
+                                    args.threads);
+      return;
+    }
+    write_log("generation,best,mean_fitness,sd_fitness,seconds");
     write_policy(best);
     o.iterations = static_cast<std::size_t>(args.generations);
     o.stop = "generation limit";
@@ -376,14 +428,17 @@ void run_optimise(const OptimiseArgs& args, CommandContext& context) {
     } else {
       // Measured again on fresh trials (seed + 1), so the estimate is not the one the search
       // was selected on.
-      const auto before = grid->evaluate(&start_policy);
-      const auto after = grid->evaluate(&best);
+      const auto searched = optimise::evaluate_over_ranks(*grid, {&start_policy, &best}, args.threads);
+      const auto& before = searched[0];
+      const auto& after = searched[1];
       o.before = before.mean;
       o.after = after.mean;
       optimise::GridObjectiveOptions vo = grid->options();
       vo.seed = args.seed + 1;
-      optimise::GridObjective check(rules, pattern.pattern, vo);
-      const auto cb = check.evaluate(&start_policy), ca = check.evaluate(&best);
+      const auto fresh = optimise::evaluate_over_ranks(optimise::GridObjective(rules, pattern.pattern, vo),
+                                                       {&start_policy, &best}, args.threads);
+      const auto& cb = fresh[0];
+      const auto& ca = fresh[1];
       auto est = [](const optimise::GridEstimate& e) {
         return json{{"mean", e.mean}, {"standard_error", e.standard_error}, {"trials", e.trials},
                     {"formed", e.formed}, {"capped", e.capped}, {"stuck", e.stuck}};
@@ -507,6 +562,18 @@ void register_optimise_command(CLI::App& app, CommandContext& context) {
       ->capture_default_str();
   cmd->add_option("--max-steps", args->max_steps, "grid: moves after which a trial is capped")
       ->check(whole_number(1))
+      ->capture_default_str();
+  add_shard_option(*cmd, args->shard)
+      ->description(
+          "grid: evaluate only shard I of K of each generation (the (candidate, trial) tasks t with t mod K = I-1) in "
+          "the step directory --run-dir that the K shards share; the result is one process's (docs/cluster.md)");
+  cmd->add_option("--run-dir", args->run_dir,
+                  "grid: the step directory of a sharded (or resumable) search: every generation's evaluations, by "
+                  "shard (docs/cluster.md)");
+  cmd->add_option("--wait", args->wait,
+                  "grid, with --shard: seconds to wait for the other shards' shares of a generation before stopping "
+                  "(0: stop at once, run again later)")
+      ->check(finite_at_least(0))
       ->capture_default_str();
   cmd->add_flag("--no-exact", args->no_exact,
                 "pagerank, grid: do not measure the exact expected moves of the policies (the chain of global)");

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
 
 #include "support/parallel.hpp"
 #include "support/seeds.hpp"
@@ -71,6 +72,23 @@ EvolutionResult evolve(const PolicyLayout& layout, const std::vector<double>& st
                        const std::vector<std::uint8_t>& mutable_blocks,
                        const std::function<double(const std::vector<double>&)>& fitness,
                        const EvolutionOptions& options, const std::function<void(const GenerationRecord&)>& progress) {
+  // The candidates of a generation on the threads, each on its own (the result does not
+  // depend on how many).
+  const GenerationFitness batch = [&](int, const std::vector<std::vector<double>>& candidates) {
+    std::vector<double> f(candidates.size());
+    support::for_each_chunk(candidates.size(), 1, options.threads, [&](std::size_t, std::size_t b, std::size_t e) {
+      for (std::size_t i = b; i < e; ++i) f[i] = fitness(candidates[i]);
+    });
+    return std::optional<std::vector<double>>(std::move(f));
+  };
+  return evolve_generations(layout, start, floor, mutable_blocks, batch, options, progress);
+}
+
+EvolutionResult evolve_generations(const PolicyLayout& layout, const std::vector<double>& start, double floor,
+                                   const std::vector<std::uint8_t>& mutable_blocks, const GenerationFitness& fitness,
+                                   const EvolutionOptions& options,
+                                   const std::function<void(const GenerationRecord&)>& progress) {
+
   using clock = std::chrono::steady_clock;
   Random rng(options.seed);
   std::vector<std::uint32_t> genes;  // the mutable genes
@@ -96,13 +114,26 @@ EvolutionResult evolve(const PolicyLayout& layout, const std::vector<double>& st
     normalise(layout, g);
     return g;
   };
-  auto evaluate = [&](std::vector<Member>& members, std::size_t from) {
-    support::for_each_chunk(members.size() - from, 1, options.threads, [&](std::size_t, std::size_t b, std::size_t e) {
-      for (std::size_t i = b; i < e; ++i)
-        members[from + i].fitness = fitness(probabilities_of_genome(layout, members[from + i].genome, floor));
-    });
-  };
   EvolutionResult result;
+  // The fitness of members[from..] (and first of `first`, when given); false: stopped.
+  auto evaluate = [&](int generation, std::vector<Member>& members, std::size_t from,
+                      const std::vector<double>* first) {
+    std::vector<std::vector<double>> candidates;
+    if (first) candidates.push_back(*first);
+    for (std::size_t i = from; i < members.size(); ++i)
+      candidates.push_back(probabilities_of_genome(layout, members[i].genome, floor));
+    const auto f = fitness(generation, candidates);
+    if (!f) {
+      result.finished = false;
+      result.stopped_at = generation;
+      return false;
+    }
+    if (f->size() != candidates.size()) throw std::logic_error("evolve_generations: a fitness per candidate");
+    std::size_t k = 0;
+    if (first) result.start_fitness = (*f)[k++];
+    for (std::size_t i = from; i < members.size(); ++i) members[i].fitness = (*f)[k++];
+    return true;
+  };
   auto t0 = clock::now();
   auto record = [&](int generation, const std::vector<Member>& pop) {
     GenerationRecord r;
@@ -122,13 +153,13 @@ EvolutionResult evolve(const PolicyLayout& layout, const std::vector<double>& st
     if (progress) progress(r);
   };
 
-  result.start_fitness = fitness(start);
-  // The initial population: mutations of the start (the first member is the start itself).
+  // The initial population: mutations of the start (the first member is the start itself,
+  // evaluated at the start's own probabilities).
   std::vector<Member> pop(population);
   pop[0].genome = start_genome;
   for (std::size_t i = 1; i < population; ++i) pop[i].genome = mutate(start_genome);
+  if (!evaluate(0, pop, 1, &start)) return result;
   pop[0].fitness = result.start_fitness;
-  evaluate(pop, 1);
   record(0, pop);
 
   for (int gen = 1; gen <= options.generations; ++gen) {
@@ -146,7 +177,7 @@ EvolutionResult evolve(const PolicyLayout& layout, const std::vector<double>& st
       next.push_back(std::move(child));
     }
     for (std::size_t i = 0; i < n_mutants; ++i) next.push_back({mutate(pop[rng.below(n_elite)].genome), 0});
-    evaluate(next, n_elite);
+    if (!evaluate(gen, next, n_elite, nullptr)) return result;
     pop = std::move(next);
     record(gen, pop);
   }

@@ -10,6 +10,7 @@
 // the result does not depend on how many.
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,7 +37,17 @@ struct EvolutionResult {
   std::vector<double> probabilities;  // flat, of the best genome ever
   double start_fitness = 0, best_fitness = 0;
   std::vector<GenerationRecord> log;
+  // False when the generation fitness stopped the search (evolve_generations): then `log`
+  // holds the generations done and `stopped_at` the one whose fitness is not known yet.
+  bool finished = true;
+  int stopped_at = -1;
 };
+
+// The fitness of one generation's candidates (flat probabilities), in order, all at once (so
+// that an objective can spread them over threads, ranks or shards: docs/cluster.md); nullopt
+// stops the search before that generation. Generation 0's first candidate is the start.
+using GenerationFitness = std::function<std::optional<std::vector<double>>(
+    int generation, const std::vector<std::vector<double>>& candidates)>;
 
 // The genome of flat probabilities and back (floor f).
 std::vector<double> genome_of(const PolicyLayout& layout, const std::vector<double>& probabilities, double floor);
@@ -49,5 +60,12 @@ EvolutionResult evolve(const PolicyLayout& layout, const std::vector<double>& st
                        const std::vector<std::uint8_t>& mutable_blocks,
                        const std::function<double(const std::vector<double>&)>& fitness,
                        const EvolutionOptions& options, const std::function<void(const GenerationRecord&)>& progress);
+
+// The same search with the fitness of each generation taken at once: with the same fitness
+// values, the same candidates and the same result as evolve (options.threads is not used).
+EvolutionResult evolve_generations(const PolicyLayout& layout, const std::vector<double>& start, double floor,
+                                   const std::vector<std::uint8_t>& mutable_blocks, const GenerationFitness& fitness,
+                                   const EvolutionOptions& options,
+                                   const std::function<void(const GenerationRecord&)>& progress);
 
 }  // namespace swarmform::optimise

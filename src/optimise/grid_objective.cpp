@@ -29,6 +29,19 @@ GridEstimate estimate_of(const std::vector<double>& moves) {
   return e;
 }
 
+GridEstimate estimate_of_trials(const std::vector<GridTrialMoves>& trials) {
+  std::vector<double> moves;
+  moves.reserve(trials.size());
+  for (const auto& t : trials) moves.push_back(static_cast<double>(t.steps));
+  GridEstimate e = estimate_of(moves);
+  for (const auto& t : trials) {
+    e.formed += t.outcome == static_cast<int>(GridOutcome::formed);
+    e.capped += t.outcome == static_cast<int>(GridOutcome::capped);
+    e.stuck += t.outcome == static_cast<int>(GridOutcome::stuck);
+  }
+  return e;
+}
+
 GridObjective::GridObjective(const rules::RuleSet& rules, const core::Pattern& pattern,
                              const GridObjectiveOptions& options)
     : rules_(rules), pattern_(pattern), options_(options) {
@@ -41,28 +54,23 @@ GridObjective::GridObjective(const rules::RuleSet& rules, const core::Pattern& p
   }
 }
 
+GridTrialMoves GridObjective::trial(const rules::Policy* policy, std::size_t i) const {
+  sim::grid::GridTrialOptions o;
+  o.max_steps = options_.max_steps;
+  o.policy = policy;
+  if (rules_.no_north()) o.headings = sim::robot_headings(starts_[i].size(), seeds_[i]);
+  const auto r = sim::grid::run_grid_trial(rules_, pattern_, starts_[i], seeds_[i], o);
+  return {r.steps, static_cast<int>(r.outcome)};
+}
+
 std::vector<double> GridObjective::trial_moves(const rules::Policy* policy, GridEstimate* estimate) const {
-  std::vector<double> moves(seeds_.size());
-  std::vector<GridOutcome> outcome(seeds_.size());
+  std::vector<GridTrialMoves> trials(seeds_.size());
   support::for_each_chunk(seeds_.size(), 1, options_.threads, [&](std::size_t, std::size_t b, std::size_t e) {
-    for (std::size_t i = b; i < e; ++i) {
-      sim::grid::GridTrialOptions o;
-      o.max_steps = options_.max_steps;
-      o.policy = policy;
-      if (rules_.no_north()) o.headings = sim::robot_headings(starts_[i].size(), seeds_[i]);
-      const auto r = sim::grid::run_grid_trial(rules_, pattern_, starts_[i], seeds_[i], o);
-      moves[i] = static_cast<double>(r.steps);
-      outcome[i] = r.outcome;
-    }
+    for (std::size_t i = b; i < e; ++i) trials[i] = trial(policy, i);
   });
-  if (estimate) {
-    *estimate = estimate_of(moves);
-    for (auto o : outcome) {
-      estimate->formed += o == GridOutcome::formed;
-      estimate->capped += o == GridOutcome::capped;
-      estimate->stuck += o == GridOutcome::stuck;
-    }
-  }
+  if (estimate) *estimate = estimate_of_trials(trials);
+  std::vector<double> moves;
+  for (const auto& t : trials) moves.push_back(static_cast<double>(t.steps));
   return moves;
 }
 

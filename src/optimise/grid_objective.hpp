@@ -25,6 +25,14 @@ struct GridEstimate {
 // Mean and standard error of a sample (the standard error with the n - 1 sample variance).
 GridEstimate estimate_of(const std::vector<double>& moves);
 
+// One trial's moves and how it ended (sim::grid::GridOutcome as a number).
+struct GridTrialMoves {
+  std::uint64_t steps = 0;
+  int outcome = 0;
+};
+// The estimate of trials in trial order (their moves, and the formed, capped, stuck counts).
+GridEstimate estimate_of_trials(const std::vector<GridTrialMoves>& trials);
+
 struct GridObjectiveOptions {
   std::size_t trials = 200;
   std::uint64_t seed = 1;
@@ -39,6 +47,8 @@ class GridObjective {
   // The moves of every trial under `policy` (null: uniform), in trial order.
   std::vector<double> trial_moves(const rules::Policy* policy, GridEstimate* estimate = nullptr) const;
   GridEstimate evaluate(const rules::Policy* policy) const;
+  // Trial i alone (0 <= i < options().trials), on the calling thread.
+  GridTrialMoves trial(const rules::Policy* policy, std::size_t i) const;
 
  private:
   const rules::RuleSet& rules_;

@@ -340,4 +340,20 @@ TaskLoad run_tasks(const std::vector<std::size_t>& pending, const TaskPool& pool
   return run_local(pending, pool);
 }
 
+void share_from_root(std::string& text) {
+#ifdef SWARMFORM_MPI
+  if (g_mpi && g_ranks > 1) {
+    std::uint64_t size = text.size();
+    MPI_Bcast(&size, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD);
+    text.resize(static_cast<std::size_t>(size));
+    // In pieces below INT_MAX bytes (MPI counts are int).
+    constexpr std::size_t piece = std::size_t{1} << 30;
+    for (std::size_t at = 0; at < text.size(); at += piece)
+      MPI_Bcast(text.data() + at, static_cast<int>(std::min(piece, text.size() - at)), MPI_BYTE, 0, MPI_COMM_WORLD);
+  }
+#else
+  (void)text;
+#endif
+}
+
 }  // namespace swarmform::support

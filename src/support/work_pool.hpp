@@ -50,4 +50,9 @@ struct TaskLoad {
 // when the root has no more work. The load is filled in on the root.
 TaskLoad run_tasks(const std::vector<std::size_t>& pending, const TaskPool& pool);
 
+// Every rank calls it (collectively): afterwards `text` on every rank is the root's. For
+// searches whose next step depends on the results (the generations of optimise --objective
+// grid, docs/cluster.md): every rank then takes the same next step. A no-op outside an MPI job.
+void share_from_root(std::string& text);
+
 }  // namespace swarmform::support
