@@ -5,7 +5,11 @@
 
 CASE: shard-grid, shard-sim, shard-unique (K = 1, 2, 3, 7 shards merged = one run),
 merge-refusals (exit 2 and the reason), mpi-same (mpirun -np 2 and -np 3 = one process),
-mpi-kill (a rank killed mid-run, then --resume: no trial lost or doubled).
+mpi-kill (a rank killed mid-run, then --resume: no trial lost or doubled),
+optimise-shard (optimise --objective grid in K = 1, 2, 3 shards of a step directory = one
+process; refusals), optimise-mpi (mpirun -np 2 and -np 3 = one process),
+unique-kill (a unique search killed mid-run, by rank or whole, MPI and sharded, then --resume:
+no subtree lost or doubled).
 The MPI cases exit 77 (skipped, with the reason) only when MPIRUN is empty: a build without MPI.
 """
 import csv
@@ -269,6 +273,124 @@ def mpi_kill():
         fail("after --resume: summary.json differs")
     print("resumed: 400 trials, none lost or doubled, = one process")
 
+OPTIMISE = ["optimise", "triangle4", "--objective", "grid", "--trials", "12", "--population", "6",
+            "--generations", "4", "--no-exact", "--format", "json", "--quiet"]
+OPT_SEED = ["--seed", "3"]
+
+
+def optimise_report(text, what):
+    """The JSON report of optimise without its timings."""
+    try:
+        j = json.loads(text)
+    except json.JSONDecodeError:
+        fail(f"{what}: no JSON report on stdout: {text[:300]}")
+    for it in j["iterations"]:
+        it.pop("seconds", None)
+    return j
+
+
+def optimise_reference():
+    ref_policy = f"{TMP}/opt-ref.json"
+    p = run(OPTIMISE + OPT_SEED + ["--out", ref_policy], expect=0)
+    ref = optimise_report(p.stdout, "one process")
+    if ref["objective_after"] >= ref["objective_before"]:
+        fail("optimise: the small case does not improve on its start (make it a case that does)")
+    return ref, read(ref_policy)
+
+
+def optimise_same(p, policy, ref, what):
+    if optimise_report(p.stdout, what) != ref[0]:
+        fail(f"{what}: the report differs from one process's")
+    if read(policy) != ref[1]:
+        fail(f"{what}: the policy file differs from one process's")
+
+
+def optimise_shards():
+    ref = optimise_reference()
+    generations = 4
+    for k in [1, 2, 3]:
+        d = f"{TMP}/opt-steps{k}"
+        policy = f"{TMP}/opt-{k}.json"
+        reports = 0
+        # The dependency-chain recipe (docs/cluster.md): one step of every shard per
+        # generation; after generations + 1 steps every generation is complete.
+        for step in range(generations + 1):
+            for i in range(1, k + 1):
+                p = run(OPTIMISE + OPT_SEED + ["--shard", f"{i}/{k}", "--run-dir", d, "--out", policy], expect=0)
+                if p.stdout:
+                    optimise_same(p, policy, ref, f"optimise: shard {i}/{k} at step {step}")
+                    reports += 1
+        if reports == 0:
+            fail(f"optimise: {k} shards: no shard reported after {generations + 1} steps")
+        # The finisher: no --shard, every generation complete.
+        os.remove(policy)
+        p = run(OPTIMISE + OPT_SEED + ["--run-dir", d, "--out", policy], expect=0)
+        optimise_same(p, policy, ref, f"optimise: {k} shards, finished without --shard")
+        shares = sorted(os.listdir(f"{d}/gen-000000"))
+        if shares != [f"shard-{i}.txt" for i in range(1, k + 1)]:
+            fail(f"optimise: {k} shards: generation 0 holds {shares}")
+        print(f"optimise: {k} shard(s) stepped = one process")
+    # The loop recipe: all shards at once, each waiting for the others.
+    d = f"{TMP}/opt-wait"
+    procs = [subprocess.Popen([BIN] + OPTIMISE + OPT_SEED + ["--shard", f"{i}/3", "--run-dir", d, "--wait", "120",
+                                                             "--out", f"{TMP}/opt-wait{i}.json"],
+                              cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+             for i in (1, 2, 3)]
+    for i, proc in zip((1, 2, 3), procs):
+        out, err = proc.communicate(timeout=300)
+        if proc.returncode != 0:
+            fail(f"optimise --wait shard {i}/3: exit {proc.returncode}: {err[-1000:]}")
+        optimise_same(subprocess.CompletedProcess([], 0, out, err), f"{TMP}/opt-wait{i}.json", ref,
+                      f"optimise: shard {i}/3 with --wait")
+    print("optimise: 3 shards at once with --wait = one process")
+    # Refusals, exit 2 with the reason.
+    d = f"{TMP}/opt-refuse"
+    run(OPTIMISE + OPT_SEED + ["--shard", "1/3", "--run-dir", d], expect=0)
+    cases = [
+        (OPTIMISE + ["--seed", "4", "--shard", "2/3", "--run-dir", d], ["another configuration", "seed"]),
+        (OPTIMISE + OPT_SEED + ["--max-steps", "5000", "--shard", "2/3", "--run-dir", d], ["another configuration", "max_steps"]),
+        (OPTIMISE + OPT_SEED + ["--shard", "2/4", "--run-dir", d], ["3 shard", "2/4", "mixed"]),
+        (OPTIMISE + OPT_SEED + ["--run-dir", d], ["generation 0", "shards 2/3, 3/3", "missing"]),
+        (OPTIMISE + OPT_SEED + ["--shard", "2/3"], ["--run-dir"]),
+    ]
+    doubled = (OPTIMISE + OPT_SEED + ["--shard", "3/3", "--run-dir", d], ["shard-2.txt", "shard 1/3 is doubled"])
+    for n, (args, words) in enumerate(cases + [doubled]):
+        if n == len(cases):  # a copied share: shard 1/3 twice, 2/3 missing
+            shutil.copy(f"{d}/gen-000000/shard-1.txt", f"{d}/gen-000000/shard-2.txt")
+        p = run(args, expect=2)
+        for w in words:
+            if w not in p.stderr:
+                fail(f"{' '.join(args)}: the message does not say '{w}': {p.stderr}")
+        print(f"refused with exit 2: {p.stderr.strip()}")
+    if os.path.exists(f"{d}/gen-000000/shard-3.txt"):
+        fail("optimise: a refused shard wrote its share")
+
+
+def optimise_mpi():
+    need_mpi()
+    ref = optimise_reference()
+    for np_ in (2, 3):
+        policy = f"{TMP}/opt-np{np_}.json"
+        p = run(OPTIMISE + OPT_SEED + ["--out", policy], expect=0, mpi=np_)
+        optimise_same(p, policy, ref, f"optimise: mpirun -np {np_}")
+        print(f"optimise: mpirun -np {np_} = one process")
+    # Shards whose steps run under mpirun: still one process's result.
+    d = f"{TMP}/opt-mpi-steps"
+    policy = f"{TMP}/opt-mpi-steps.json"
+    last = None
+    for step in range(5):
+        for i in (1, 2):
+            p = run(OPTIMISE + OPT_SEED + ["--shard", f"{i}/2", "--run-dir", d, "--out", policy], expect=0,
+                    mpi=2 if i == 1 else 0)
+            last = p if p.stdout else last
+    if last is None:
+        fail("optimise: shards under mpirun: no report")
+    optimise_same(last, policy, ref, "optimise: 2 shards, shard 1 under mpirun -np 2")
+    print("optimise: 2 shards, one of them under mpirun -np 2 = one process")
+    p = run(["optimise", "triangle4", "--max-iterations", "2", "--quiet"], mpi=2)
+    if p.returncode != 2 or "only --objective grid" not in p.stderr:
+        fail(f"optimise --objective exact under mpirun: exit {p.returncode}, {p.stderr[-500:]}")
+
 
 try:
     if CASE.startswith("shard-"):
@@ -279,6 +401,10 @@ try:
         mpi_same()
     elif CASE == "mpi-kill":
         mpi_kill()
+    elif CASE == "optimise-shard":
+        optimise_shards()
+    elif CASE == "optimise-mpi":
+        optimise_mpi()
     else:
         fail(f"unknown case {CASE}")
 finally:

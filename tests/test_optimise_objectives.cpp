@@ -11,7 +11,9 @@
 #include "cli_runner.hpp"
 #include "core/pattern.hpp"
 #include "optimise/exact_objective.hpp"
+#include "optimise/evolution.hpp"
 #include "optimise/grid_objective.hpp"
+#include "optimise/grid_search.hpp"
 #include "rules/policy.hpp"
 #include "rules/rule_set.hpp"
 
@@ -51,6 +53,58 @@ TEST(GridObjective, StandardErrorOfAKnownSample) {
   EXPECT_DOUBLE_EQ(e.mean, 2.5);
   EXPECT_NEAR(e.standard_error, std::sqrt(5.0 / 3 / 4), 1e-15);
   EXPECT_EQ(estimate_of({7}).standard_error, 0.0);
+}
+
+// The generation-at-once search (every (candidate, trial) a task, docs/cluster.md) against
+// the plain one: one candidate at a time, each evaluated on its own; also through a step
+// directory of 3 shards stepped one share at a time.
+TEST(GridSearch, GenerationsAtOnceAndInShardsEqualOneCandidateAtATime) {
+  const Pattern p = triangle4();
+  const RuleSet rules = rules_for(p, "baseline");
+  GridObjectiveOptions go;
+  go.trials = 10;
+  go.seed = 5;
+  go.threads = 2;
+  const GridObjective grid(rules, p, go);
+  const Policy base = Policy::uniform(rules);
+  const PolicyLayout pl = PolicyLayout::of(base);
+  const std::vector<std::uint8_t> all(pl.states.size(), 1);
+  EvolutionOptions eo;
+  eo.population = 5;
+  eo.generations = 3;
+  eo.seed = 9;
+  auto policy_of = [&](const std::vector<double>& x) { return pl.policy(base, x); };
+  const auto plain = evolve(pl, pl.flatten(base), 1e-3, all, [&](const std::vector<double>& x) {
+    const Policy pol = policy_of(x);
+    const auto e = grid.evaluate(&pol);
+    return e.mean > 0 ? 1.0 / e.mean : 1.0;
+  }, eo, {});
+  const auto batched = evolve_generations(pl, pl.flatten(base), 1e-3, all,
+                                          grid_generation_fitness(grid, policy_of, 3, nullptr), eo, {});
+  ASSERT_TRUE(batched.finished);
+  EXPECT_EQ(batched.probabilities, plain.probabilities);
+  EXPECT_EQ(batched.best_fitness, plain.best_fitness);
+  ASSERT_EQ(batched.log.size(), plain.log.size());
+  for (std::size_t g = 0; g < plain.log.size(); ++g) EXPECT_EQ(batched.log[g].mean, plain.log[g].mean);
+
+  const auto dir = temp_dir("grid-search-steps");
+  std::optional<EvolutionResult> stepped;
+  for (int round = 0; round < 8 && !stepped; ++round)
+    for (std::size_t i = 1; i <= 3 && !stepped; ++i) {
+      GridStepOptions so;
+      so.dir = dir / "steps";
+      so.shard = swarmform::support::Shard{i, 3};
+      so.configuration = {{"case", "test"}};
+      so.quiet = true;
+      const GridStepDirectory steps(so);
+      auto r = evolve_generations(pl, pl.flatten(base), 1e-3, all, grid_generation_fitness(grid, policy_of, 1, &steps),
+                                  eo, {});
+      if (r.finished) stepped = std::move(r);
+      else EXPECT_GE(r.stopped_at, round);
+    }
+  ASSERT_TRUE(stepped);
+  EXPECT_EQ(stepped->probabilities, plain.probabilities);
+  EXPECT_EQ(stepped->best_fitness, plain.best_fitness);
 }
 
 TEST(GridObjective, CommonRandomNumbersSameTrialsAsGridAndIndependentOfThreads) {
