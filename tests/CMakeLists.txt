@@ -40,7 +40,7 @@ if(SWARMFORM_MPI AND MPI_CXX_FOUND)
 else()
   set(SWARMFORM_MPIRUN "")
 endif()
-foreach(cluster_case shard-grid shard-sim shard-unique merge-refusals mpi-same mpi-kill optimise-shard optimise-mpi)
+foreach(cluster_case shard-grid shard-sim shard-unique merge-refusals mpi-same mpi-kill unique-kill optimise-shard optimise-mpi)
   add_test(NAME cluster.${cluster_case}
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cluster_test.py $<TARGET_FILE:swarmform>
                    ${cluster_case} "${SWARMFORM_MPIRUN}")

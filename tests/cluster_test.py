@@ -392,6 +392,145 @@ def optimise_mpi():
         fail(f"optimise --objective exact under mpirun: exit {p.returncode}, {p.stderr[-500:]}")
 
 
+UNIQUE_LONG = ["unique", "--all-static", "-n", "10", "--format", "json", "--max-listed", "5", "--quiet"]
+UNIQUE_LONGER = ["unique", "--all-static", "-n", "11", "--format", "json", "--max-listed", "5", "--quiet"]
+
+
+def subtree_lines(d):
+    """task -> line of a unique run directory's subtrees.jsonl; fails on a doubled subtree."""
+    lines = {}
+    for line in read(f"{d}/subtrees.jsonl").splitlines():
+        t = json.loads(line)["task"]
+        if t in lines:
+            fail(f"{d}: subtree {t} is in subtrees.jsonl twice")
+        lines[t] = line
+    return lines
+
+
+def marked_pids(marker):
+    pids = []
+    for pid in os.listdir("/proc"):
+        if not pid.isdigit():
+            continue
+        try:
+            cmdline = read(f"/proc/{pid}/cmdline").split("\0")
+        except OSError:
+            continue
+        if BIN in cmdline[0] and marker in cmdline:
+            pids.append(int(pid))
+    return pids
+
+
+def kill_when(job, d, at_least, kill, what):
+    """Runs `kill` once the run directory d holds at least `at_least` subtrees; waits for the end."""
+    killed = False
+    deadline = time.time() + 120
+    while time.time() < deadline and job.poll() is None:
+        try:
+            done = read(f"{d}/subtrees.jsonl").count("\n")
+        except OSError:
+            done = 0
+        if done >= at_least:
+            killed = kill()
+            if killed:
+                break
+        time.sleep(0.02)
+    job.wait(timeout=120)
+    if not killed:
+        fail(f"{what}: not killed before the search ended (make the search longer)")
+    deadline = time.time() + 30
+    while marked_pids(d) and time.time() < deadline:
+        time.sleep(0.1)
+    if marked_pids(d):
+        fail(f"{what}: processes of the killed run are still running: {marked_pids(d)}")
+
+
+def unique_kill():
+    refs = {}
+
+    def reference_of(search):
+        key = tuple(search)
+        if key not in refs:
+            ref = f"{TMP}/uk-ref{len(refs)}"
+            run(search + ["--out", ref, "--threads", "2"], expect=(0, 1))
+            refs[key] = (ref, json.loads(read(f"{ref}/manifest.json"))["tasks"], subtree_lines(ref))
+        return refs[key]
+
+    def check(search, d, what, expect_tasks=None):
+        ref, tasks, ref_lines = reference_of(search)
+        lines = subtree_lines(d)
+        wanted = expect_tasks if expect_tasks is not None else set(range(tasks))
+        if set(lines) != wanted:
+            fail(f"{what}: subtrees lost ({len(wanted - set(lines))}) or foreign ({len(set(lines) - wanted)})")
+        for t, line in lines.items():
+            if line != ref_lines[t]:
+                fail(f"{what}: subtree {t} differs from the uninterrupted run's")
+
+    cases = []
+    if MPIRUN:
+        def rank1(job, d):
+            def kill():
+                pids = rank_pids(1, d)
+                for pid in pids:
+                    os.kill(pid, signal.SIGKILL)
+                return bool(pids)
+            return kill
+
+        def whole(job, d):
+            def kill():
+                # As when the job's node dies: mpirun and every rank at once.
+                pids = marked_pids(d)
+                os.killpg(job.pid, signal.SIGKILL)
+                for pid in pids:
+                    try:
+                        os.kill(pid, signal.SIGKILL)
+                    except ProcessLookupError:
+                        pass
+                return bool(pids)
+            return kill
+        # The other ranks go on for about a second after one is killed, until mpirun ends the
+        # job: a longer search (-n 11) there, so that it is still unfinished then.
+        cases += [("rank 1 of 3 killed", rank1, 3, UNIQUE_LONGER), ("the whole mpirun killed", whole, 2, UNIQUE_LONG)]
+    else:
+        print("(MPI cases skipped: swarmform was built without MPI)")
+    for n, (what, make_kill, np_, search) in enumerate(cases):
+        _, tasks, _ = reference_of(search)
+        d = f"{TMP}/uk-mpi{n}"
+        cmd = [MPIRUN, "-np", str(np_)] + MPI_FLAGS + [BIN] + search + ["--out", d]
+        job = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                               start_new_session=True)
+        kill_when(job, d, 50, make_kill(job, d), f"unique: {what}")
+        have = read(f"{d}/subtrees.jsonl").count("\n")
+        if have >= tasks:
+            fail(f"unique: {what}: the search finished although it was killed")
+        print(f"unique: {what}; the run directory holds {have} of {tasks} subtrees")
+        run(["unique", "--resume", d, "-q"], expect=(0, 1), mpi=2)
+        check(search, d, f"unique: {what}, resumed on 2 ranks")
+        same_run("unique", reference_of(search)[0], d, f"unique: {what}, resumed")
+        print(f"unique: {what}, resumed: {tasks} subtrees once each, counts and counter-examples = one run")
+    ref, tasks, _ = reference_of(UNIQUE_LONG)
+    # Without MPI: one shard of three killed (SIGKILL) mid-run, refused by merge, resumed, merged.
+    shards = [f"{TMP}/uk-shard{i}" for i in (1, 2, 3)]
+    for i in (1, 3):
+        run(UNIQUE_LONG + ["--shard", f"{i}/3", "--out", shards[i - 1]], expect=(0, 1))
+    d = shards[1]
+    job = subprocess.Popen([BIN] + UNIQUE_LONG + ["--shard", "2/3", "--out", d, "--threads", "2"], cwd=ROOT,
+                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    kill_when(job, d, 100, lambda: (job.send_signal(signal.SIGKILL), True)[1], "unique --shard 2/3")
+    have = read(f"{d}/subtrees.jsonl").count("\n")
+    print(f"unique --shard 2/3 killed; its run directory holds {have} subtrees")
+    p = run(["merge"] + shards + ["--out", f"{TMP}/uk-refused"], expect=2)
+    if "shard 2/3" not in p.stderr or "unfinished" not in p.stderr:
+        fail(f"merge with the killed shard: {p.stderr}")
+    run(["unique", "--resume", d, "-q"], expect=(0, 1))
+    check(UNIQUE_LONG, d, "unique --shard 2/3 killed, resumed", {t for t in range(tasks) if t % 3 == 1})
+    merged = f"{TMP}/uk-merged"
+    run(["merge"] + shards + ["--out", merged, "--quiet"], expect=(0, 1))
+    check(UNIQUE_LONG, merged, "unique: 3 shards, one killed and resumed, merged")
+    same_run("unique", ref, merged, "unique: 3 shards, one killed and resumed, merged")
+    print("unique: a killed shard resumed, merged = one uninterrupted run")
+
+
 try:
     if CASE.startswith("shard-"):
         shard_case(CASE[len("shard-"):])
@@ -401,6 +540,8 @@ try:
         mpi_same()
     elif CASE == "mpi-kill":
         mpi_kill()
+    elif CASE == "unique-kill":
+        unique_kill()
     elif CASE == "optimise-shard":
         optimise_shards()
     elif CASE == "optimise-mpi":
