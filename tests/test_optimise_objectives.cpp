@@ -10,8 +10,8 @@
 
 #include "cli_runner.hpp"
 #include "core/pattern.hpp"
-#include "optimise/exact_objective.hpp"
 #include "optimise/evolution.hpp"
+#include "optimise/exact_objective.hpp"
 #include "optimise/grid_objective.hpp"
 #include "optimise/grid_search.hpp"
 #include "rules/policy.hpp"
