@@ -101,4 +101,13 @@ void BM_Sim1000Robust(benchmark::State& state) {
 }
 BENCHMARK(BM_Sim1000Robust)->Unit(benchmark::kMillisecond);
 
+// The same without the separation forensics' history (what keeping it costs).
+void BM_Sim1000RobustNoHistory(benchmark::State& state) {
+  SimConfig config = sim_profile("robust");
+  config.exempt = "";
+  config.forensics_window = 0;
+  sim1000(state, config);
+}
+BENCHMARK(BM_Sim1000RobustNoHistory)->Unit(benchmark::kMillisecond);
+
 }  // namespace

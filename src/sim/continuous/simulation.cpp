@@ -208,8 +208,7 @@ void Simulation::record_step(double t) {
   Snapshot& s = history_[history_next_];
   s.time = t;
   s.positions = world_.indexed_positions();
-  s.acting.resize(world_.size());
-  for (std::size_t i = 0; i < world_.size(); ++i) s.acting[i] = world_.acting(i) ? 1 : 0;
+  s.acting = world_.acting_flags();
   history_next_ = (history_next_ + 1) % history_.size();
   history_size_ = std::min(history_size_ + 1, history_.size());
 }
@@ -286,11 +285,7 @@ void Simulation::controller_tick(std::uint32_t robot, double t) {
   ++stats_.controller_ticks;
   if (event == ControlEvent::action_started) {
     ++stats_.actions_started;
-    for (std::size_t j = 0; j < world_.size(); ++j)
-      if (j != robot && world_.acting(j)) {
-        ++stats_.actions_concurrent;
-        break;
-      }
+    if (world_.acting_count() > (world_.acting(robot) ? 1u : 0u)) ++stats_.actions_concurrent;
   }
   if (event == ControlEvent::action_completed) ++stats_.actions_completed;
   if (event == ControlEvent::action_interrupted) ++stats_.actions_interrupted;

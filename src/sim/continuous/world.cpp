@@ -54,6 +54,9 @@ double World::decay_of(double tau) const { return tau * one_minus_exp_over_x(k_v
 
 Vec2 World::position_at(std::size_t i, double t) const {
   const Motion& m = motion_[i];
+  // Stepped: between its ticks a robot holds still (its segment has zero velocity and
+  // command, so the exact formula gives p0 plus zeros).
+  if (stepped_) return m.p0;
   const double tau = t - m.t0;
   if (tau == 0) return m.p0;
   return position_with(m, tau, decay_of(tau));
@@ -84,7 +87,7 @@ void World::set_command(std::size_t i, double t, Vec2 v_cmd, bool acting) {
     m.t0 = t;
     m.p0 = p + h * v + (0.5 * h * h) * a;
     m.v0 = m.command = Vec2{};
-    acting_[i] = acting ? 1 : 0;
+    set_acting(i, acting);
     return;
   }
   const Vec2 p = position_at(i, t), v = velocity_at(i, t);
@@ -92,7 +95,7 @@ void World::set_command(std::size_t i, double t, Vec2 v_cmd, bool acting) {
   m.p0 = p;
   m.v0 = v;
   m.command = bounded(v_cmd);
-  acting_[i] = acting ? 1 : 0;
+  set_acting(i, acting);
 }
 
 void World::rebase(double t) {
@@ -100,17 +103,24 @@ void World::rebase(double t) {
   // Most robots have not ticked since the last rebase: their segments start together, so
   // the decay factors are computed once per distinct start (same arithmetic: bit-equal).
   const double tau_indexed = t - index_time_;
-  const double decay_indexed = decay_of(tau_indexed), exp_indexed = std::exp(-k_v_ * tau_indexed);
-  for (std::size_t i = 0; i < motion_.size(); ++i) {
-    Motion& m = motion_[i];
-    const bool shared = m.t0 == index_time_;
-    const double tau = t - m.t0;
-    const Vec2 p = tau == 0 ? m.p0 : position_with(m, tau, shared ? decay_indexed : decay_of(tau));
-    const Vec2 v = m.command + (shared ? exp_indexed : std::exp(-k_v_ * tau)) * (m.v0 - m.command);
-    m.t0 = t;
-    m.p0 = p;
-    m.v0 = v;
-    indexed_[i] = p;
+  if (stepped_) {  // every segment holds still (position_at)
+    for (std::size_t i = 0; i < motion_.size(); ++i) {
+      motion_[i].t0 = t;
+      indexed_[i] = motion_[i].p0;
+    }
+  } else {
+    const double decay_indexed = decay_of(tau_indexed), exp_indexed = std::exp(-k_v_ * tau_indexed);
+    for (std::size_t i = 0; i < motion_.size(); ++i) {
+      Motion& m = motion_[i];
+      const bool shared = m.t0 == index_time_;
+      const double tau = t - m.t0;
+      const Vec2 p = tau == 0 ? m.p0 : position_with(m, tau, shared ? decay_indexed : decay_of(tau));
+      const Vec2 v = m.command + (shared ? exp_indexed : std::exp(-k_v_ * tau)) * (m.v0 - m.command);
+      m.t0 = t;
+      m.p0 = p;
+      m.v0 = v;
+      indexed_[i] = p;
+    }
   }
   index_time_ = t;
   if (pair_radius_ < 0) {

@@ -43,6 +43,9 @@ class World {
   Vec2 velocity_at(std::size_t i, double t) const;
   Vec2 command_of(std::size_t i) const { return stepped_ ? step_command_[i] : motion_[i].command; }
   bool acting(std::size_t i) const { return acting_[i] != 0; }
+  // One flag per robot (1: acting), and how many are set.
+  const std::vector<unsigned char>& acting_flags() const { return acting_; }
+  std::size_t acting_count() const { return acting_count_; }
   // The speed bound the neighbour lists use (v_max for the exact model).
   double v_max() const { return v_max_; }
 
@@ -76,6 +79,14 @@ class World {
         return;
       }
       const Vec2 p = p_i;
+      if (stepped_ && tau_indexed_ok(t)) {  // robots hold still between their ticks
+        for (std::uint32_t k = list_start_[i]; k < list_start_[i + 1]; ++k) {
+          const std::uint32_t j = list_[k];
+          const Vec2 d = motion_[j].p0 - p;
+          if (norm2(d) <= r2) f(static_cast<std::size_t>(j), d);
+        }
+        return;
+      }
       // Robots that have not ticked since the last rebase share one segment start, so their
       // decay factor is computed once (the same arithmetic as position_at: bit-equal).
       const double tau_indexed = t - index_time_;
@@ -160,6 +171,7 @@ class World {
     double t0 = 0;
     Vec2 p0, v0, command;
   };
+  bool tau_indexed_ok(double t) const { return t - index_time_ <= pair_max_step_; }
   // (1 - e^{-k_v tau}) / k_v.
   double decay_of(double tau) const;
   // The position tau after the segment start, given decay_of(tau).
@@ -169,6 +181,13 @@ class World {
   }
   std::vector<Motion> motion_;
   std::vector<unsigned char> acting_;
+  std::size_t acting_count_ = 0;
+  void set_acting(std::size_t i, bool acting) {
+    const unsigned char a = acting ? 1 : 0;
+    acting_count_ += a;
+    acting_count_ -= acting_[i];
+    acting_[i] = a;
+  }
   std::vector<Vec2> indexed_;
   NeighbourGrid grid_;
   // Pair (Verlet) lists for one radius, see track_pairs.
