@@ -28,6 +28,7 @@ World::World(std::vector<Vec2> start, const MotionModel& model, double grid_cell
   }
   motion_.resize(start.size());
   for (std::size_t i = 0; i < start.size(); ++i) motion_[i].p0 = start[i];
+  if (stepped_) held_ = start;
   acting_.assign(start.size(), 0);
   rebase(0);
 }
@@ -56,7 +57,7 @@ Vec2 World::position_at(std::size_t i, double t) const {
   const Motion& m = motion_[i];
   // Stepped: between its ticks a robot holds still (its segment has zero velocity and
   // command, so the exact formula gives p0 plus zeros).
-  if (stepped_) return m.p0;
+  if (stepped_) return held_[i];
   const double tau = t - m.t0;
   if (tau == 0) return m.p0;
   return position_with(m, tau, decay_of(tau));
@@ -85,7 +86,7 @@ void World::set_command(std::size_t i, double t, Vec2 v_cmd, bool acting) {
     step_velocity_[i] = v;
     step_command_[i] = c;
     m.t0 = t;
-    m.p0 = p + h * v + (0.5 * h * h) * a;
+    m.p0 = held_[i] = p + h * v + (0.5 * h * h) * a;
     m.v0 = m.command = Vec2{};
     set_acting(i, acting);
     return;
@@ -104,10 +105,8 @@ void World::rebase(double t) {
   // the decay factors are computed once per distinct start (same arithmetic: bit-equal).
   const double tau_indexed = t - index_time_;
   if (stepped_) {  // every segment holds still (position_at)
-    for (std::size_t i = 0; i < motion_.size(); ++i) {
-      motion_[i].t0 = t;
-      indexed_[i] = motion_[i].p0;
-    }
+    for (auto& m : motion_) m.t0 = t;
+    indexed_ = held_;
   } else {
     const double decay_indexed = decay_of(tau_indexed), exp_indexed = std::exp(-k_v_ * tau_indexed);
     for (std::size_t i = 0; i < motion_.size(); ++i) {

@@ -82,7 +82,7 @@ class World {
       if (stepped_ && tau_indexed_ok(t)) {  // robots hold still between their ticks
         for (std::uint32_t k = list_start_[i]; k < list_start_[i + 1]; ++k) {
           const std::uint32_t j = list_[k];
-          const Vec2 d = motion_[j].p0 - p;
+          const Vec2 d = held_[j] - p;
           if (norm2(d) <= r2) f(static_cast<std::size_t>(j), d);
         }
         return;
@@ -204,6 +204,7 @@ class World {
   double k_v_, v_max_, grid_cell_;
   bool stepped_ = false;
   std::vector<Vec2> step_velocity_, step_command_;  // stepped model: v and the last command
+  std::vector<Vec2> held_;  // stepped model: where each robot holds still (its segment's p0)
   Vec2 bounded(Vec2 v_cmd) const;
 };
 
