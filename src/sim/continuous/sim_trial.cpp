@@ -27,15 +27,15 @@ using rules::Behaviour;
 using rules::RuleSet;
 
 std::shared_ptr<const RuleSet> sim_rules(const Pattern& pattern, const SimConfig& config) {
-  Layout layout = Layout::moore();
-  auto desired = pattern.desired_states(layout);
-  Behaviour behaviour = Behaviour::from_preset(config.variant);
   if (config.exempt == "auto")
     throw support::InputError("sim: \"exempt\": \"auto\" must be resolved first (unique::auto_exempt)");
-  if (!config.exempt.empty() && config.exempt != "default")
-    behaviour.exempt = rules::parse_state_ids(config.exempt, "exempt");
-  return std::make_shared<const RuleSet>(layout, ActionSpace::moore(), std::move(desired), std::move(behaviour));
+  // The same rules a batch builds from its manifest (sim_batch_rules), from the config alone.
+  rules::RuleSpec spec;
+  spec.variant = config.variant;
+  spec.exempt = config.exempt;
+  return std::make_shared<const RuleSet>(spec.build_rules(pattern));
 }
+
 
 
 namespace {
