@@ -117,20 +117,27 @@ struct KillReport {
 };
 
 // Runs `fresh` (a command with --out DIR) killed `kills` times at uniformly random moments
-// in [0, window] (every fourth in [0, 30 ms]), each time resumed with `resume` (or started again when no manifest was
-// written yet), then resumed to the end. Checks after every kill that the directory is
+// in [0, window] after its manifest exists (every fourth in [0, 30 ms] after the start, before
+// or while the manifest is written), each time resumed with `resume` (or started again when no
+// manifest was written yet), then resumed to the end. The wait for the manifest keeps the kills
+// among the trials whatever the machine's load makes of the run's start (resolving `--exempt
+// auto`, for example). Checks after every kill that the directory is
 // consistent (a manifest that parses whenever trials.csv exists; complete rows with distinct
 // trials) and at the end that every row seen at a kill is in the final file byte for byte.
 KillReport kill_and_resume(const std::string& fresh, const std::string& resume, const fs::path& out, int kills,
                            std::chrono::milliseconds window, std::uint32_t seed) {
   KillReport report;
   std::mt19937 rng(seed);
-  // Every fourth kill comes within 30 ms of the start, before or while the manifest is written.
   std::uniform_int_distribution<long> delay(0, window.count()), early(0, 30);
   std::set<std::string> seen_rows;
   for (int k = 0; k < kills; ++k) {
     const bool started = fs::exists(out / "manifest.json");
     const pid_t pid = spawn(split(started ? resume : fresh));
+    if (k % 4 != 0) {
+      const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+      while (!fs::exists(out / "manifest.json") && std::chrono::steady_clock::now() < give_up)
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
     std::this_thread::sleep_for(std::chrono::milliseconds(k % 4 == 0 ? early(rng) : delay(rng)));
     ::kill(pid, SIGKILL);
     const int status = wait_for(pid);
@@ -211,6 +218,7 @@ TEST(KilledBatches, GridSurvivesTwentyKills) {
               report.killed, report.finished, report.before_manifest, report.most_rows,
               static_cast<long long>(reference.count()), static_cast<long long>(window.count()));
   EXPECT_GE(report.killed, 15) << "most runs must be killed, not finish first";
+  EXPECT_GT(report.most_rows, 0u) << "no kill came after a finished trial";
   expect_same_results(out, dir / "reference", 600);
   fs::remove_all(dir);
 }
@@ -228,6 +236,7 @@ TEST(KilledBatches, SimSurvivesTwentyKills) {
               report.killed, report.finished, report.before_manifest, report.most_rows,
               static_cast<long long>(reference.count()), static_cast<long long>(window.count()));
   EXPECT_GE(report.killed, 15) << "most runs must be killed, not finish first";
+  EXPECT_GT(report.most_rows, 0u) << "no kill came after a finished trial";
   expect_same_results(out, dir / "reference", 160);
   fs::remove_all(dir);
 }
