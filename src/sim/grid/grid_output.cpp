@@ -21,11 +21,17 @@ std::string grid_batch_text(const GridBatchConfig& config, const std::filesystem
                        d.mean, d.std_error, d.median, d.q1, d.q3, d.p95, d.max);
   // Every move of the trials run now passed the collision and separation checks (a failed
   // check stops the batch as an internal error); docs/reliability.md.
-  out += fmt::format("safety     {} moves checked (target empty, the mover's neighbours connected){}\n",
+  // A resumed or merged run holds trials that were checked when they ran: say which ones
+  // the count covers.
+  out += fmt::format("safety     {} moves checked (target empty, the mover's neighbours connected){}{}\n",
                      summary.checked_moves,
                      summary.globally_checked_moves
                          ? fmt::format(", {} also by a global connectivity BFS", summary.globally_checked_moves)
-                         : std::string());
+                         : std::string(),
+                     summary.run_now == summary.trials
+                         ? std::string()
+                         : fmt::format("; in the {} of {} trials run now, the others were checked when they ran",
+                                       summary.run_now, summary.trials));
   return out;
 }
 
