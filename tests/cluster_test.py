@@ -7,7 +7,8 @@ CASE: shard-grid, shard-sim, shard-unique (K = 1, 2, 3, 7 shards merged = one ru
 merge-refusals (exit 2 and the reason), mpi-same (mpirun -np 2 and -np 3 = one process),
 mpi-kill (a rank killed mid-run, then --resume: no trial lost or doubled),
 optimise-shard (optimise --objective grid in K = 1, 2, 3 shards of a step directory = one
-process; refusals), optimise-mpi (mpirun -np 2 and -np 3 = one process),
+process; refusals), optimise-mpi (mpirun -np 2 and -np 3 = one process; a killed MPI search
+with a step directory run again = one process),
 unique-kill (a unique search killed mid-run, by rank or whole, MPI and sharded, then --resume:
 no subtree lost or doubled).
 The MPI cases exit 77 (skipped, with the reason) only when MPIRUN is empty: a build without MPI.
@@ -387,6 +388,37 @@ def optimise_mpi():
         fail("optimise: shards under mpirun: no report")
     optimise_same(last, policy, ref, "optimise: 2 shards, shard 1 under mpirun -np 2")
     print("optimise: 2 shards, one of them under mpirun -np 2 = one process")
+    # A killed MPI search with a step directory (one shard) resumes from its last complete
+    # generation: the rerun's result is one process's.
+    longer = ["optimise", "triangle9", "--objective", "grid", "--trials", "40", "--population", "6",
+              "--generations", "8", "--no-exact", "--format", "json", "--quiet", "--seed", "2"]
+    policy = f"{TMP}/opt-long.json"
+    ref_long = (optimise_report(run(longer + ["--out", policy], expect=0).stdout, "one process"), read(policy))
+    d = f"{TMP}/opt-kill"
+    job = subprocess.Popen([MPIRUN, "-np", "2"] + MPI_FLAGS + [BIN] + longer + ["--run-dir", d],
+                           cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+    deadline = time.time() + 120
+    killed = False
+    while time.time() < deadline and job.poll() is None:
+        if os.path.exists(f"{d}/gen-000002/shard-1.txt"):
+            pids = marked_pids(d)
+            os.killpg(job.pid, signal.SIGKILL)
+            for pid in pids:
+                try:
+                    os.kill(pid, signal.SIGKILL)
+                except ProcessLookupError:
+                    pass
+            killed = bool(pids)
+            break
+        time.sleep(0.02)
+    job.wait(timeout=60)
+    if not killed or os.path.exists(f"{d}/gen-000008/shard-1.txt"):
+        fail("optimise: the MPI search was not killed mid-run (make it longer)")
+    done = sorted(x for x in os.listdir(d) if x.startswith("gen-"))
+    print(f"optimise: mpirun -np 2 killed after generations {done[0]}..{done[-1]}")
+    p = run(longer + ["--run-dir", d, "--out", policy], expect=0, mpi=2)
+    optimise_same(p, policy, ref_long, "optimise: killed under mpirun, run again")
+    print("optimise: killed under mpirun, run again with --run-dir = one process")
     p = run(["optimise", "triangle4", "--max-iterations", "2", "--quiet"], mpi=2)
     if p.returncode != 2 or "only --objective grid" not in p.stderr:
         fail(f"optimise --objective exact under mpirun: exit {p.returncode}, {p.stderr[-500:]}")
