@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <unordered_map>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -37,6 +40,15 @@ Cell cell_field(const json& j, const char* key, const LineError& fail) {
   if (!c.is_array() || c.size() != 2 || !c[0].is_number_integer() || !c[1].is_number_integer())
     fail(fmt::format("\"{}\" is not a cell [x,y] of integers", key));
   return {c[0].get<int>(), c[1].get<int>()};
+}
+
+// A JSON whole number that T holds: get<T>() of a fraction converts it, and of a number out of
+// T's range is undefined behaviour.
+template <class T>
+bool whole_number_in(const json& v) {
+  if (v.is_number_unsigned()) return std::in_range<T>(v.get<std::uint64_t>());
+  if (v.is_number_integer()) return std::in_range<T>(v.get<std::int64_t>());
+  return false;
 }
 
 std::vector<Cell> cells_field(const json& j, const char* key, const LineError& fail) {
@@ -84,10 +96,16 @@ ContinuousFrame parse_frame(const Trace& t, const json& j, const LineError& fail
   }
   if (f.pos.size() != t.robots) fail(fmt::format("frame has {} positions, the header says {} robots", f.pos.size(), t.robots));
   if (j.contains("acting")) {
+    if (j["acting"].is_array())
+      for (const auto& v : j["acting"])
+        if (!whole_number_in<int>(v)) fail("\"acting\" holds an entry that is not a whole number");
     f.acting = j["acting"].get<std::vector<int>>();
     if (f.acting.size() != t.robots) fail("\"acting\" does not have one entry per robot");
   }
   if (j.contains("state")) {
+    if (j["state"].is_array())
+      for (const auto& v : j["state"])
+        if (!whole_number_in<State>(v)) fail("\"state\" holds an entry that is not a state id");
     f.state = j["state"].get<std::vector<State>>();
     if (f.state.size() != t.robots) fail("\"state\" does not have one entry per robot");
   }
