@@ -109,6 +109,9 @@ GridBatchConfig GridBatchConfig::from_manifest(const json& manifest, const std::
       (void)core::checked_pattern(*c.start, layout, fmt::format("--resume {}: manifest.json: the start", dir));
       c.start_source = init.at("source").get<std::string>();
     }
+    // get<std::uint64_t>() of a fraction converts it, and of 1e300 is undefined behaviour.
+    if (!j.at("max_steps").is_number_unsigned())
+      throw InputError(fmt::format("--resume {}: manifest.json: max_steps is not a whole number of steps", dir));
     c.max_steps = j.at("max_steps").get<std::uint64_t>();
     c.trace = j.at("trace").get<bool>();
     c.full_checks = j.at("full_checks").get<bool>();
