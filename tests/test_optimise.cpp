@@ -15,6 +15,7 @@
 #include "rules/policy.hpp"
 #include "rules/rule_set.hpp"
 #include "support/input_error.hpp"
+#include "support/limit_error.hpp"
 
 using namespace swarmform::core;
 using namespace swarmform::rules;
@@ -194,10 +195,13 @@ TEST(ExactObjective, AgreesWithDenseSolveUnderRandomPolicies) {
         ++count;
       }
     const double line = dense.at(Pattern({{0, 0}, {1, 0}, {2, 0}, {3, 0}}).cells());
-    for (const std::string kind : {"uniform", "line"}) {
+    for (const std::string kind : {"uniform", "line"})
+    for (const std::string store : {"explicit", "implicit"}) {
       StartSpec start;
       start.kind = kind;
-      ExactObjective objective(rules, triangle4(), start, ExactOptions{});
+      ExactOptions options;
+      options.store = store;
+      ExactObjective objective(rules, triangle4(), start, options);
       const auto v = objective.evaluate(objective.layout().flatten(p), false);
       ASSERT_TRUE(v.converged);
       const double expect = kind == "uniform" ? sum / count : line;
@@ -210,11 +214,15 @@ TEST(ExactObjective, AgreesWithDenseSolveUnderRandomPolicies) {
 }
 
 TEST(ExactObjective, AdjointGradientEqualsFiniteDifferences) {
+  for (const std::string store : {"explicit", "implicit"})
   for (const std::string preset : {"baseline", "alt1"}) {
+    SCOPED_TRACE(store);
     const RuleSet rules = rules_for(triangle4(), preset);
     ExactOptions options;
     options.tolerance = 1e-14;
+    options.store = store;
     ExactObjective objective(rules, triangle4(), StartSpec{}, options);
+    ASSERT_EQ(objective.store(), store);
     const auto& layout = objective.layout();
     const double floor = 1e-3;
     const auto theta = logits_of(layout, layout.flatten(random_policy(rules, 5)), floor);
@@ -234,6 +242,72 @@ TEST(ExactObjective, AdjointGradientEqualsFiniteDifferences) {
       EXPECT_NEAR(g[j], fd, 1e-6 * scale) << preset << " parameter " << j;
     }
   }
+}
+
+const Pattern& hexagon() {
+  static const Pattern p = parse_rows({".#.", "#.#", "#.#", ".#."});
+  return p;
+}
+
+// The implicit store (edges of G_P, transitions recomputed per product, the transposed
+// products by scattering) gives the objective, the reported starts and the gradient of the
+// explicit store, on triangle4 and the hexagon under a baseline and a no-repeat preset; and
+// the same values with 1 and 3 threads.
+TEST(ExactObjective, ImplicitStoreEqualsExplicitStore) {
+  struct Case {
+    const Pattern* pattern;
+    std::string preset;
+  };
+  for (const Case& c : {Case{&triangle4(), "baseline"}, Case{&triangle4(), "alt1"}, Case{&triangle4(), "alt4"},
+                        Case{&hexagon(), "baseline"}, Case{&hexagon(), "alt1"}}) {
+    SCOPED_TRACE(c.preset + (c.pattern == &hexagon() ? " hexagon" : " triangle4"));
+    const RuleSet rules = rules_for(*c.pattern, c.preset);
+    const Policy p = random_policy(rules, 23);
+    ExactOptions options;
+    options.tolerance = c.pattern == &hexagon() ? 1e-11 : 1e-13;  // what the solver attains here
+    options.store = "explicit";
+    ExactObjective e(rules, *c.pattern, StartSpec{}, options);
+    options.store = "implicit";
+    ExactObjective i(rules, *c.pattern, StartSpec{}, options);
+    options.threads = 3;
+    ExactObjective i3(rules, *c.pattern, StartSpec{}, options);
+    ASSERT_EQ(e.store(), "explicit");
+    ASSERT_EQ(i.store(), "implicit");
+    EXPECT_EQ(e.entries(), i.entries());
+    EXPECT_EQ(e.unknowns(), i.unknowns());
+    EXPECT_GT(i.stored_edges(), 0u);
+    EXPECT_LT(i.stored_edges(), i.entries() + 1);
+    const auto flat = e.layout().flatten(p);
+    const auto ve = e.evaluate(flat, true), vi = i.evaluate(flat, true), vi3 = i3.evaluate(flat, true);
+    ASSERT_TRUE(ve.converged && vi.converged);
+    EXPECT_NEAR(vi.objective, ve.objective, 1e-8 * ve.objective);
+    EXPECT_NEAR(vi.growth, ve.growth, 1e-8 * ve.growth);
+    EXPECT_NEAR(vi.uniform, ve.uniform, 1e-8 * ve.uniform);
+    ASSERT_TRUE(vi.line && ve.line);
+    EXPECT_NEAR(*vi.line, *ve.line, 1e-8 * *ve.line);
+    double scale = 0;
+    for (double g : ve.gradient) scale = std::max(scale, std::abs(g));
+    ASSERT_GT(scale, 0);
+    ASSERT_EQ(vi.gradient.size(), ve.gradient.size());
+    for (std::size_t j = 0; j < ve.gradient.size(); ++j) {
+      EXPECT_NEAR(vi.gradient[j], ve.gradient[j], 1e-8 * scale) << "parameter " << j;
+      EXPECT_NEAR(i.visits()[j], e.visits()[j], 1e-8 * (1 + std::abs(e.visits()[j]))) << "parameter " << j;
+    }
+    EXPECT_EQ(vi.objective, vi3.objective);
+    EXPECT_EQ(vi.gradient, vi3.gradient);
+  }
+}
+
+TEST(ExactObjective, AutoStoreChoosesImplicitBeyondTheLimit) {
+  const RuleSet rules = rules_for(triangle4(), "alt1");
+  ExactOptions options;
+  options.max_entries = 10;
+  EXPECT_EQ(ExactObjective(rules, triangle4(), StartSpec{}, options).store(), "implicit");
+  options.store = "explicit";
+  EXPECT_THROW(ExactObjective(rules, triangle4(), StartSpec{}, options), swarmform::support::LimitError);
+  options.max_entries = 40'000'000;
+  options.store = "auto";
+  EXPECT_EQ(ExactObjective(rules, triangle4(), StartSpec{}, options).store(), "explicit");
 }
 
 TEST(ExactObjective, DescentNeverWorseThanUniformAndIndependentOfThreads) {

@@ -54,6 +54,7 @@ struct OptimiseArgs {
   int max_iterations = 100;
   double tolerance = 1e-4;
   double solver_tolerance = 1e-10;
+  std::string store = "auto";
   double step = 1.0;
   int threads = 1;
   std::uint64_t seed = 1;
@@ -110,6 +111,7 @@ ExactMeasure measure_exact(const RuleSet& rules, const core::Pattern& pattern, c
   ExactOptions eo;
   eo.tolerance = args.solver_tolerance;
   eo.threads = args.threads;
+  eo.store = args.store;
   try {
     if (!args.quiet) fmt::print(stderr, "optimise: measuring exactly: building G_P and the chain ...\n");
     ExactObjective objective(rules, pattern, start, eo);
@@ -412,19 +414,24 @@ void run_optimise(const OptimiseArgs& args, CommandContext& context) {
   ExactOptions eo;
   eo.tolerance = args.solver_tolerance;
   eo.threads = args.threads;
+  eo.store = args.store;
   if (!args.quiet) fmt::print(stderr, "optimise: building G_P and the chain ...\n");
   ExactObjective objective(rules, pattern.pattern, start, eo);
   const auto& pl = objective.layout();
   if (!args.quiet)
-    fmt::print(stderr, "optimise: {} arrangements, {} unknowns, {} transitions, {} parameters ({:.1f} s)\n",
-               objective.nodes(), objective.unknowns(), objective.entries(), pl.size(), objective.setup_seconds());
+    fmt::print(stderr, "optimise: {} arrangements, {} unknowns, {} transitions ({} store{}), {} parameters ({:.1f} s)\n",
+               objective.nodes(), objective.unknowns(), objective.entries(), objective.store(),
+               objective.store() == "implicit" ? fmt::format(": {} edges of G_P", objective.stored_edges()) : "",
+               pl.size(), objective.setup_seconds());
 
   // The uniform policy measured the same way, for the comparison.
   const ExactValue uniform_value = objective.evaluate(pl.flatten(base), false);
+  const char* log_header = "iteration,objective,step,trial_steps,forward_iterations,adjoint_iterations,seconds,gradient_norm";
   auto progress = [&](const IterationRecord& r) {
     log_rows.push_back(fmt::format("{},{:.17g},{:.6g},{},{},{},{:.3f},{:.6g}", r.iteration, r.objective, r.step,
                                    r.trial_steps, r.forward_iterations, r.adjoint_iterations, r.seconds,
                                    r.gradient_norm));
+    write_log(log_header);  // as it goes: an interrupted run keeps its trajectory
     if (!args.quiet)
       fmt::print(stderr, "optimise: iteration {:3d}  expected moves {:.4f}  step {:.3g}  solves {} ({} + {} its)  {:.1f} s\n",
                  r.iteration, r.objective, r.step, r.trial_steps + (r.iteration > 0 ? 1 : 2), r.forward_iterations,
@@ -439,7 +446,7 @@ void run_optimise(const OptimiseArgs& args, CommandContext& context) {
       optimise::descend(objective, pl.flatten(start_policy), args.min_probability, d, progress, checkpoint);
   const Policy best = pl.policy(start_policy, result.probabilities);
   write_policy(best);
-  write_log("iteration,objective,step,trial_steps,forward_iterations,adjoint_iterations,seconds,gradient_norm");
+  write_log(log_header);
 
   ExactMeasure exact;
   exact.measured = true;
@@ -528,6 +535,10 @@ void register_optimise_command(CLI::App& app, CommandContext& context) {
   cmd->add_option("--tolerance", args->tolerance, "Stop when an iteration improves the objective by less (relative)")
       ->check(finite_at_least(0))
       ->capture_default_str();
+  cmd->add_option("--store", args->store,
+                  "How the exact objective holds the chain: explicit, implicit (edges of G_P only) or auto (explicit "
+                  "when it fits)")
+      ->check(CLI::IsMember({"auto", "explicit", "implicit"}));
   cmd->add_option("--solver-tolerance", args->solver_tolerance, "Relative residual of every solve")
       ->check(finite_positive())
       ->capture_default_str();

@@ -31,9 +31,15 @@ struct ExactOptions {
   double tolerance = 1e-10;  // relative residual of both solves
   int max_iterations = 5000;
   int threads = 1;
-  // Most stored chain transitions (forward and transposed, 16 bytes each in all); beyond it
-  // the chain does not fit (support::LimitError).
+  // Most stored chain transitions of the explicit store (forward and transposed); beyond it
+  // the explicit chain does not fit (support::LimitError).
   std::uint64_t max_entries = 40'000'000;
+  // How the chain is held (docs/optimise.md, "The chain's store"): "explicit" (every
+  // transition of the chain, forward and transposed), "implicit" (only the edges of G_P, 8
+  // bytes each; every product recomputes the transitions of each arrangement from its edges
+  // and the eligible movers of each last mover, the transposed products by scattering), or
+  // "auto": explicit when it fits under max_entries, implicit otherwise.
+  std::string store = "auto";
 };
 
 // The policy's parameters: one probability per (active state, allowed action), states
@@ -78,6 +84,9 @@ class ExactObjective {
   std::uint64_t nodes() const;
   std::uint64_t unknowns() const;
   std::uint64_t entries() const;
+  // "explicit" or "implicit": the store chosen; for the implicit one, the edges of G_P kept.
+  const std::string& store() const;
+  std::uint64_t stored_edges() const;
   double setup_seconds() const;
   // Per parameter: the expected number of times its (state, action) is taken from the
   // start distribution under the last policy evaluated with its gradient.
