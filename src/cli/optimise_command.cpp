@@ -16,6 +16,7 @@
 #include "optimise/grid_objective.hpp"
 #include "optimise/optimiser.hpp"
 #include "optimise/pagerank_objective.hpp"
+#include "optimise/policy_summary.hpp"
 #include "rules/policy.hpp"
 #include "rules/rules_json.hpp"
 #include "support/input_error.hpp"
@@ -70,26 +71,8 @@ struct OptimiseArgs {
 
 std::string number(double v) { return std::isfinite(v) ? fmt::format("{:.2f}", v) : "infinite"; }
 json number_json(double v) { return std::isfinite(v) ? json(v) : json("infinite"); }
-json number_json(const std::optional<double>& v) { return v ? number_json(*v) : json(nullptr); }
 
-json value_json(const ExactValue& v) {
-  return {{"objective", number_json(v.objective)},
-          {"growth", number_json(v.growth)},
-          {"uniform", number_json(v.uniform)},
-          {"line", number_json(v.line)},
-          {"start", number_json(v.start)},
-          {"forward_iterations", v.forward_iterations},
-          {"forward_residual", v.forward_residual},
-          {"adjoint_iterations", v.adjoint_iterations},
-          {"adjoint_residual", v.adjoint_residual},
-          {"converged", v.converged}};
-}
 
-struct Change {
-  State state;
-  double distance;  // total variation between the start policy and the result
-  double weight;    // how often the state acts (expected uses, or its PageRank)
-};
 
 // The exact expected moves of the uniform, the start and the result policy, when the
 // chain of the global analysis fits (docs/optimise.md).
@@ -154,48 +137,20 @@ void report(const OptimiseArgs& args, CommandContext& context, const Layout& lay
   const bool floor_holds = smallest >= args.min_probability * (1 - 1e-12);
 
   // The states whose policy changed most, weighted by how often they act.
-  std::vector<Change> changes;
-  for (std::size_t i = 0; i < pl.states.size(); ++i) {
-    const State s = pl.states[i];
-    double tv = 0, w = 0;
-    for (auto j = pl.offset[i]; j < pl.offset[i + 1]; ++j) {
-      tv += std::abs(probabilities[j] - start_policy.probabilities(s)[j - pl.offset[i]]);
-      w += weights.empty() ? 1.0 : weights[j];
-    }
-    changes.push_back({s, tv / 2, w});
-  }
-  std::sort(changes.begin(), changes.end(), [](const Change& a, const Change& b) {
-    return a.distance * a.weight != b.distance * b.weight ? a.distance * a.weight > b.distance * b.weight
-                                                          : a.state < b.state;
-  });
-  if (changes.size() > args.show) changes.resize(args.show);
+  const auto changes = optimise::changed_states(pl, start_policy, probabilities, weights, args.show);
   const std::string start_name = start.kind == "file" ? start.source : start.kind;
 
   if (args.format == "json") {
-    json changed = json::array();
-    for (const auto& c : changes) {
-      json acts = json::array();
-      const auto& a = best.actions(c.state);
-      for (std::size_t j = 0; j < a.size(); ++j)
-        acts.push_back({{"action", a[j]},
-                        {"label", rules.actions().label(a[j])},
-                        {"before", start_policy.probabilities(c.state)[j]},
-                        {"after", best.probabilities(c.state)[j]}});
-      changed.push_back({{"state", c.state},
-                         {"picture", core::state_picture(layout, c.state)},
-                         {"total_variation", c.distance},
-                         {weight_name, c.weight},
-                         {"actions", acts}});
-    }
+    const json changed = optimise::changes_json(changes, rules, start_policy, best, weight_name);
     json ex = {{"measured", exact.measured}};
     if (exact.measured) {
       ex["start"] = start_name;
       ex["arrangements"] = exact.nodes;
       ex["unknowns"] = exact.unknowns;
       ex["transitions"] = exact.entries;
-      ex["uniform_policy"] = value_json(exact.uniform);
-      ex["from_policy"] = value_json(exact.from);
-      ex["result"] = value_json(exact.result);
+      ex["uniform_policy"] = optimise::exact_value_json(exact.uniform);
+      ex["from_policy"] = optimise::exact_value_json(exact.from);
+      ex["result"] = optimise::exact_value_json(exact.result);
     } else {
       ex["why_not"] = exact.why_not;
     }
@@ -244,7 +199,8 @@ void report(const OptimiseArgs& args, CommandContext& context, const Layout& lay
     out += fmt::format("changed    the {} states whose policy changed most (weighted by {}):\n", changes.size(),
                        weight_name);
     for (const auto& c : changes) {
-      out += fmt::format("  state {} (total variation {:.3f}, {} {:.4g})\n", c.state, c.distance, weight_name, c.weight);
+      out += fmt::format("  state {} (total variation {:.3f}, {} {:.4g})\n", c.state, c.total_variation, weight_name,
+                         c.weight);
       const auto pic = core::state_picture(layout, c.state);
       const auto& a = best.actions(c.state);
       for (std::size_t k = 0; k < std::max(pic.size(), a.size()); ++k) {
@@ -480,9 +436,9 @@ void run_optimise(const OptimiseArgs& args, CommandContext& context) {
   o.extra["unknowns"] = objective.unknowns();
   o.extra["transitions"] = objective.entries();
   o.extra["setup_seconds"] = objective.setup_seconds();
-  o.extra["uniform_policy"] = value_json(uniform_value);
-  o.extra["before"] = value_json(result.before);
-  o.extra["after"] = value_json(result.after);
+  o.extra["uniform_policy"] = optimise::exact_value_json(uniform_value);
+  o.extra["before"] = optimise::exact_value_json(result.before);
+  o.extra["after"] = optimise::exact_value_json(result.after);
   report(args, context, layout, rules, pattern, start, start_policy, best, pl, result.probabilities, exact,
          objective.visits(), "expected_uses", o);
 }

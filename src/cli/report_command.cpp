@@ -1,5 +1,8 @@
 // swarmform report: one self-contained HTML page about a pattern (rules, proof, uniqueness)
 // or about a `grid` / `sim` run directory.
+#include <algorithm>
+#include <optional>
+
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -8,11 +11,13 @@
 #include "cli/option_checks.hpp"
 #include "cli/paper_notes.hpp"
 #include "cli/rule_options.hpp"
+#include "optimise/policy_summary.hpp"
 #include "paper/paper_claims.hpp"
 #include "report/report_builder.hpp"
 #include "report/report_page.hpp"
 #include "report/run_directory.hpp"
 #include "report/study.hpp"
+#include "rules/policy.hpp"
 #include "support/input_error.hpp"
 #include "support/json_file.hpp"
 #include "support/text_file.hpp"
@@ -51,11 +56,17 @@ struct ReportArgs {
   double unique_time_limit = 60;
   std::size_t max_counter_examples = 1000;
   int threads = 1;
+  std::string policy;
 };
 
 void run_report(const ReportArgs& args, CommandContext& context) {
   ReportInput input;
+  // report --policy: the policy's part (docs/optimise.md), for the main behaviour's rules.
+  std::optional<rules::RuleSet> main_rules;
+  std::optional<core::Pattern> main_pattern;
   if (is_run_directory(args.target)) {
+    if (!args.policy.empty())
+      throw InputError("--policy: for a pattern report (the report of a run directory names the policy it ran with)");
     input = run_report_input(args.target);
   } else {
     std::error_code ec;
@@ -78,8 +89,10 @@ void run_report(const ReportArgs& args, CommandContext& context) {
     if (!args.presets.empty() && args.variant_given)
       throw InputError("--presets and --variant: give one (--presets names the behaviours of the report)");
     if (!args.around.empty()) options.around = rules::parse_state_ids(args.around, "--around");
+    main_pattern = pattern.pattern;
     if (args.presets.empty()) {
-      input = pattern_report_input(args.rules.build_rules(pattern.pattern), pattern.pattern, options);
+      main_rules = args.rules.build_rules(pattern.pattern);
+      input = pattern_report_input(*main_rules, pattern.pattern, options);
     } else {
       // Every preset side by side, each with the other rule options of the command line.
       std::vector<rules::RuleSet> sets;
@@ -90,8 +103,18 @@ void run_report(const ReportArgs& args, CommandContext& context) {
         spec.variant = name;
         sets.push_back(spec.build_rules(pattern.pattern));
       }
+      main_rules = sets.front();
       input = study_report_input(sets, pattern.pattern, options);
     }
+  }
+  if (!args.policy.empty()) {
+    // Exit 2 naming the state when the policy does not fit the rules (rules::read_policy_file).
+    const rules::Policy policy = rules::read_policy_file(args.policy, *main_rules);
+    optimise::PolicySummaryOptions po;
+    po.source = args.policy;
+    po.exact = std::find(args.skip.begin(), args.skip.end(), "policy-exact") == args.skip.end();
+    po.exact_options.threads = args.threads;
+    input.policy.data = optimise::policy_summary(*main_rules, *main_pattern, policy, po);
   }
   for (const auto& file : args.global_json)
     attach_global(input, read_json_file(file, "global JSON"), file);
@@ -139,9 +162,13 @@ void register_report_command(CLI::App& app, CommandContext& context) {
                   "behaviours (repeat for several)");
   cmd->add_option("--around", args->around,
                   "States whose neighbourhood in G1 + G2 + G3 is drawn (comma-separated ids; default: the desired states)");
-  cmd->add_option("--skip", args->skip, "Parts of a pattern report not to compute: proof, unique")
+  cmd->add_option("--skip", args->skip, "Parts of a pattern report not to compute: proof, unique, policy-exact")
       ->delimiter(',')
-      ->check(CLI::IsMember({"proof", "unique"}));
+      ->check(CLI::IsMember({"proof", "unique", "policy-exact"}));
+  cmd->add_option("--policy", args->policy,
+                  "Add a section about this policy file (JSON or table, docs/optimise.md): its most changed states "
+                  "against uniform, drawn, the exact expected moves of uniform and of the policy (growth start, line, "
+                  "all starts; skip with --skip policy-exact), and whether the report's --run batches ran with it");
   cmd->add_option("--unique-time-limit", args->unique_time_limit,
                   "Stop the uniqueness search after this many seconds (0: no limit); an unfinished search is shown as such")
       ->check(finite_at_least(0))

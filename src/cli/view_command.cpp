@@ -6,6 +6,8 @@
 #include "cli/cli_common.hpp"
 #include "cli/command.hpp"
 #include "report/trace_classes.hpp"
+#include "report/trace_policy.hpp"
+#include "rules/policy.hpp"
 #include "report/view_page.hpp"
 #include "sim/runner/trace_reader.hpp"
 #include "support/input_error.hpp"
@@ -26,12 +28,22 @@ namespace {
 struct ViewArgs {
   std::string trace;
   std::string out = "view.html";
+  std::string policy;
 };
 
 void run_view(const ViewArgs& args, CommandContext& context) {
   const Trace trace = read_trace(args.trace);
   const RuleSet rules = rules_for_trace(trace);
-  const std::string html = view_html(trace, classify_trace(trace, rules));
+  const auto classes = classify_trace(trace, rules);
+  std::string html;
+  if (args.policy.empty()) {
+    html = view_html(trace, classes);
+  } else {
+    // Exit 2 naming the state when the policy does not fit the trace's rules.
+    const auto policy = rules::read_policy_file(args.policy, rules);
+    const auto data = report::trace_policy_json(trace, rules, policy, args.policy);
+    html = view_html(trace, classes, &data);
+  }
   write_text_file(args.out, html);
   fmt::print("{}\n", args.out);
   context.exit_code = 0;
@@ -45,6 +57,9 @@ void register_view_command(CLI::App& app, CommandContext& context) {
   cmd->add_option("trace", args->trace, "A trace file written by swarmform grid --trace or swarmform sim --trace")
       ->required();
   cmd->add_option("--out,-o", args->out, "The HTML file to write")->capture_default_str();
+  cmd->add_option("--policy", args->policy,
+                  "A policy file (JSON or table, docs/optimise.md) of the trace's rules: the page shows each move's "
+                  "probability under it and its state's policy row (continuous traces: the acting robots' rows)");
   cmd->callback([args, &context] { run_view(*args, context); });
 }
 

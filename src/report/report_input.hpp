@@ -44,6 +44,9 @@ struct ReportInput {
   // A study: the pattern under several behaviours side by side; presets[0] is the main one
   // (the parts above are its parts). Empty for a report of one behaviour.
   std::vector<PresetReport> presets;
+  // report --policy (optimise::policy_summary, docs/optimise.md): the policy, its most
+  // changed states and its exact expected moves; null without --policy.
+  ReportPart policy;
   // Run directories (read_run_directory): one for a run report; a pattern report may add the
   // runs of its pattern (e.g. the main job's grid batches).
   std::vector<nlohmann::json> runs;

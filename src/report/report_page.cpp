@@ -68,6 +68,7 @@ std::string report_html(const ReportInput& input) {
     const std::string sections[] = {
         guarded(story_section, input, "story"),         guarded(paper_section, input, "paper"),
         guarded(comparison_section, input, "comparison"), guarded(global_section, input, "global"),
+        guarded(policy_section, input, "policy"),
         guarded(pattern_section, input, "pattern"),     guarded(rules_section, input, "rules"),
         guarded(proof_section, input, "proof"),         guarded(graphs_section, input, "graphs"),
         guarded(uniqueness_section, input, "uniqueness"), guarded(presets_section, input, "presets")};
@@ -119,6 +120,7 @@ std::string report_html(const ReportInput& input) {
   } catch (const std::exception& e) {
     data["paper"] = {{"unavailable", e.what()}};
   }
+  if (input.policy.available()) data["policy"] = input.policy.data;
   if (!input.runs.empty()) {
     data["runs"] = json::array();
     for (json run : input.runs) {

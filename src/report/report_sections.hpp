@@ -21,7 +21,8 @@ std::string paper_section(const ReportInput& input);       // the paper's report
 std::string comparison_section(const ReportInput& input);  // every preset's distributions on one figure
 std::string global_section(const ReportInput& input);      // the global analysis of every preset
 std::string graphs_section(const ReportInput& input);      // local state graphs: around a state, witnesses
-std::string presets_section(const ReportInput& input);     // proof and uniqueness of the other presets, collapsed
+std::string presets_section(const ReportInput& input);
+std::string policy_section(const ReportInput& input);      // report --policy: what the policy changes, exact moves     // proof and uniqueness of the other presets, collapsed
 // The numbers the comparison figures draw (bins and probabilities per series), for the data block.
 nlohmann::json comparison_json(const ReportInput& input);
 

@@ -26,8 +26,9 @@ double round3(double v) { return std::round(v * 1000.0) / 1000.0; }
 
 }  // namespace
 
-json view_data(const Trace& t, const TraceClasses& classes) {
+json view_data(const Trace& t, const TraceClasses& classes, const json* policy) {
   json d;
+  if (policy) d["policy"] = *policy;
   d["kind"] = t.kind;
   d["source"] = t.source;
   d["robots"] = t.robots;
@@ -132,7 +133,7 @@ json view_data(const Trace& t, const TraceClasses& classes) {
   return d;
 }
 
-std::string view_html(const Trace& t, const TraceClasses& classes) {
+std::string view_html(const Trace& t, const TraceClasses& classes, const json* policy) {
   const std::string title = fmt::format("swarmform view: {} trace{}", t.kind,
                                         t.header.contains("trial") ? fmt::format(" (trial {})", t.header["trial"].dump()) : "");
   std::string body;
@@ -161,6 +162,7 @@ std::string view_html(const Trace& t, const TraceClasses& classes) {
   }
   body += R"html(</div>
 <div id="legend"></div>
+<div id="policy-info" hidden></div>
 <p id="outcome"></p>
 <div id="failure"></div>
 )html";
@@ -175,8 +177,12 @@ std::string view_html(const Trace& t, const TraceClasses& classes) {
 #outcome { font-weight: 600; }
 #failure p { color: #b3261e; font-weight: 600; margin: 0.3em 0; }
 #failure svg { border: 1px solid #ddd; background: #fff; }
+#policy-info { margin: 0.5em 0; }
+#policy-info table { border-collapse: collapse; margin-top: 0.3em; }
+#policy-info td, #policy-info th { padding: 0.1em 0.6em; border-bottom: 1px solid #eee; text-align: right; }
+#policy-info tr.chosen td { font-weight: 700; background: #eef3ff; }
 )css";
-  return render_html_page({title, body, view_data(t, classes), view_script(), css});
+  return render_html_page({title, body, view_data(t, classes, policy), view_script(), css});
 }
 
 }  // namespace swarmform::report

@@ -11,7 +11,10 @@
 namespace swarmform::report {
 
 // The page data: what the viewer script draws (also embedded in the page as JSON).
-nlohmann::json view_data(const sim::Trace& trace, const TraceClasses& classes);
-std::string view_html(const sim::Trace& trace, const TraceClasses& classes);
+// `policy` (trace_policy_json, view --policy): the page also shows, beside the scene, the
+// probability of each move's action and its state's policy row (grid), or the policy rows of
+// the acting robots' states (continuous); window.viewer.policyInfo() returns what it shows.
+nlohmann::json view_data(const sim::Trace& trace, const TraceClasses& classes, const nlohmann::json* policy = nullptr);
+std::string view_html(const sim::Trace& trace, const TraceClasses& classes, const nlohmann::json* policy = nullptr);
 
 }  // namespace swarmform::report

@@ -203,6 +203,54 @@ constexpr const char* kViewScript = R"js(
     legend.innerHTML = parts.join('');
     document.body.setAttribute('data-frame', String(cur));
     outcome.classList.toggle('shown', cur === F - 1);
+    renderPolicy();
+  }
+
+  // view --policy: the probability of the move that led to this frame and its state's
+  // policy row (grid), or the policy rows of the acting robots' states (continuous).
+  var P = D.policy || null, policyBox = document.getElementById('policy-info'), policyNow = null;
+  function policyTable(state, chosen) {
+    var row = P.rows[String(state)];
+    if (!row) return '<p>state ' + state + ' has no allowed action under these rules</p>';
+    var h = '<table data-state="' + state + '"><tr><th>action</th><th>policy</th><th>uniform</th></tr>';
+    row.forEach(function (r) {
+      h += '<tr data-action="' + r[0] + '"' + (r[0] === chosen ? ' class="chosen"' : '') + '><td>' + r[1] + '</td><td>' +
+           r[2].toFixed(3) + '</td><td>' + r[3].toFixed(3) + '</td></tr>';
+    });
+    return h + '</table>';
+  }
+  function renderPolicy() {
+    if (!P || !policyBox) return;
+    policyBox.hidden = false;
+    var h = '<p class="muted">policy <code>' + String(P.source).replace(/[&<>"]/g, function (c) {
+      return { '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;' }[c];
+    }) + '</code> (non-uniform in ' + P.nonUniform + ' states)</p>';
+    if (grid) {
+      var m = cur > 0 ? P.moves[cur - 1] : null;
+      if (!m) {
+        policyNow = null;
+        h += '<p>no move yet: step forward to see each move\'s probability</p>';
+      } else {
+        var robot = D.grid.moves[5 * (cur - 1)];
+        var row = P.rows[String(m[0])] || [];
+        var label = '?';
+        row.forEach(function (r) { if (r[0] === m[1]) label = r[1]; });
+        policyNow = { robot: robot, state: m[0], action: m[1], label: label, probability: m[2],
+                      row: row.map(function (r) { return { action: r[0], label: r[1], probability: r[2], uniform: r[3] }; }) };
+        h += m[1] < 0 ? '<p id="policy-move">move ' + cur + ': robot ' + robot + ' in state ' + m[0] +
+                            ' took an action its state does not allow under these rules</p>'
+                      : '<p id="policy-move" data-probability="' + m[2] + '">move ' + cur + ': robot ' + robot +
+                            ' in state ' + m[0] + ' moved <strong>' + label + '</strong> with probability <strong>' +
+                            m[2].toFixed(3) + '</strong> (uniform ' + (row.length ? row[0][3].toFixed(3) : '?') + ')</p>' +
+                            policyTable(m[0], m[1]);
+      }
+    } else {
+      var acting = P.acting[cur] || [];
+      policyNow = acting.map(function (a) { return { robot: a[0], state: a[1], row: P.rows[String(a[1])] || [] }; });
+      h += acting.length ? '' : '<p>no robot acting in this frame</p>';
+      acting.forEach(function (a) { h += '<p>robot ' + a[0] + ' acting in state ' + a[1] + '</p>' + policyTable(a[1], null); });
+    }
+    policyBox.innerHTML = h;
   }
 
   // The failure, in words, and the length of the broken link over time (with the sensing
@@ -330,7 +378,8 @@ constexpr const char* kViewScript = R"js(
     isPlaying: function () { return playing; },
     following: function () { return follow; },
     failureFrame: function () { return failure ? failure.frame : null; },
-    brokenLink: function () { return broken ? broken.slice() : null; }
+    brokenLink: function () { return broken ? broken.slice() : null; },
+    policyInfo: function () { return policyNow; }
   };
   document.body.setAttribute('data-kind', D.kind);
   document.body.setAttribute('data-frame-count', String(F));

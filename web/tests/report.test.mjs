@@ -191,3 +191,30 @@ test('report of a real swarmform sim run: times and trajectories figures inlined
   await notBlank(page);
   await page.close();
 });
+
+test('report --policy: the policy section, its exact moves and its most changed states drawn', async (t) => {
+  if (!hasSubcommand(bin, 'optimise')) {
+    t.skip('swarmform optimise is not in this build');
+    return;
+  }
+  const policyFile = join(work, 'report-policy-t4.json');
+  runSwarmform(bin, ['optimise', 'triangle4', '--max-iterations', '3', '--quiet', '--out', policyFile]);
+  // What `swarmform global --policy` says, independently of the report.
+  const global = JSON.parse(runSwarmform(bin, ['global', 'triangle4', '--policy', policyFile, '--format', 'json']));
+  const { page } = await loadReport(['triangle4', '--skip', 'unique', '--policy', policyFile], 'report-policy');
+  try {
+    const sections = await page.evaluate(() => window.report.sections);
+    assert.ok(sections.includes('policy'), `sections: ${sections}`);
+    assert.equal(await page.isVisible('#policy'), true);
+    const growth = await page.textContent('#policy-exact tr[data-policy="this policy"] td:nth-child(2)');
+    assert.equal(growth, global.expected_steps.growth.mean.toFixed(2));
+    const figures = page.locator('#policy .policy-state svg.state');
+    assert.ok(await figures.count() >= 3, 'the most changed states are drawn');
+    assert.equal(await figures.first().isVisible(), true);
+    const data = await page.evaluate(() => window.report.data.policy);
+    assert.equal(Number(await figures.first().getAttribute('data-state')), data.changed[0].state);
+    await notBlank(page);
+  } finally {
+    await page.close();
+  }
+});

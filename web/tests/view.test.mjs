@@ -213,3 +213,57 @@ test('follow camera keeps a wandering swarm in view', async () => {
   assert.ok(rFollow > 1.5 * (await radius()), 'the follow window is not smaller than the whole path');
   await page.close();
 });
+
+test('view --policy: each move\'s probability and its state\'s policy row', async (t) => {
+  if (!hasSubcommand(bin, 'grid') || !hasSubcommand(bin, 'optimise')) {
+    t.skip('swarmform grid / optimise are not in this build');
+    return;
+  }
+  const policyFile = join(work, 'policy-t4.json');
+  runCheck(bin, ['optimise', 'triangle4', '--max-iterations', '3', '--quiet', '--out', policyFile]);
+  const run = join(work, 'grid-policy-run');
+  runCheck(bin, ['grid', 'triangle4', '--trials', '1', '--seed', '5', '--trace', '--policy', policyFile, '--quiet', '--out', run]);
+  const traceFile = join(run, 'traces', 'trial-0.jsonl');
+  const html = join(work, 'policy-view.html');
+  runSwarmform(bin, ['view', traceFile, '--policy', policyFile, '--out', html]);
+  // What the files say, read independently: the policy's probability of each (state, action)
+  // and the trace's moves with their recorded actions.
+  const policy = JSON.parse(readFileSync(policyFile, 'utf8'));
+  const prob = new Map();
+  for (const st of policy.states) for (const a of st.actions) prob.set(`${st.state}:${a.action}`, a.probability);
+  const moves = readFileSync(traceFile, 'utf8').split('\n').filter((l) => l.includes('"step"')).map((l) => JSON.parse(l));
+  assert.ok(moves.length >= 2, 'the trial moved');
+  const { page, errors, requests } = await openPage(chrome.browser, html);
+  try {
+    assert.deepEqual(errors, [], 'console errors');
+    assert.deepEqual(requests, [], 'the page fetched something');
+    assert.equal(await page.isVisible('#policy-info'), true, 'the policy panel is shown');
+    assert.match(await page.textContent('#policy-info'), /no move yet/);
+    assert.equal(await page.evaluate(() => window.viewer.policyInfo()), null);
+    for (const i of [1, 2, moves.length]) {
+      await page.evaluate((k) => window.viewer.goTo(k), i);
+      const info = await page.evaluate(() => window.viewer.policyInfo());
+      const m = moves[i - 1];
+      assert.equal(info.robot, m.robot, `move ${i}: the moving robot`);
+      assert.equal(info.action, m.action, `move ${i}: the action of the trace`);
+      const expected = prob.get(`${info.state}:${info.action}`);
+      assert.ok(expected !== undefined, `move ${i}: state ${info.state} action ${info.action} is in the policy file`);
+      assert.ok(Math.abs(info.probability - expected) <= 1e-6, `move ${i}: probability ${info.probability} vs ${expected}`);
+      const sum = info.row.reduce((s, r) => s + r.probability, 0);
+      assert.ok(Math.abs(sum - 1) <= 1e-5, `move ${i}: the state's row sums to 1 (${sum})`);
+      assert.ok(info.row.some((r) => r.action === info.action), 'the chosen action is in the row');
+      const text = await page.textContent('#policy-move');
+      assert.match(text, new RegExp(`move ${i}: robot ${m.robot} in state ${info.state} moved ${info.label} with probability`));
+      assert.equal(await page.locator('#policy-info tr.chosen').count(), 1, 'the chosen action is marked');
+    }
+  } finally {
+    await page.close();
+  }
+  // Without --policy the page has no policy panel content.
+  const plain = join(work, 'policy-view-plain.html');
+  runSwarmform(bin, ['view', traceFile, '--out', plain]);
+  const { page: p2, errors: e2 } = await openPage(chrome.browser, plain);
+  assert.deepEqual(e2, []);
+  assert.equal(await p2.isVisible('#policy-info'), false);
+  await p2.close();
+});
