@@ -393,6 +393,7 @@ void run_unique(const UniqueArgs& args, CommandContext& context, const CLI::App*
     result.desired_found = found.desired_found;
     result.outcome = unique::classify_outcome(result.count, result.desired_found);
     result.nodes = found.nodes;
+    result.by_root_class = found.by_root_class;
     // A shard of several holds part of the search: its counts are lower bounds.
     result.complete = !shard || shard->count == 1;
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -45,6 +45,13 @@ struct Decision {
   State reverse = 0;
 };
 
+// The static states that agree with (known-occupied O, known-empty E) links: the range
+// states[start[i] .. start[i+1]) for index i = (O << L) | E, each range sorted by (popcount, id).
+struct CandidateTable {
+  std::vector<std::uint32_t> start;  // size 4^L + 1
+  std::vector<State> states;
+};
+
 // Everything the searchers share, read-only.
 struct SearchPlan {
   int links = 0;
@@ -57,15 +64,29 @@ struct SearchPlan {
   std::vector<std::uint8_t> initial;
   const StaticSet* statics = nullptr;
   bool table = false;
-  std::vector<std::uint32_t> table_start;  // index (O << L) | E, size 4^L + 1
-  std::vector<State> table_states;         // each range sorted by (popcount, id)
+  CandidateTable main;                     // every static state
   bool has_list = false;
   std::vector<State> list;
   std::vector<int> desired_cells;          // grid indices of the desired pattern, or empty
   bool turns = false;                      // classes under quarter turns (no North)
   std::vector<std::vector<int>> desired_turns;  // with turns: the desired cells of every distinct turn
+  // Up to turns by root class (docs/unique.md "Without North"): the root robot is one of the
+  // arrangement's smallest class (class_key), turned so that its state is the class's
+  // representative, at the origin of a box reaching `span` every way.
+  bool by_class = false;
+  std::vector<State> root_states;              // per static class, by ascending class_key: its representative
+  std::vector<std::uint64_t> root_keys;        // their class keys
+  std::vector<CandidateTable> class_tables;    // per class: the static states whose class key is >= its key
+  std::vector<std::uint8_t> after_origin;      // per grid cell: 1 when it comes after the origin in Cell order
+  std::vector<Pattern> desired_turn_patterns;  // by root class: the desired pattern's distinct turns
+  std::shared_ptr<const core::StateRotation> rotation;
 
   Cell cell_of(int index) const { return {index % width + x_min, index / width + y_min}; }
+  // The order of the classes for the root: most links first, then the representative's id.
+  std::uint64_t class_key(State s) const {
+    const State rep = rotation->representative(s);
+    return (static_cast<std::uint64_t>(links - std::popcount(rep)) << links) | rep;
+  }
   int index_of(Cell c) const { return (c.y - y_min) * width + (c.x - x_min); }
 };
 
@@ -80,10 +101,38 @@ std::uint64_t binomial_sum(int n, int r) {
   return total;
 }
 
+// The candidate table of `states` (sorted by popcount, stably).
+CandidateTable make_table(int links, State full, const std::vector<State>& states) {
+  CandidateTable t;
+  const std::size_t index_count = std::size_t{1} << (2 * links);
+  auto for_each_index = [&](State s, auto&& f) {
+    const State outside = full & ~s;
+    for (State o = s;; o = (o - 1) & s) {
+      for (State e = outside;; e = (e - 1) & outside) {
+        f(static_cast<std::size_t>((o << links) | e));
+        if (e == 0) break;
+      }
+      if (o == 0) break;
+    }
+  };
+  std::vector<std::uint32_t> count(index_count + 1, 0);
+  for (State s : states) for_each_index(s, [&](std::size_t i) { ++count[i + 1]; });
+  for (std::size_t i = 0; i < index_count; ++i) count[i + 1] += count[i];
+  t.start = count;
+  t.states.resize(count[index_count]);
+  for (State s : states) for_each_index(s, [&](std::size_t i) { t.states[count[i]++] = s; });
+  return t;
+}
+
+// `turns`: count classes under quarter turns; `by_class`: by root class (layouts of at most
+// kMaxTableLinks links), else by keeping one turn per class at the leaves.
 SearchPlan make_plan(const Layout& layout, const StaticSet& statics, std::size_t robots, const Pattern* desired,
-                     bool turns = false) {
+                     bool turns = false, bool by_class = false) {
   SearchPlan p;
   p.turns = turns;
+  p.by_class = turns && by_class && layout.size() <= kMaxTableLinks;
+  if (p.by_class)
+    p.rotation = std::make_shared<const core::StateRotation>(layout, core::ActionSpace::for_layout(layout));
   p.links = layout.size();
   p.full = layout.full_mask();
   p.robots = robots;
@@ -100,37 +149,40 @@ SearchPlan make_plan(const Layout& layout, const StaticSet& statics, std::size_t
   p.x_min = -span - reach;
   p.y_min = -span - reach;
   p.width = 2 * (span + reach) + 1;
-  p.height = span + 2 * reach + 1;
+  p.height = p.by_class ? p.width : span + 2 * reach + 1;
   for (auto o : look) p.delta.push_back(o.y * p.width + o.x);
   p.initial.assign(static_cast<std::size_t>(p.width) * static_cast<std::size_t>(p.height), kEmpty);
-  for (int y = -span; y <= 0; ++y)
+  for (int y = -span; y <= (p.by_class ? span : 0); ++y)
     for (int x = -span; x <= span; ++x)
-      if (y < 0 || x >= 0) p.initial[static_cast<std::size_t>(p.index_of({x, y}))] = kUnknown;
+      if (p.by_class || y < 0 || x >= 0) p.initial[static_cast<std::size_t>(p.index_of({x, y}))] = kUnknown;
   p.origin = p.index_of({0, 0});
   p.initial[static_cast<std::size_t>(p.origin)] = kOccupied;
+  if (p.by_class) {
+    p.after_origin.assign(p.initial.size(), 0);
+    for (std::size_t i = 0; i < p.initial.size(); ++i)
+      p.after_origin[i] = p.cell_of(static_cast<int>(i)) > Cell{0, 0};
+  }
 
   std::vector<State> by_size = statics.list();
   if (p.links <= kMaxTableLinks) {
     std::stable_sort(by_size.begin(), by_size.end(),
                      [](State a, State b) { return std::popcount(a) < std::popcount(b); });
-    const std::size_t index_count = std::size_t{1} << (2 * p.links);
-    std::vector<std::uint32_t> count(index_count + 1, 0);
-    auto for_each_index = [&](State s, auto&& f) {
-      const State outside = p.full & ~s;
-      for (State o = s;; o = (o - 1) & s) {
-        for (State e = outside;; e = (e - 1) & outside) {
-          f(static_cast<std::size_t>((o << p.links) | e));
-          if (e == 0) break;
-        }
-        if (o == 0) break;
-      }
-    };
-    for (State s : by_size) for_each_index(s, [&](std::size_t i) { ++count[i + 1]; });
-    for (std::size_t i = 0; i < index_count; ++i) count[i + 1] += count[i];
-    p.table_start = count;
-    p.table_states.resize(count[index_count]);
-    for (State s : by_size) for_each_index(s, [&](std::size_t i) { p.table_states[count[i]++] = s; });
+    p.main = make_table(p.links, p.full, by_size);
     p.table = true;
+    if (p.by_class) {
+      for (State s : by_size) p.root_states.push_back(p.rotation->representative(s));
+      std::sort(p.root_states.begin(), p.root_states.end(),
+                [&](State a, State b) { return p.class_key(a) < p.class_key(b); });
+      p.root_states.erase(std::unique(p.root_states.begin(), p.root_states.end()), p.root_states.end());
+      for (State r : p.root_states) {
+        const std::uint64_t key = p.class_key(r);
+        p.root_keys.push_back(key);
+        std::vector<State> allowed;
+        for (State s : by_size)
+          if (p.class_key(s) >= key) allowed.push_back(s);
+        p.class_tables.push_back(make_table(p.links, p.full, allowed));
+      }
+    }
   } else if (statics.size() <= kMaxListedStates) {
     p.list = std::move(by_size);
     p.has_list = true;
@@ -144,6 +196,7 @@ SearchPlan make_plan(const Layout& layout, const StaticSet& statics, std::size_t
         std::vector<int> cells;
         for (auto c : t.cells()) cells.push_back(p.index_of(c - t.cells().front()));
         p.desired_turns.push_back(std::move(cells));
+        p.desired_turn_patterns.push_back(t);
       }
   }
   return p;
@@ -205,6 +258,9 @@ class Searcher {
 
   void run(const std::vector<Decision>& prefix, std::size_t max_kept, TaskResult& out) {
     reset();
+    if (p_.by_class && !prefix.empty())
+      set_root_class(static_cast<std::size_t>(
+          std::find(p_.root_states.begin(), p_.root_states.end(), prefix.front().state) - p_.root_states.begin()));
     for (const Decision& d : prefix) {
       const auto it = std::find(frontier_.begin(), frontier_.end(), d.cell);
       remove_frontier(static_cast<std::size_t>(it - frontier_.begin()));
@@ -219,7 +275,17 @@ class Searcher {
   }
 
  private:
+  void set_root_class(std::size_t c) {
+    t_ = &p_.class_tables[c];
+    root_state_ = p_.root_states[c];
+    root_key_ = p_.root_keys[c];
+    root_chosen_ = true;
+  }
+
   void reset() {
+    t_ = &p_.main;
+    root_state_ = 0;
+    root_chosen_ = false;
     grid_ = p_.initial;
     trail_.clear();
     frontier_.assign(1, p_.origin);
@@ -324,7 +390,65 @@ class Searcher {
     return std::all_of(cells.begin(), cells.end(), [&](int i) { return grid_[static_cast<std::size_t>(i)] == kOccupied; });
   }
 
+  // By root class: whether this placement is its class's canonical one. Every robot of the
+  // root's class, turned so that its state is the root's, gives a placement of the same class
+  // with that robot at the origin; the canonical one has the smallest sorted cell list.
+  bool canonical_placement(const std::vector<Cell>& cells) const {
+    std::vector<Cell> own = cells, other;
+    std::sort(own.begin(), own.end());
+    for (std::size_t r = 0; r < placed_.size(); ++r) {
+      State occupied, empty;
+      masks(placed_[r], occupied, empty);
+      if (p_.class_key(occupied) != root_key_) continue;
+      for (int k = 0; k < 4; ++k) {
+        if ((r == 0 && k == 0) || p_.rotation->turn(occupied, k) != root_state_) continue;
+        other.clear();
+        for (Cell c : cells) other.push_back(core::turn(c - cells[r], k));
+        std::sort(other.begin(), other.end());
+        if (other < own) return false;
+      }
+    }
+    return true;
+  }
+
+  void leaf_by_class() {
+    TaskResult& out = *out_;
+    std::vector<Cell> cells;
+    cells.reserve(placed_.size());
+    for (int i : placed_) cells.push_back(p_.cell_of(i));
+    const bool stopping = control_ && control_->stop_at_counter_example;
+    const bool canonical = canonical_placement(cells);
+    Pattern found(std::move(cells));
+    bool desired = false;
+    if (!p_.desired_cells.empty())
+      for (const Pattern& t : p_.desired_turn_patterns) desired = desired || t == found;
+    if (!canonical && (desired || !stopping)) return;
+    // Each class once; it is shown in its turn with the smallest sorted cell list.
+    int orbit = 1;
+    if (!class_representative(found, orbit))
+      for (int k = 1; k < 4; ++k) {
+        Pattern t = core::turned(found, k);
+        if (t.cells() < found.cells()) found = std::move(t);
+      }
+    out.fixed += static_cast<std::uint64_t>(orbit);
+    ++out.count;
+    if (control_) control_->found.fetch_add(1, std::memory_order_relaxed);
+    if (desired) out.desired_found = true;
+    if (out.kept.size() < max_kept_) {
+      out.kept.push_back(std::move(found));
+      out.orbit_sizes.push_back(orbit);
+    }
+    if (!desired && stopping) {
+      control_->stop = true;
+      stopped_ = true;
+    }
+  }
+
   void leaf() {
+    if (p_.by_class) {
+      leaf_by_class();
+      return;
+    }
     TaskResult& out = *out_;
     ++out.fixed;
     bool desired = false;
@@ -414,8 +538,8 @@ class Searcher {
       std::uint64_t score;
       if (p_.table) {
         const std::size_t idx = static_cast<std::size_t>((o << p_.links) | e);
-        const std::uint32_t b = p_.table_start[idx], en = p_.table_start[idx + 1];
-        if (b == en || static_cast<std::size_t>(std::popcount(p_.table_states[b]) - std::popcount(o)) > remaining)
+        const std::uint32_t b = t_->start[idx], en = t_->start[idx + 1];
+        if (b == en || static_cast<std::size_t>(std::popcount(t_->states[b]) - std::popcount(o)) > remaining)
           return false;
         score = en - b;
       } else {
@@ -439,13 +563,14 @@ class Searcher {
     std::vector<State> states;
     if (p_.table) {
       const std::size_t idx = static_cast<std::size_t>((o << p_.links) | e);
-      for (std::uint32_t j = p_.table_start[idx]; j < p_.table_start[idx + 1]; ++j) states.push_back(p_.table_states[j]);
+      for (std::uint32_t j = t_->start[idx]; j < t_->start[idx + 1]; ++j) states.push_back(t_->states[j]);
     } else {
       generic_candidates(o, e, remaining, states);
     }
     for (State s : states) {
       const std::size_t new_cells = static_cast<std::size_t>(std::popcount(s & ~o));
       if (new_cells > remaining) continue;
+      if (p_.by_class && s == root_state_ && p_.after_origin[static_cast<std::size_t>(cell)]) continue;
       State rev_occupied = 0, rev_unknown = 0;
       for (int i = 0; i < p_.reverse_links; ++i) {
         const std::uint8_t st =
@@ -470,6 +595,19 @@ class Searcher {
     reset();
     double weight = 1;
     std::vector<Decision> options;
+    if (p_.by_class) {
+      // The root: one of the classes that fit.
+      nodes += 1;
+      std::vector<std::size_t> fit;
+      for (std::size_t c = 0; c < p_.root_states.size(); ++c)
+        if (static_cast<std::size_t>(std::popcount(p_.root_states[c])) <= p_.robots - 1) fit.push_back(c);
+      if (fit.empty()) return;
+      const std::size_t c = fit[std::uniform_int_distribution<std::size_t>(0, fit.size() - 1)(rng)];
+      weight *= static_cast<double>(fit.size());
+      set_root_class(c);
+      remove_frontier(0);
+      apply({p_.origin, p_.root_states[c], 0});
+    }
     for (;;) {
       if (frontier_.empty()) {
         if (placed_.size() == p_.robots) leaves += weight;
@@ -520,6 +658,20 @@ class Searcher {
     if (stopped_) return;
     if ((++nodes_ & 0xffff) == 0 && control_) tick();
     const std::size_t remaining = p_.robots - placed_.size();
+    if (p_.by_class && !root_chosen_) {
+      // The root: each class's representative in turn, with that class's candidates.
+      const int cell = frontier_.front();
+      remove_frontier(0);
+      for (std::size_t c = 0; c < p_.root_states.size() && !stopped_; ++c) {
+        const State s = p_.root_states[c];
+        const std::size_t new_cells = static_cast<std::size_t>(std::popcount(s));
+        if (new_cells > remaining) continue;
+        set_root_class(c);
+        branch(cell, s, new_cells, remaining);
+      }
+      restore_frontier(0, cell);
+      return;
+    }
 
     std::size_t best = 0;
     State best_o = 0, best_e = 0;
@@ -529,11 +681,13 @@ class Searcher {
     const int occupied_count = std::popcount(best_o);
     if (p_.table) {
       const std::size_t idx = static_cast<std::size_t>((best_o << p_.links) | best_e);
-      const std::uint32_t b = p_.table_start[idx], en = p_.table_start[idx + 1];
+      const std::uint32_t b = t_->start[idx], en = t_->start[idx + 1];
       for (std::uint32_t j = b; j < en; ++j) {
-        const State s = p_.table_states[j];
+        const State s = t_->states[j];
         const std::size_t new_cells = static_cast<std::size_t>(std::popcount(s) - occupied_count);
         if (new_cells > remaining) break;  // ranges are sorted by size
+        // By root class: a robot after the origin in the root's state would be a smaller root.
+        if (p_.by_class && s == root_state_ && p_.after_origin[static_cast<std::size_t>(cell)]) continue;
         branch(cell, s, new_cells, remaining);
         if (stopped_) break;
       }
@@ -549,6 +703,10 @@ class Searcher {
   }
 
   const SearchPlan& p_;
+  const CandidateTable* t_ = nullptr;
+  State root_state_ = 0;         // by root class: the root's state and its class key
+  std::uint64_t root_key_ = 0;
+  bool root_chosen_ = false;
   std::vector<std::uint8_t> grid_;
   std::vector<int> trail_, frontier_, placed_;
   std::vector<Decision> path_;
@@ -562,13 +720,20 @@ class Searcher {
   bool stopped_ = false;
 };
 
+ArrangementEstimate estimate_plan(const SearchPlan& plan, std::size_t probes, std::uint64_t seed);
+
 }  // namespace
 
 ArrangementEstimate estimate_arrangements(const Layout& layout, const StaticSet& statics, std::size_t robots,
                                           std::size_t probes, std::uint64_t seed) {
   if (robots < 2)
     throw InputError(fmt::format("unique: the number of robots must be at least 2 (got {})", robots));
-  const SearchPlan plan = make_plan(layout, statics, robots, nullptr);
+  return estimate_plan(make_plan(layout, statics, robots, nullptr), probes, seed);
+}
+
+namespace {
+
+ArrangementEstimate estimate_plan(const SearchPlan& plan, std::size_t probes, std::uint64_t seed) {
   Searcher searcher(plan);
   std::mt19937_64 rng(seed);
   ArrangementEstimate est;
@@ -589,7 +754,30 @@ ArrangementEstimate estimate_arrangements(const Layout& layout, const StaticSet&
   return est;
 }
 
-namespace {
+// The choice of the method up to turns (docs/unique.md "Without North"): Knuth's estimate of
+// both trees, from a fixed number of probes with a fixed seed (so the choice, and with it the
+// order of the arrangements, does not depend on threads or shards); more probes when the trees
+// are large. The leaf filter's tree is the more irregular one and its estimate the lower
+// (measured: 0.6 to 0.8 of its size against 0.8 to 1.0 for the root class's), hence the factor.
+constexpr std::size_t kChoiceProbes = 1024, kChoiceProbesLarge = 65536;
+constexpr double kLargeTree = 2e6, kLeafFilterBias = 1.6;
+
+SearchPlan make_search_plan(const Layout& layout, const StaticSet& statics, std::size_t robots,
+                            const Pattern* desired, bool up_to_turns, TurnMethod method) {
+  if (!up_to_turns || method == TurnMethod::leaf_filter || layout.size() > kMaxTableLinks)
+    return make_plan(layout, statics, robots, desired, up_to_turns, false);
+  SearchPlan by_class = make_plan(layout, statics, robots, desired, true, true);
+  if (method == TurnMethod::root_class) return by_class;
+  SearchPlan at_leaves = make_plan(layout, statics, robots, desired, true, false);
+  double class_nodes = estimate_plan(by_class, kChoiceProbes, 1).nodes;
+  double leaf_nodes = estimate_plan(at_leaves, kChoiceProbes, 1).nodes;
+  if (std::max(class_nodes, leaf_nodes) > kLargeTree) {
+    class_nodes = estimate_plan(by_class, kChoiceProbesLarge, 1).nodes;
+    leaf_nodes = estimate_plan(at_leaves, kChoiceProbesLarge, 1).nodes;
+  }
+  if (class_nodes <= kLeafFilterBias * leaf_nodes) return by_class;
+  return at_leaves;
+}
 
 void check_search_inputs(const Layout& layout, const StaticSet& statics, std::size_t robots, bool up_to_turns) {
   if (robots < 2)
@@ -630,7 +818,8 @@ ArrangementSearchResult search_arrangements(const Layout& layout, const StaticSe
                                             const Pattern* desired, const ArrangementSearchOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   check_search_inputs(layout, statics, robots, options.up_to_turns);
-  const SearchPlan plan = make_plan(layout, statics, robots, desired, options.up_to_turns);
+  const SearchPlan plan =
+      make_search_plan(layout, statics, robots, desired, options.up_to_turns, options.turn_method);
 
   std::uint64_t split_nodes = 0;
   const std::vector<std::vector<Decision>> tasks = split_tasks(plan, split_nodes);
@@ -665,6 +854,7 @@ ArrangementSearchResult search_arrangements(const Layout& layout, const StaticSe
   ArrangementSearchResult result;
   result.tasks = tasks.size();
   result.nodes = split_nodes;
+  result.by_root_class = plan.by_class;
   result.complete = !control.stop.load();
   for (auto& r : results) {
     result.count += r.count;
@@ -688,10 +878,10 @@ struct SubtreeSearch::Impl {
 };
 
 SubtreeSearch::SubtreeSearch(const Layout& layout, const StaticSet& statics, std::size_t robots, const Pattern* desired,
-                             bool up_to_turns)
+                             bool up_to_turns, TurnMethod method)
     : impl_(std::make_unique<Impl>()) {
   check_search_inputs(layout, statics, robots, up_to_turns);
-  impl_->plan = make_plan(layout, statics, robots, desired, up_to_turns);
+  impl_->plan = make_search_plan(layout, statics, robots, desired, up_to_turns, method);
   impl_->tasks = split_tasks(impl_->plan, impl_->split_nodes);
 }
 
@@ -718,6 +908,7 @@ ArrangementSearchResult SubtreeSearch::join(std::vector<SubtreeResult> results, 
   ArrangementSearchResult result;
   result.tasks = impl_->tasks.size();
   result.nodes = impl_->split_nodes;
+  result.by_root_class = impl_->plan.by_class;
   for (auto& r : results) {
     result.count += r.count;
     result.fixed_count += r.fixed_count;

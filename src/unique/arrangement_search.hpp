@@ -15,6 +15,13 @@
 
 namespace swarmform::unique {
 
+// Without North, how each class of arrangements is counted once (docs/unique.md "Without North"):
+// root_class searches each class from a robot of its first class of states (layouts of at most
+// 10 links; others use leaf_filter); leaf_filter searches every turn of every arrangement, as
+// with North, and keeps one turn per class at the leaves; automatic takes the one whose tree
+// Knuth's estimate finds smaller. All three give the same classes; the order may differ.
+enum class TurnMethod { automatic, root_class, leaf_filter };
+
 struct ArrangementSearchOptions {
   int threads = 1;
   std::size_t max_kept = std::numeric_limits<std::size_t>::max();
@@ -25,6 +32,7 @@ struct ArrangementSearchOptions {
   // Without North (docs/method.md §10): count each class of arrangements under quarter turns
   // and translation once (the static set must be closed under turns).
   bool up_to_turns = false;
+  TurnMethod turn_method = TurnMethod::automatic;
 };
 
 struct ArrangementSearchResult {
@@ -35,6 +43,7 @@ struct ArrangementSearchResult {
   bool desired_found = false;
   std::uint64_t nodes = 0;              // search nodes visited (one per robot whose state was chosen)
   std::size_t tasks = 0;                // independent subtrees the work was split into
+  bool by_root_class = false;           // up to turns: searched by root class (else one turn kept at the leaves)
   bool complete = true;  // false when stopped early (max_seconds, stop_at_counter_example): count is a lower bound
   double seconds = 0;
 };
@@ -58,7 +67,7 @@ class SubtreeSearch {
  public:
   // The checks of search_arrangements (InputError), then the split.
   SubtreeSearch(const core::Layout& layout, const StaticSet& statics, std::size_t robots, const core::Pattern* desired,
-                bool up_to_turns);
+                bool up_to_turns, TurnMethod method = TurnMethod::automatic);
   ~SubtreeSearch();
   SubtreeSearch(const SubtreeSearch&) = delete;
   SubtreeSearch& operator=(const SubtreeSearch&) = delete;

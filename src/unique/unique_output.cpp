@@ -188,6 +188,7 @@ nlohmann::json unique_report_json(const UniqueReport& r) {
   j["counter_examples_listed"] = list.size();
   j["counter_examples"] = list;
   j["search"] = {{"seconds", res.seconds}, {"nodes", res.nodes}, {"threads", r.threads}};
+  if (res.up_to_turns) j["search"]["method"] = res.by_root_class ? "root class" : "leaf filter";
   if (r.matrices) j["matrices"] = matrices_json(*r.matrices);
   return j;
 }

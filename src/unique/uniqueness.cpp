@@ -50,6 +50,7 @@ UniqueSearchResult check_uniqueness(const Layout& layout, const StaticSet& stati
   search.max_seconds = options.max_seconds;
   search.stop_at_counter_example = options.stop_at_counter_example;
   search.up_to_turns = options.up_to_turns;
+  search.turn_method = options.turn_method;
   auto found = search_arrangements(layout, statics, robots, desired, search);
   UniqueSearchResult result;
   result.count = found.count;
@@ -61,6 +62,7 @@ UniqueSearchResult check_uniqueness(const Layout& layout, const StaticSet& stati
   result.outcome = classify_outcome(result.count, result.desired_found);
   result.seconds = found.seconds;
   result.nodes = found.nodes;
+  result.by_root_class = found.by_root_class;
   result.complete = found.complete;
   return result;
 }

@@ -8,6 +8,7 @@
 
 #include "core/pattern.hpp"
 #include "rules/rule_set.hpp"
+#include "unique/arrangement_search.hpp"
 #include "unique/static_set.hpp"
 
 namespace swarmform::unique {
@@ -30,6 +31,7 @@ struct UniqueSearchOptions {
   // each class is counted once and the desired pattern counts in any turn. Set by
   // check_uniqueness(rules, ...) from the rule set.
   bool up_to_turns = false;
+  TurnMethod turn_method = TurnMethod::automatic;  // up to turns (arrangement_search.hpp)
 };
 
 struct UniqueSearchResult {
@@ -42,6 +44,7 @@ struct UniqueSearchResult {
   UniqueOutcome outcome = UniqueOutcome::no_pattern;
   double seconds = 0;
   std::uint64_t nodes = 0;  // search nodes (robots whose state was chosen)
+  bool by_root_class = false;  // up to turns: the method that searched (TurnMethod::root_class, else leaf_filter)
   // False when stopped early (max_seconds or stop_at_counter_example): count is then a lower bound, and the outcome is
   // only certain when a counter-example was found (the desired pattern is not unique).
   bool complete = true;
