@@ -2,6 +2,7 @@
 // (docs/method.md §7, §10), checked against a plain enumeration and by hand.
 #include <algorithm>
 #include <map>
+#include <random>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -12,6 +13,7 @@
 #include "core/rotation.hpp"
 #include "global/arrangement_space.hpp"
 #include "rules/rule_set.hpp"
+#include "unique/arrangement_search.hpp"
 #include "unique/uniqueness.hpp"
 #include "unique_brute_force.hpp"
 
@@ -106,26 +108,48 @@ State representative_by_hand(State s) {
 
 }  // namespace
 
+// Both ways of counting each class once (docs/unique.md "Without North"), and the choice.
+const TurnMethod kMethods[] = {TurnMethod::root_class, TurnMethod::leaf_filter, TurnMethod::automatic};
+const char* method_name(TurnMethod m) {
+  return m == TurnMethod::root_class ? "root class" : m == TurnMethod::leaf_filter ? "leaf filter" : "automatic";
+}
+
+Cells cells_of(const Pattern& p) {
+  Cells c;
+  for (auto cell : p.cells()) c.push_back({cell.x, cell.y});
+  return c;
+}
+
+// The classes a search found, by name, with the fixed arrangements each holds; fails on a
+// class found twice.
+std::map<Cells, int> classes_found(const UniqueSearchResult& r) {
+  std::map<Cells, int> out;
+  EXPECT_EQ(r.arrangements.size(), r.count);
+  for (std::size_t i = 0; i < r.arrangements.size(); ++i)
+    EXPECT_TRUE(out.emplace(class_name(normal(cells_of(r.arrangements[i]))), r.orbit_sizes[i]).second)
+        << r.arrangements[i].ascii();
+  return out;
+}
+
 TEST(NoNorthUnique, ClassesOfPolypletsAgreeWithAPlainEnumeration) {
   for (int n = 2; n <= 7; ++n) {
     const auto fixed = all_polyplets(n);
     std::map<Cells, int> classes;
     for (const auto& c : fixed) ++classes[class_name(c)];
-    UniqueSearchOptions o;
-    o.robots = static_cast<std::size_t>(n);
-    o.up_to_turns = true;
-    const auto r = check_uniqueness(Layout::moore(), StaticSet::all(Layout::moore()), nullptr, o);
-    EXPECT_EQ(r.fixed_count, fixed.size()) << n;
-    EXPECT_EQ(r.count, classes.size()) << n;
-    ASSERT_EQ(r.arrangements.size(), classes.size());
-    // Each class once, with the number of fixed arrangements it holds.
-    std::set<Cells> seen;
-    for (std::size_t i = 0; i < r.arrangements.size(); ++i) {
-      Cells c;
-      for (auto cell : r.arrangements[i].cells()) c.push_back({cell.x, cell.y});
-      const Cells name = class_name(normal(c));
-      EXPECT_TRUE(seen.insert(name).second) << n;
-      EXPECT_EQ(r.orbit_sizes[i], classes.at(name)) << n;
+    for (TurnMethod m : kMethods) {
+      UniqueSearchOptions o;
+      o.robots = static_cast<std::size_t>(n);
+      o.up_to_turns = true;
+      o.turn_method = m;
+      const auto r = check_uniqueness(Layout::moore(), StaticSet::all(Layout::moore()), nullptr, o);
+      EXPECT_EQ(r.fixed_count, fixed.size()) << n << " " << method_name(m);
+      EXPECT_EQ(r.count, classes.size()) << n << " " << method_name(m);
+      ASSERT_EQ(r.arrangements.size(), classes.size());
+      if (m != TurnMethod::automatic) {
+        EXPECT_EQ(r.by_root_class, m == TurnMethod::root_class);
+      }
+      // Each class once, with the number of fixed arrangements it holds.
+      EXPECT_EQ(classes_found(r), classes) << n << " " << method_name(m);
     }
     // The global analysis's node space up to turns has the same classes.
     const auto space = swarmform::global::ArrangementSpace::enumerate(Layout::moore(), n, true);
@@ -248,19 +272,114 @@ TEST(NoNorthUnique, SearchAgreesWithBruteForceOnEveryPresetOfTheSmallPatterns) {
         for (auto cell : a.cells()) c.push_back({cell.x, cell.y});
         ++classes[class_name(normal(c))];
       }
-      const auto r = check_uniqueness(nn, p, {});
-      ASSERT_TRUE(r.complete) << name << " " << v;
-      EXPECT_EQ(r.fixed_count, fixed.size()) << name << " " << v;
-      EXPECT_EQ(r.count, classes.size()) << name << " " << v;
-      EXPECT_EQ(r.desired_found, classes.count(desired_name) == 1) << name << " " << v;
-      ASSERT_EQ(r.arrangements.size(), classes.size()) << name << " " << v;
-      for (std::size_t i = 0; i < r.arrangements.size(); ++i) {
-        Cells c;
-        for (auto cell : r.arrangements[i].cells()) c.push_back({cell.x, cell.y});
-        const auto it = classes.find(class_name(normal(c)));
-        ASSERT_NE(it, classes.end()) << name << " " << v << "\n" << r.arrangements[i].ascii();
-        EXPECT_EQ(r.orbit_sizes[i], it->second) << name << " " << v;
+      for (TurnMethod m : kMethods) {
+        UniqueSearchOptions o;
+        o.turn_method = m;
+        const auto r = check_uniqueness(nn, p, o);
+        ASSERT_TRUE(r.complete) << name << " " << v;
+        EXPECT_EQ(r.fixed_count, fixed.size()) << name << " " << v << " " << method_name(m);
+        EXPECT_EQ(r.count, classes.size()) << name << " " << v << " " << method_name(m);
+        EXPECT_EQ(r.desired_found, classes.count(desired_name) == 1) << name << " " << v << " " << method_name(m);
+        ASSERT_EQ(r.arrangements.size(), classes.size()) << name << " " << v;
+        EXPECT_EQ(classes_found(r), classes) << name << " " << v << " " << method_name(m);
       }
     }
   }
+}
+
+TEST(NoNorthUnique, RootClassAgreesWithTheLeafFilterOnLargerStaticSets) {
+  // The two methods on the same static sets, class by class: the bundled patterns of 9 to 16
+  // robots under the presets whose searches are quick, and random sets closed under turns.
+  struct Case {
+    std::string name, variant;
+  };
+  for (const Case& c : {Case{"triangle9", "alt2"}, Case{"triangle9", "alt3"}, Case{"t12", "baseline"},
+                        Case{"t12", "alt4"}, Case{"ring8", "alt3"}, Case{"triangle16", "alt2"}}) {
+    const Pattern p = bundled(c.name);
+    const RuleSet nn = rules_for(p, c.variant, true);
+    UniqueSearchOptions by_class, at_leaves;
+    by_class.turn_method = TurnMethod::root_class;
+    at_leaves.turn_method = TurnMethod::leaf_filter;
+    const auto a = check_uniqueness(nn, p, by_class);
+    const auto b = check_uniqueness(nn, p, at_leaves);
+    EXPECT_TRUE(a.by_root_class);
+    EXPECT_FALSE(b.by_root_class);
+    EXPECT_EQ(a.count, b.count) << c.name << " " << c.variant;
+    EXPECT_EQ(a.fixed_count, b.fixed_count) << c.name << " " << c.variant;
+    EXPECT_EQ(a.desired_found, b.desired_found) << c.name << " " << c.variant;
+    EXPECT_EQ(classes_found(a), classes_found(b)) << c.name << " " << c.variant;
+    // Both show each class in its turn with the smallest cell list.
+    std::set<std::vector<Cell>> shown_a, shown_b;
+    for (const auto& x : a.arrangements) shown_a.insert(x.cells());
+    for (const auto& x : b.arrangements) shown_b.insert(x.cells());
+    EXPECT_TRUE(shown_a == shown_b) << c.name << " " << c.variant;
+    for (const auto& x : a.arrangements)
+      EXPECT_TRUE(shown_b.count(x.cells())) << c.name << " " << c.variant << " shown only by root class:\n" << x.ascii();
+  }
+  const StateRotation rotation(Layout::moore(), ActionSpace::moore());
+  std::mt19937 rng(12);
+  for (int trial = 0; trial < 6; ++trial) {
+    std::vector<State> ids;
+    for (State s = 1; s < 256; ++s)
+      if (rotation.representative(s) == s && rng() % 3 == 0)
+        for (State m : rotation.members(s)) ids.push_back(m);
+    const auto statics = StaticSet::from_ids(Layout::moore(), ids);
+    for (std::size_t n = 3; n <= 8; ++n) {
+      UniqueSearchOptions by_class, at_leaves;
+      by_class.robots = at_leaves.robots = n;
+      by_class.up_to_turns = at_leaves.up_to_turns = true;
+      by_class.turn_method = TurnMethod::root_class;
+      at_leaves.turn_method = TurnMethod::leaf_filter;
+      const auto a = check_uniqueness(Layout::moore(), statics, nullptr, by_class);
+      const auto b = check_uniqueness(Layout::moore(), statics, nullptr, at_leaves);
+      EXPECT_EQ(a.count, b.count) << trial << " " << n;
+      EXPECT_EQ(a.fixed_count, b.fixed_count) << trial << " " << n;
+      EXPECT_EQ(classes_found(a), classes_found(b)) << trial << " " << n;
+      // And against the brute force: every arrangement, grouped into classes by hand.
+      if (n <= 6) {
+        std::map<Cells, int> classes;
+        for (const auto& f : swarmform::testing::brute_force_arrangements(Layout::moore(), statics, n))
+          ++classes[class_name(normal(cells_of(f)))];
+        EXPECT_EQ(classes_found(a), classes) << trial << " " << n;
+      }
+    }
+  }
+}
+
+TEST(NoNorthUnique, RootClassOrderDoesNotDependOnThreadsOrSubtrees) {
+  // The counter-examples come in a fixed order: the same for any --threads, and the subtrees
+  // run one by one (as shards and MPI ranks do) and joined give the same search.
+  const Pattern p = bundled("t12");
+  const RuleSet nn = rules_for(p, "alt4", true);
+  const auto statics = StaticSet::from_rules(nn);
+  ArrangementSearchOptions one, three;
+  one.up_to_turns = three.up_to_turns = true;
+  one.turn_method = three.turn_method = TurnMethod::root_class;
+  three.threads = 3;
+  const auto a = search_arrangements(Layout::moore(), statics, p.size(), &p, one);
+  const auto b = search_arrangements(Layout::moore(), statics, p.size(), &p, three);
+  ASSERT_TRUE(a.by_root_class);
+  EXPECT_GT(a.tasks, 1u);
+  EXPECT_EQ(a.count, b.count);
+  EXPECT_EQ(a.nodes, b.nodes);
+  EXPECT_EQ(a.arrangements, b.arrangements);
+  EXPECT_EQ(a.orbit_sizes, b.orbit_sizes);
+  const SubtreeSearch split(Layout::moore(), statics, p.size(), &p, true, TurnMethod::root_class);
+  std::vector<SubtreeResult> parts;
+  for (std::size_t t = split.subtrees(); t-- > 0;) parts.push_back(split.run(t, 1000));
+  std::reverse(parts.begin(), parts.end());
+  const auto joined = split.join(std::move(parts), 1000);
+  EXPECT_EQ(joined.count, a.count);
+  EXPECT_EQ(joined.fixed_count, a.fixed_count);
+  EXPECT_EQ(joined.nodes, a.nodes);
+  EXPECT_EQ(joined.arrangements, a.arrangements);
+  EXPECT_EQ(joined.orbit_sizes, a.orbit_sizes);
+  // The automatic choice is the same every time.
+  ArrangementSearchOptions automatic;
+  automatic.up_to_turns = true;
+  const auto c = search_arrangements(Layout::moore(), statics, p.size(), &p, automatic);
+  const auto d = search_arrangements(Layout::moore(), statics, p.size(), &p, automatic);
+  EXPECT_EQ(c.by_root_class, d.by_root_class);
+  EXPECT_EQ(c.arrangements, d.arrangements);
+  EXPECT_EQ(c.count, a.count);
 }

@@ -425,11 +425,13 @@ class Searcher {
     if (!canonical && (desired || !stopping)) return;
     // Each class once; it is shown in its turn with the smallest sorted cell list.
     int orbit = 1;
-    if (!class_representative(found, orbit))
+    if (!class_representative(found, orbit)) {
+      const Pattern placed = found;
       for (int k = 1; k < 4; ++k) {
-        Pattern t = core::turned(found, k);
+        Pattern t = core::turned(placed, k);
         if (t.cells() < found.cells()) found = std::move(t);
       }
+    }
     out.fixed += static_cast<std::uint64_t>(orbit);
     ++out.count;
     if (control_) control_->found.fetch_add(1, std::memory_order_relaxed);
@@ -467,8 +469,9 @@ class Searcher {
       if (!representative && !stopping) return;
       if (!representative) {
         // Stopping here: keep the class's representative turn.
+        const Pattern placed = found;
         for (int k = 1; k < 4; ++k) {
-          Pattern t = core::turned(found, k);
+          Pattern t = core::turned(placed, k);
           if (t.cells() < found.cells()) found = std::move(t);
         }
       }
