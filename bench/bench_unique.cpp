@@ -17,7 +17,8 @@ Pattern bundled(const std::string& name, const Layout& layout) {
   return load_pattern_file(std::string(SWARMFORM_SOURCE_DIR) + "/patterns/" + name + ".txt", layout).pattern;
 }
 
-void BM_Unique(benchmark::State& state, const char* pattern_name, const char* preset, bool no_north = false) {
+void BM_Unique(benchmark::State& state, const char* pattern_name, const char* preset, bool no_north = false,
+               TurnMethod method = TurnMethod::automatic) {
   const Layout moore = Layout::moore();
   const Pattern pattern = bundled(pattern_name, moore);
   Behaviour behaviour = Behaviour::from_preset(preset);
@@ -25,6 +26,7 @@ void BM_Unique(benchmark::State& state, const char* pattern_name, const char* pr
   const RuleSet rules(moore, ActionSpace::for_layout(moore), pattern.desired_states(moore), behaviour);
   UniqueSearchOptions options;
   options.max_kept = 10;
+  options.turn_method = method;
   UniqueSearchResult r;
   for (auto _ : state) {
     r = check_uniqueness(rules, pattern, options);
@@ -33,6 +35,7 @@ void BM_Unique(benchmark::State& state, const char* pattern_name, const char* pr
   state.counters["arrangements"] = static_cast<double>(r.count);
   state.counters["nodes"] = static_cast<double>(r.nodes);
   state.counters["unique"] = r.outcome == UniqueOutcome::desired_unique ? 1 : 0;
+  if (no_north) state.counters["root_class"] = r.by_root_class ? 1 : 0;
 }
 
 void BM_AllStatic(benchmark::State& state) {
@@ -67,4 +70,13 @@ BENCHMARK_CAPTURE(BM_Unique, triangle16_alt2_no_north, "triangle16", "alt2", tru
 BENCHMARK_CAPTURE(BM_Unique, triangle16_alt3_no_north, "triangle16", "alt3", true)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(BM_Unique, triangle16_alt4_no_north, "triangle16", "alt4", true)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(BM_Unique, triangle25_alt2_no_north, "triangle25", "alt2", true)->Unit(benchmark::kMillisecond);
+// The two methods up to turns, forced (docs/unique.md "Without North"; automatic picks one).
+BENCHMARK_CAPTURE(BM_Unique, triangle16_alt3_no_north_root_class, "triangle16", "alt3", true, TurnMethod::root_class)
+    ->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_Unique, triangle16_alt3_no_north_leaf_filter, "triangle16", "alt3", true, TurnMethod::leaf_filter)
+    ->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_Unique, triangle25_alt2_no_north_root_class, "triangle25", "alt2", true, TurnMethod::root_class)
+    ->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_Unique, triangle25_alt2_no_north_leaf_filter, "triangle25", "alt2", true, TurnMethod::leaf_filter)
+    ->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_AllStatic)->Arg(8)->Arg(10)->Unit(benchmark::kMillisecond)->Iterations(1);

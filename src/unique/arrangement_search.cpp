@@ -763,17 +763,20 @@ ArrangementEstimate estimate_plan(const SearchPlan& plan, std::size_t probes, st
 // are large. The leaf filter's tree is the more irregular one and its estimate the lower
 // (measured: 0.6 to 0.8 of its size against 0.8 to 1.0 for the root class's), hence the factor.
 constexpr std::size_t kChoiceProbes = 1024, kChoiceProbesLarge = 65536;
-constexpr double kLargeTree = 2e6, kLeafFilterBias = 1.6;
+// Below kSmallTree estimated nodes (milliseconds of search) the leaf filter is taken without
+// building the root class's tables.
+constexpr double kSmallTree = 1e5, kLargeTree = 2e6, kLeafFilterBias = 1.6;
 
 SearchPlan make_search_plan(const Layout& layout, const StaticSet& statics, std::size_t robots,
                             const Pattern* desired, bool up_to_turns, TurnMethod method) {
   if (!up_to_turns || method == TurnMethod::leaf_filter || layout.size() > kMaxTableLinks)
     return make_plan(layout, statics, robots, desired, up_to_turns, false);
-  SearchPlan by_class = make_plan(layout, statics, robots, desired, true, true);
-  if (method == TurnMethod::root_class) return by_class;
+  if (method == TurnMethod::root_class) return make_plan(layout, statics, robots, desired, true, true);
   SearchPlan at_leaves = make_plan(layout, statics, robots, desired, true, false);
-  double class_nodes = estimate_plan(by_class, kChoiceProbes, 1).nodes;
   double leaf_nodes = estimate_plan(at_leaves, kChoiceProbes, 1).nodes;
+  if (leaf_nodes < kSmallTree) return at_leaves;
+  SearchPlan by_class = make_plan(layout, statics, robots, desired, true, true);
+  double class_nodes = estimate_plan(by_class, kChoiceProbes, 1).nodes;
   if (std::max(class_nodes, leaf_nodes) > kLargeTree) {
     class_nodes = estimate_plan(by_class, kChoiceProbesLarge, 1).nodes;
     leaf_nodes = estimate_plan(at_leaves, kChoiceProbesLarge, 1).nodes;
