@@ -1,10 +1,12 @@
 #include "unique/arrangement_search.hpp"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <bit>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <thread>
 
@@ -29,7 +31,7 @@ namespace {
 // What the search knows about a grid cell.
 constexpr std::uint8_t kUnknown = 0, kOccupied = 1, kEmpty = 2;
 // Layouts up to this many links get a table from (known-occupied, known-empty) links to
-// the static states that agree with them: 4^|L| index entries.
+// the static states that agree with them: 3^|L| index entries.
 constexpr int kMaxTableLinks = 10;
 // Work is split into at least this many subtrees (independent of --threads, so that the
 // order of the arrangements is the same for any thread count).
@@ -46,9 +48,10 @@ struct Decision {
 };
 
 // The static states that agree with (known-occupied O, known-empty E) links: the range
-// states[start[i] .. start[i+1]) for index i = (O << L) | E, each range sorted by (popcount, id).
+// states[start[i] .. start[i+1]) for index i = sum over links of 3^k (O) or 2*3^k (E) (a link
+// is unknown, occupied or empty), each range sorted by (popcount, id).
 struct CandidateTable {
-  std::vector<std::uint32_t> start;  // size 4^L + 1
+  std::vector<std::uint32_t> start;  // size 3^L + 1
   std::vector<State> states;
 };
 
@@ -64,12 +67,13 @@ struct SearchPlan {
   std::vector<std::uint8_t> initial;
   const StaticSet* statics = nullptr;
   bool table = false;
+  std::vector<std::uint32_t> ternary;      // per link mask m: sum of 3^k over its links k
   CandidateTable main;                     // every static state
+  std::size_t index(State occupied, State empty) const { return ternary[occupied] + 2 * ternary[empty]; }
   bool has_list = false;
   std::vector<State> list;
   std::vector<int> desired_cells;          // grid indices of the desired pattern, or empty
   bool turns = false;                      // classes under quarter turns (no North)
-  std::vector<std::vector<int>> desired_turns;  // with turns: the desired cells of every distinct turn
   // Up to turns by root class (docs/unique.md "Without North"): the root robot is one of the
   // arrangement's smallest class (class_key), turned so that its state is the class's
   // representative, at the origin of a box reaching `span` every way.
@@ -78,7 +82,7 @@ struct SearchPlan {
   std::vector<std::uint64_t> root_keys;        // their class keys
   std::vector<CandidateTable> class_tables;    // per class: the static states whose class key is >= its key
   std::vector<std::uint8_t> after_origin;      // per grid cell: 1 when it comes after the origin in Cell order
-  std::vector<Pattern> desired_turn_patterns;  // by root class: the desired pattern's distinct turns
+  std::vector<Cell> desired_smallest_turn;     // with turns: the desired pattern's smallest turn (sorted cells)
   std::shared_ptr<const core::StateRotation> rotation;
 
   Cell cell_of(int index) const { return {index % width + x_min, index / width + y_min}; }
@@ -102,14 +106,16 @@ std::uint64_t binomial_sum(int n, int r) {
 }
 
 // The candidate table of `states` (sorted by popcount, stably).
-CandidateTable make_table(int links, State full, const std::vector<State>& states) {
+CandidateTable make_table(int links, State full, const std::vector<std::uint32_t>& ternary,
+                          const std::vector<State>& states) {
   CandidateTable t;
-  const std::size_t index_count = std::size_t{1} << (2 * links);
+  std::size_t index_count = 1;
+  for (int k = 0; k < links; ++k) index_count *= 3;
   auto for_each_index = [&](State s, auto&& f) {
     const State outside = full & ~s;
     for (State o = s;; o = (o - 1) & s) {
       for (State e = outside;; e = (e - 1) & outside) {
-        f(static_cast<std::size_t>((o << links) | e));
+        f(static_cast<std::size_t>(ternary[o] + 2 * ternary[e]));
         if (e == 0) break;
       }
       if (o == 0) break;
@@ -167,7 +173,14 @@ SearchPlan make_plan(const Layout& layout, const StaticSet& statics, std::size_t
   if (p.links <= kMaxTableLinks) {
     std::stable_sort(by_size.begin(), by_size.end(),
                      [](State a, State b) { return std::popcount(a) < std::popcount(b); });
-    p.main = make_table(p.links, p.full, by_size);
+    p.ternary.assign(std::size_t{1} << p.links, 0);
+    for (State m = 1; m < (State{1} << p.links); ++m) {
+      const int low = std::countr_zero(m);
+      std::uint32_t power = 1;
+      for (int k = 0; k < low; ++k) power *= 3;
+      p.ternary[m] = p.ternary[m & (m - 1)] + power;
+    }
+    p.main = make_table(p.links, p.full, p.ternary, by_size);
     p.table = true;
     if (p.by_class) {
       for (State s : by_size) p.root_states.push_back(p.rotation->representative(s));
@@ -180,7 +193,7 @@ SearchPlan make_plan(const Layout& layout, const StaticSet& statics, std::size_t
         std::vector<State> allowed;
         for (State s : by_size)
           if (p.class_key(s) >= key) allowed.push_back(s);
-        p.class_tables.push_back(make_table(p.links, p.full, allowed));
+        p.class_tables.push_back(make_table(p.links, p.full, p.ternary, allowed));
       }
     }
   } else if (statics.size() <= kMaxListedStates) {
@@ -192,12 +205,8 @@ SearchPlan make_plan(const Layout& layout, const StaticSet& statics, std::size_t
     const Cell first = desired->cells().front();
     for (auto c : desired->cells()) p.desired_cells.push_back(p.index_of(c - first));
     if (p.turns)
-      for (const Pattern& t : core::distinct_turns(*desired)) {
-        std::vector<int> cells;
-        for (auto c : t.cells()) cells.push_back(p.index_of(c - t.cells().front()));
-        p.desired_turns.push_back(std::move(cells));
-        p.desired_turn_patterns.push_back(t);
-      }
+      for (const Pattern& t : core::distinct_turns(*desired))
+        if (p.desired_smallest_turn.empty() || t.cells() < p.desired_smallest_turn) p.desired_smallest_turn = t.cells();
   }
   return p;
 }
@@ -210,20 +219,6 @@ struct TaskResult {
   std::vector<Pattern> kept;
   std::vector<int> orbit_sizes;
 };
-
-// Up to turns: whether `p` is its class's representative (the turn with the smallest sorted
-// cell list), and how many distinct turns the class has.
-bool class_representative(const Pattern& p, int& orbit) {
-  std::vector<Pattern> seen{p};
-  bool smallest = true;
-  for (int k = 1; k < 4; ++k) {
-    Pattern t = core::turned(p, k);
-    if (t.cells() < p.cells()) smallest = false;
-    if (std::find(seen.begin(), seen.end(), t) == seen.end()) seen.push_back(std::move(t));
-  }
-  orbit = static_cast<int>(seen.size());
-  return smallest;
-}
 
 // Shared by the workers: the arrangements found so far (for progress) and the stop flag.
 struct RunControl {
@@ -393,51 +388,80 @@ class Searcher {
   // By root class: whether this placement is its class's canonical one. Every robot of the
   // root's class, turned so that its state is the root's, gives a placement of the same class
   // with that robot at the origin; the canonical one has the smallest sorted cell list.
-  bool canonical_placement(const std::vector<Cell>& cells) const {
-    std::vector<Cell> own = cells, other;
-    std::sort(own.begin(), own.end());
+  bool canonical_placement() {
+    own_.assign(cells_.begin(), cells_.end());
+    std::sort(own_.begin(), own_.end());
     for (std::size_t r = 0; r < placed_.size(); ++r) {
       State occupied, empty;
       masks(placed_[r], occupied, empty);
       if (p_.class_key(occupied) != root_key_) continue;
       for (int k = 0; k < 4; ++k) {
         if ((r == 0 && k == 0) || p_.rotation->turn(occupied, k) != root_state_) continue;
-        other.clear();
-        for (Cell c : cells) other.push_back(core::turn(c - cells[r], k));
-        std::sort(other.begin(), other.end());
-        if (other < own) return false;
+        other_.clear();
+        for (Cell c : cells_) other_.push_back(core::turn(c - cells_[r], k));
+        std::sort(other_.begin(), other_.end());
+        if (other_ < own_) return false;
       }
     }
     return true;
   }
 
-  void leaf_by_class() {
-    TaskResult& out = *out_;
-    std::vector<Cell> cells;
-    cells.reserve(placed_.size());
-    for (int i : placed_) cells.push_back(p_.cell_of(i));
-    const bool stopping = control_ && control_->stop_at_counter_example;
-    const bool canonical = canonical_placement(cells);
-    Pattern found(std::move(cells));
-    bool desired = false;
-    if (!p_.desired_cells.empty())
-      for (const Pattern& t : p_.desired_turn_patterns) desired = desired || t == found;
-    if (!canonical && (desired || !stopping)) return;
-    // Each class once; it is shown in its turn with the smallest sorted cell list.
-    int orbit = 1;
-    if (!class_representative(found, orbit)) {
-      const Pattern placed = found;
-      for (int k = 1; k < 4; ++k) {
-        Pattern t = core::turned(placed, k);
-        if (t.cells() < found.cells()) found = std::move(t);
+  // Up to turns, at a leaf: the four turns of cells_, each normalised as a Pattern is (smallest
+  // x and y 0, sorted), in turns_[0..3]; returns how many are distinct and sets `smallest` to
+  // the first smallest.
+  int leaf_turns(int& smallest) {
+    for (int k = 0; k < 4; ++k) {
+      auto& t = turns_[static_cast<std::size_t>(k)];
+      t.clear();
+      int min_x = std::numeric_limits<int>::max(), min_y = min_x;
+      for (Cell c : cells_) {
+        const Cell d = core::turn(c, k);
+        t.push_back(d);
+        min_x = std::min(min_x, d.x);
+        min_y = std::min(min_y, d.y);
       }
+      for (Cell& d : t) d = {d.x - min_x, d.y - min_y};
+      std::sort(t.begin(), t.end());
     }
-    out.fixed += static_cast<std::uint64_t>(orbit);
+    int orbit = 0;
+    smallest = 0;
+    for (int k = 0; k < 4; ++k) {
+      const auto& t = turns_[static_cast<std::size_t>(k)];
+      bool seen = false;
+      for (int j = 0; j < k && !seen; ++j) seen = turns_[static_cast<std::size_t>(j)] == t;
+      if (!seen) ++orbit;
+      if (t < turns_[static_cast<std::size_t>(smallest)]) smallest = k;
+    }
+    return orbit;
+  }
+
+  void leaf_up_to_turns() {
+    TaskResult& out = *out_;
+    cells_.clear();
+    for (int i : placed_) cells_.push_back(p_.cell_of(i));
+    const bool stopping = control_ && control_->stop_at_counter_example;
+    bool counted;  // this leaf stands for its class
+    if (p_.by_class) {
+      counted = canonical_placement();
+    } else {
+      ++out.fixed;
+      counted = true;  // decided below: the class's smallest turn
+    }
+    if (!counted && !stopping) return;
+    int smallest = 0;
+    const int orbit = leaf_turns(smallest);
+    const auto& shown = turns_[static_cast<std::size_t>(smallest)];
+    if (!p_.by_class) counted = turns_[0] == shown;
+    // The desired pattern counts in any turn: compare the smallest turns.
+    const bool desired = !p_.desired_cells.empty() && shown == p_.desired_smallest_turn;
+    if (!counted && (desired || !stopping)) return;
+    // Each class once; it is shown in its turn with the smallest sorted cell list.
+    if (p_.by_class) out.fixed += static_cast<std::uint64_t>(orbit);
     ++out.count;
     if (control_) control_->found.fetch_add(1, std::memory_order_relaxed);
     if (desired) out.desired_found = true;
     if (out.kept.size() < max_kept_) {
-      out.kept.push_back(std::move(found));
+      out.kept.emplace_back(shown);
       out.orbit_sizes.push_back(orbit);
     }
     if (!desired && stopping) {
@@ -447,47 +471,13 @@ class Searcher {
   }
 
   void leaf() {
-    if (p_.by_class) {
-      leaf_by_class();
-      return;
-    }
     TaskResult& out = *out_;
-    ++out.fixed;
-    bool desired = false;
-    if (!p_.turns) {
-      desired = !p_.desired_cells.empty() && occupied_at(p_.desired_cells);
-    } else {
-      // Each class once: only its representative turn counts; the desired pattern in any turn.
-      for (const auto& t : p_.desired_turns) desired = desired || occupied_at(t);
-      std::vector<Cell> cells;
-      cells.reserve(placed_.size());
-      for (int i : placed_) cells.push_back(p_.cell_of(i));
-      Pattern found(std::move(cells));
-      int orbit = 1;
-      const bool representative = class_representative(found, orbit);
-      const bool stopping = !desired && control_ && control_->stop_at_counter_example;
-      if (!representative && !stopping) return;
-      if (!representative) {
-        // Stopping here: keep the class's representative turn.
-        const Pattern placed = found;
-        for (int k = 1; k < 4; ++k) {
-          Pattern t = core::turned(placed, k);
-          if (t.cells() < found.cells()) found = std::move(t);
-        }
-      }
-      ++out.count;
-      if (control_) control_->found.fetch_add(1, std::memory_order_relaxed);
-      if (desired) out.desired_found = true;
-      if (out.kept.size() < max_kept_) {
-        out.kept.push_back(std::move(found));
-        out.orbit_sizes.push_back(orbit);
-      }
-      if (stopping) {
-        control_->stop = true;
-        stopped_ = true;
-      }
+    if (p_.turns) {
+      leaf_up_to_turns();
       return;
     }
+    ++out.fixed;
+    const bool desired = !p_.desired_cells.empty() && occupied_at(p_.desired_cells);
     ++out.count;
     if (control_) control_->found.fetch_add(1, std::memory_order_relaxed);
     if (desired) out.desired_found = true;
@@ -540,7 +530,7 @@ class Searcher {
       masks(frontier_[i], o, e);
       std::uint64_t score;
       if (p_.table) {
-        const std::size_t idx = static_cast<std::size_t>((o << p_.links) | e);
+        const std::size_t idx = p_.index(o, e);
         const std::uint32_t b = t_->start[idx], en = t_->start[idx + 1];
         if (b == en || static_cast<std::size_t>(std::popcount(t_->states[b]) - std::popcount(o)) > remaining)
           return false;
@@ -565,7 +555,7 @@ class Searcher {
     out.clear();
     std::vector<State> states;
     if (p_.table) {
-      const std::size_t idx = static_cast<std::size_t>((o << p_.links) | e);
+      const std::size_t idx = p_.index(o, e);
       for (std::uint32_t j = t_->start[idx]; j < t_->start[idx + 1]; ++j) states.push_back(t_->states[j]);
     } else {
       generic_candidates(o, e, remaining, states);
@@ -683,7 +673,7 @@ class Searcher {
     remove_frontier(best);
     const int occupied_count = std::popcount(best_o);
     if (p_.table) {
-      const std::size_t idx = static_cast<std::size_t>((best_o << p_.links) | best_e);
+      const std::size_t idx = p_.index(best_o, best_e);
       const std::uint32_t b = t_->start[idx], en = t_->start[idx + 1];
       for (std::uint32_t j = b; j < en; ++j) {
         const State s = t_->states[j];
@@ -710,6 +700,8 @@ class Searcher {
   State root_state_ = 0;         // by root class: the root's state and its class key
   std::uint64_t root_key_ = 0;
   bool root_chosen_ = false;
+  std::vector<Cell> cells_, own_, other_;  // leaf buffers up to turns
+  std::array<std::vector<Cell>, 4> turns_;
   std::vector<std::uint8_t> grid_;
   std::vector<int> trail_, frontier_, placed_;
   std::vector<Decision> path_;
