@@ -308,6 +308,14 @@ TEST(NoNorthUnique, RootClassAgreesWithTheLeafFilterOnLargerStaticSets) {
     EXPECT_EQ(a.fixed_count, b.fixed_count) << c.name << " " << c.variant;
     EXPECT_EQ(a.desired_found, b.desired_found) << c.name << " " << c.variant;
     EXPECT_EQ(classes_found(a), classes_found(b)) << c.name << " " << c.variant;
+    // Keeping no arrangement (the leaves then skip the drawing) changes no count.
+    for (auto o : {by_class, at_leaves}) {
+      o.max_kept = 0;
+      const auto z = check_uniqueness(nn, p, o);
+      EXPECT_EQ(z.count, a.count) << c.name << " " << c.variant;
+      EXPECT_EQ(z.fixed_count, a.fixed_count) << c.name << " " << c.variant;
+      EXPECT_EQ(z.desired_found, a.desired_found) << c.name << " " << c.variant;
+    }
     // Both show each class in its turn with the smallest cell list.
     std::set<std::vector<Cell>> shown_a, shown_b;
     for (const auto& x : a.arrangements) shown_a.insert(x.cells());
@@ -335,6 +343,12 @@ TEST(NoNorthUnique, RootClassAgreesWithTheLeafFilterOnLargerStaticSets) {
       EXPECT_EQ(a.count, b.count) << trial << " " << n;
       EXPECT_EQ(a.fixed_count, b.fixed_count) << trial << " " << n;
       EXPECT_EQ(classes_found(a), classes_found(b)) << trial << " " << n;
+      for (auto o : {by_class, at_leaves}) {
+        o.max_kept = 0;
+        const auto z = check_uniqueness(Layout::moore(), statics, nullptr, o);
+        EXPECT_EQ(z.count, a.count) << trial << " " << n;
+        EXPECT_EQ(z.fixed_count, a.fixed_count) << trial << " " << n;
+      }
       // And against the brute force: every arrangement, grouped into classes by hand.
       if (n <= 6) {
         std::map<Cells, int> classes;

@@ -83,11 +83,14 @@ struct SearchPlan {
   std::vector<CandidateTable> class_tables;    // per class: the static states whose class key is >= its key
   std::vector<std::uint8_t> after_origin;      // per grid cell: 1 when it comes after the origin in Cell order
   std::vector<Cell> desired_smallest_turn;     // with turns: the desired pattern's smallest turn (sorted cells)
+  int desired_width = 0, desired_height = 0;
+  std::vector<std::uint64_t> key_of;           // by root class: class_key of every state
   std::shared_ptr<const core::StateRotation> rotation;
 
   Cell cell_of(int index) const { return {index % width + x_min, index / width + y_min}; }
   // The order of the classes for the root: most links first, then the representative's id.
   std::uint64_t class_key(State s) const {
+    if (!key_of.empty()) return key_of[s];
     const State rep = rotation->representative(s);
     return (static_cast<std::uint64_t>(links - std::popcount(rep)) << links) | rep;
   }
@@ -137,8 +140,13 @@ SearchPlan make_plan(const Layout& layout, const StaticSet& statics, std::size_t
   SearchPlan p;
   p.turns = turns;
   p.by_class = turns && by_class && layout.size() <= kMaxTableLinks;
-  if (p.by_class)
+  if (p.by_class) {
     p.rotation = std::make_shared<const core::StateRotation>(layout, core::ActionSpace::for_layout(layout));
+    p.links = layout.size();
+    std::vector<std::uint64_t> keys(std::size_t{1} << p.links);
+    for (State s = 0; s < (State{1} << p.links); ++s) keys[s] = p.class_key(s);
+    p.key_of = std::move(keys);
+  }
   p.links = layout.size();
   p.full = layout.full_mask();
   p.robots = robots;
@@ -204,9 +212,12 @@ SearchPlan make_plan(const Layout& layout, const StaticSet& statics, std::size_t
   if (desired && desired->size() == robots) {
     const Cell first = desired->cells().front();
     for (auto c : desired->cells()) p.desired_cells.push_back(p.index_of(c - first));
-    if (p.turns)
+    if (p.turns) {
+      p.desired_width = desired->width();
+      p.desired_height = desired->height();
       for (const Pattern& t : core::distinct_turns(*desired))
         if (p.desired_smallest_turn.empty() || t.cells() < p.desired_smallest_turn) p.desired_smallest_turn = t.cells();
+    }
   }
   return p;
 }
@@ -388,9 +399,12 @@ class Searcher {
   // By root class: whether this placement is its class's canonical one. Every robot of the
   // root's class, turned so that its state is the root's, gives a placement of the same class
   // with that robot at the origin; the canonical one has the smallest sorted cell list.
-  bool canonical_placement() {
+  // When it is canonical, `symmetries` is the number of turns that map the arrangement onto
+  // itself (1, 2 or 4): the placements equal to this one.
+  bool canonical_placement(int& symmetries) {
     own_.assign(cells_.begin(), cells_.end());
     std::sort(own_.begin(), own_.end());
+    symmetries = 1;
     for (std::size_t r = 0; r < placed_.size(); ++r) {
       State occupied, empty;
       masks(placed_[r], occupied, empty);
@@ -401,28 +415,30 @@ class Searcher {
         for (Cell c : cells_) other_.push_back(core::turn(c - cells_[r], k));
         std::sort(other_.begin(), other_.end());
         if (other_ < own_) return false;
+        if (other_ == own_) ++symmetries;
       }
     }
     return true;
   }
 
-  // Up to turns, at a leaf: the four turns of cells_, each normalised as a Pattern is (smallest
-  // x and y 0, sorted), in turns_[0..3]; returns how many are distinct and sets `smallest` to
-  // the first smallest.
-  int leaf_turns(int& smallest) {
-    for (int k = 0; k < 4; ++k) {
-      auto& t = turns_[static_cast<std::size_t>(k)];
-      t.clear();
-      int min_x = std::numeric_limits<int>::max(), min_y = min_x;
-      for (Cell c : cells_) {
-        const Cell d = core::turn(c, k);
-        t.push_back(d);
-        min_x = std::min(min_x, d.x);
-        min_y = std::min(min_y, d.y);
-      }
-      for (Cell& d : t) d = {d.x - min_x, d.y - min_y};
-      std::sort(t.begin(), t.end());
+  // Up to turns, at a leaf: turn k of cells_, normalised as a Pattern is (smallest x and y 0,
+  // sorted), into turns_[k].
+  void turn_cells(int k) {
+    auto& t = turns_[static_cast<std::size_t>(k)];
+    t.clear();
+    int min_x = std::numeric_limits<int>::max(), min_y = min_x;
+    for (Cell c : cells_) {
+      const Cell d = core::turn(c, k);
+      t.push_back(d);
+      min_x = std::min(min_x, d.x);
+      min_y = std::min(min_y, d.y);
     }
+    for (Cell& d : t) d = {d.x - min_x, d.y - min_y};
+    std::sort(t.begin(), t.end());
+  }
+
+  // With turns_[0..3] filled: how many are distinct; `smallest` is set to the first smallest.
+  int leaf_turns(int& smallest) const {
     int orbit = 0;
     smallest = 0;
     for (int k = 0; k < 4; ++k) {
@@ -440,20 +456,47 @@ class Searcher {
     cells_.clear();
     for (int i : placed_) cells_.push_back(p_.cell_of(i));
     const bool stopping = control_ && control_->stop_at_counter_example;
-    bool counted;  // this leaf stands for its class
+    bool counted = true;  // this leaf stands for its class
+    bool turned = false;  // turns_ filled
+    int orbit = 0;
     if (p_.by_class) {
-      counted = canonical_placement();
+      int symmetries = 1;
+      counted = canonical_placement(symmetries);
+      if (!counted && !stopping) return;
+      orbit = 4 / symmetries;
     } else {
+      // The leaf filter: counted when no turn is smaller.
       ++out.fixed;
-      counted = true;  // decided below: the class's smallest turn
+      turn_cells(0);
+      for (int k = 1; k < 4; ++k) {
+        turn_cells(k);
+        if (turns_[static_cast<std::size_t>(k)] < turns_[0]) {
+          counted = false;
+          if (!stopping) return;
+        }
+      }
+      turned = true;
     }
-    if (!counted && !stopping) return;
+    // The desired pattern counts in any turn (compare the smallest turns); only an arrangement
+    // with its bounding box can be it.
+    int min_x = std::numeric_limits<int>::max(), min_y = min_x, max_x = std::numeric_limits<int>::min(), max_y = max_x;
+    for (Cell c : cells_) {
+      min_x = std::min(min_x, c.x);
+      max_x = std::max(max_x, c.x);
+      min_y = std::min(min_y, c.y);
+      max_y = std::max(max_y, c.y);
+    }
+    const int w = max_x - min_x + 1, h = max_y - min_y + 1;
+    const bool maybe_desired = !p_.desired_cells.empty() && ((w == p_.desired_width && h == p_.desired_height) ||
+                                                             (w == p_.desired_height && h == p_.desired_width));
+    if (!turned && (maybe_desired || !counted || out.kept.size() < max_kept_)) {
+      for (int k = 0; k < 4; ++k) turn_cells(k);
+      turned = true;
+    }
     int smallest = 0;
-    const int orbit = leaf_turns(smallest);
+    if (turned) orbit = leaf_turns(smallest);
     const auto& shown = turns_[static_cast<std::size_t>(smallest)];
-    if (!p_.by_class) counted = turns_[0] == shown;
-    // The desired pattern counts in any turn: compare the smallest turns.
-    const bool desired = !p_.desired_cells.empty() && shown == p_.desired_smallest_turn;
+    const bool desired = maybe_desired && shown == p_.desired_smallest_turn;
     if (!counted && (desired || !stopping)) return;
     // Each class once; it is shown in its turn with the smallest sorted cell list.
     if (p_.by_class) out.fixed += static_cast<std::uint64_t>(orbit);
