@@ -1,10 +1,12 @@
 #include "unique/arrangement_search.hpp"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <bit>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <thread>
 
@@ -29,7 +31,7 @@ namespace {
 // What the search knows about a grid cell.
 constexpr std::uint8_t kUnknown = 0, kOccupied = 1, kEmpty = 2;
 // Layouts up to this many links get a table from (known-occupied, known-empty) links to
-// the static states that agree with them: 4^|L| index entries.
+// the static states that agree with them: 3^|L| index entries.
 constexpr int kMaxTableLinks = 10;
 // Work is split into at least this many subtrees (independent of --threads, so that the
 // order of the arrangements is the same for any thread count).
@@ -45,6 +47,14 @@ struct Decision {
   State reverse = 0;
 };
 
+// The static states that agree with (known-occupied O, known-empty E) links: the range
+// states[start[i] .. start[i+1]) for index i = sum over links of 3^k (O) or 2*3^k (E) (a link
+// is unknown, occupied or empty), each range sorted by (popcount, id).
+struct CandidateTable {
+  std::vector<std::uint32_t> start;  // size 3^L + 1
+  std::vector<State> states;
+};
+
 // Everything the searchers share, read-only.
 struct SearchPlan {
   int links = 0;
@@ -57,15 +67,33 @@ struct SearchPlan {
   std::vector<std::uint8_t> initial;
   const StaticSet* statics = nullptr;
   bool table = false;
-  std::vector<std::uint32_t> table_start;  // index (O << L) | E, size 4^L + 1
-  std::vector<State> table_states;         // each range sorted by (popcount, id)
+  std::vector<std::uint32_t> ternary;      // per link mask m: sum of 3^k over its links k
+  CandidateTable main;                     // every static state
+  std::size_t index(State occupied, State empty) const { return ternary[occupied] + 2 * ternary[empty]; }
   bool has_list = false;
   std::vector<State> list;
   std::vector<int> desired_cells;          // grid indices of the desired pattern, or empty
   bool turns = false;                      // classes under quarter turns (no North)
-  std::vector<std::vector<int>> desired_turns;  // with turns: the desired cells of every distinct turn
+  // Up to turns by root class (docs/unique.md "Without North"): the root robot is one of the
+  // arrangement's smallest class (class_key), turned so that its state is the class's
+  // representative, at the origin of a box reaching `span` every way.
+  bool by_class = false;
+  std::vector<State> root_states;              // per static class, by ascending class_key: its representative
+  std::vector<std::uint64_t> root_keys;        // their class keys
+  std::vector<CandidateTable> class_tables;    // per class: the static states whose class key is >= its key
+  std::vector<std::uint8_t> after_origin;      // per grid cell: 1 when it comes after the origin in Cell order
+  std::vector<Cell> desired_smallest_turn;     // with turns: the desired pattern's smallest turn (sorted cells)
+  int desired_width = 0, desired_height = 0;
+  std::vector<std::uint64_t> key_of;           // by root class: class_key of every state
+  std::shared_ptr<const core::StateRotation> rotation;
 
   Cell cell_of(int index) const { return {index % width + x_min, index / width + y_min}; }
+  // The order of the classes for the root: most links first, then the representative's id.
+  std::uint64_t class_key(State s) const {
+    if (!key_of.empty()) return key_of[s];
+    const State rep = rotation->representative(s);
+    return (static_cast<std::uint64_t>(links - std::popcount(rep)) << links) | rep;
+  }
   int index_of(Cell c) const { return (c.y - y_min) * width + (c.x - x_min); }
 };
 
@@ -80,10 +108,45 @@ std::uint64_t binomial_sum(int n, int r) {
   return total;
 }
 
+// The candidate table of `states` (sorted by popcount, stably).
+CandidateTable make_table(int links, State full, const std::vector<std::uint32_t>& ternary,
+                          const std::vector<State>& states) {
+  CandidateTable t;
+  std::size_t index_count = 1;
+  for (int k = 0; k < links; ++k) index_count *= 3;
+  auto for_each_index = [&](State s, auto&& f) {
+    const State outside = full & ~s;
+    for (State o = s;; o = (o - 1) & s) {
+      for (State e = outside;; e = (e - 1) & outside) {
+        f(static_cast<std::size_t>(ternary[o] + 2 * ternary[e]));
+        if (e == 0) break;
+      }
+      if (o == 0) break;
+    }
+  };
+  std::vector<std::uint32_t> count(index_count + 1, 0);
+  for (State s : states) for_each_index(s, [&](std::size_t i) { ++count[i + 1]; });
+  for (std::size_t i = 0; i < index_count; ++i) count[i + 1] += count[i];
+  t.start = count;
+  t.states.resize(count[index_count]);
+  for (State s : states) for_each_index(s, [&](std::size_t i) { t.states[count[i]++] = s; });
+  return t;
+}
+
+// `turns`: count classes under quarter turns; `by_class`: by root class (layouts of at most
+// kMaxTableLinks links), else by keeping one turn per class at the leaves.
 SearchPlan make_plan(const Layout& layout, const StaticSet& statics, std::size_t robots, const Pattern* desired,
-                     bool turns = false) {
+                     bool turns = false, bool by_class = false) {
   SearchPlan p;
   p.turns = turns;
+  p.by_class = turns && by_class && layout.size() <= kMaxTableLinks;
+  if (p.by_class) {
+    p.rotation = std::make_shared<const core::StateRotation>(layout, core::ActionSpace::for_layout(layout));
+    p.links = layout.size();
+    std::vector<std::uint64_t> keys(std::size_t{1} << p.links);
+    for (State s = 0; s < (State{1} << p.links); ++s) keys[s] = p.class_key(s);
+    p.key_of = std::move(keys);
+  }
   p.links = layout.size();
   p.full = layout.full_mask();
   p.robots = robots;
@@ -100,37 +163,47 @@ SearchPlan make_plan(const Layout& layout, const StaticSet& statics, std::size_t
   p.x_min = -span - reach;
   p.y_min = -span - reach;
   p.width = 2 * (span + reach) + 1;
-  p.height = span + 2 * reach + 1;
+  p.height = p.by_class ? p.width : span + 2 * reach + 1;
   for (auto o : look) p.delta.push_back(o.y * p.width + o.x);
   p.initial.assign(static_cast<std::size_t>(p.width) * static_cast<std::size_t>(p.height), kEmpty);
-  for (int y = -span; y <= 0; ++y)
+  for (int y = -span; y <= (p.by_class ? span : 0); ++y)
     for (int x = -span; x <= span; ++x)
-      if (y < 0 || x >= 0) p.initial[static_cast<std::size_t>(p.index_of({x, y}))] = kUnknown;
+      if (p.by_class || y < 0 || x >= 0) p.initial[static_cast<std::size_t>(p.index_of({x, y}))] = kUnknown;
   p.origin = p.index_of({0, 0});
   p.initial[static_cast<std::size_t>(p.origin)] = kOccupied;
+  if (p.by_class) {
+    p.after_origin.assign(p.initial.size(), 0);
+    for (std::size_t i = 0; i < p.initial.size(); ++i)
+      p.after_origin[i] = p.cell_of(static_cast<int>(i)) > Cell{0, 0};
+  }
 
   std::vector<State> by_size = statics.list();
   if (p.links <= kMaxTableLinks) {
     std::stable_sort(by_size.begin(), by_size.end(),
                      [](State a, State b) { return std::popcount(a) < std::popcount(b); });
-    const std::size_t index_count = std::size_t{1} << (2 * p.links);
-    std::vector<std::uint32_t> count(index_count + 1, 0);
-    auto for_each_index = [&](State s, auto&& f) {
-      const State outside = p.full & ~s;
-      for (State o = s;; o = (o - 1) & s) {
-        for (State e = outside;; e = (e - 1) & outside) {
-          f(static_cast<std::size_t>((o << p.links) | e));
-          if (e == 0) break;
-        }
-        if (o == 0) break;
-      }
-    };
-    for (State s : by_size) for_each_index(s, [&](std::size_t i) { ++count[i + 1]; });
-    for (std::size_t i = 0; i < index_count; ++i) count[i + 1] += count[i];
-    p.table_start = count;
-    p.table_states.resize(count[index_count]);
-    for (State s : by_size) for_each_index(s, [&](std::size_t i) { p.table_states[count[i]++] = s; });
+    p.ternary.assign(std::size_t{1} << p.links, 0);
+    for (State m = 1; m < (State{1} << p.links); ++m) {
+      const int low = std::countr_zero(m);
+      std::uint32_t power = 1;
+      for (int k = 0; k < low; ++k) power *= 3;
+      p.ternary[m] = p.ternary[m & (m - 1)] + power;
+    }
+    p.main = make_table(p.links, p.full, p.ternary, by_size);
     p.table = true;
+    if (p.by_class) {
+      for (State s : by_size) p.root_states.push_back(p.rotation->representative(s));
+      std::sort(p.root_states.begin(), p.root_states.end(),
+                [&](State a, State b) { return p.class_key(a) < p.class_key(b); });
+      p.root_states.erase(std::unique(p.root_states.begin(), p.root_states.end()), p.root_states.end());
+      for (State r : p.root_states) {
+        const std::uint64_t key = p.class_key(r);
+        p.root_keys.push_back(key);
+        std::vector<State> allowed;
+        for (State s : by_size)
+          if (p.class_key(s) >= key) allowed.push_back(s);
+        p.class_tables.push_back(make_table(p.links, p.full, p.ternary, allowed));
+      }
+    }
   } else if (statics.size() <= kMaxListedStates) {
     p.list = std::move(by_size);
     p.has_list = true;
@@ -139,12 +212,12 @@ SearchPlan make_plan(const Layout& layout, const StaticSet& statics, std::size_t
   if (desired && desired->size() == robots) {
     const Cell first = desired->cells().front();
     for (auto c : desired->cells()) p.desired_cells.push_back(p.index_of(c - first));
-    if (p.turns)
-      for (const Pattern& t : core::distinct_turns(*desired)) {
-        std::vector<int> cells;
-        for (auto c : t.cells()) cells.push_back(p.index_of(c - t.cells().front()));
-        p.desired_turns.push_back(std::move(cells));
-      }
+    if (p.turns) {
+      p.desired_width = desired->width();
+      p.desired_height = desired->height();
+      for (const Pattern& t : core::distinct_turns(*desired))
+        if (p.desired_smallest_turn.empty() || t.cells() < p.desired_smallest_turn) p.desired_smallest_turn = t.cells();
+    }
   }
   return p;
 }
@@ -157,20 +230,6 @@ struct TaskResult {
   std::vector<Pattern> kept;
   std::vector<int> orbit_sizes;
 };
-
-// Up to turns: whether `p` is its class's representative (the turn with the smallest sorted
-// cell list), and how many distinct turns the class has.
-bool class_representative(const Pattern& p, int& orbit) {
-  std::vector<Pattern> seen{p};
-  bool smallest = true;
-  for (int k = 1; k < 4; ++k) {
-    Pattern t = core::turned(p, k);
-    if (t.cells() < p.cells()) smallest = false;
-    if (std::find(seen.begin(), seen.end(), t) == seen.end()) seen.push_back(std::move(t));
-  }
-  orbit = static_cast<int>(seen.size());
-  return smallest;
-}
 
 // Shared by the workers: the arrangements found so far (for progress) and the stop flag.
 struct RunControl {
@@ -205,6 +264,9 @@ class Searcher {
 
   void run(const std::vector<Decision>& prefix, std::size_t max_kept, TaskResult& out) {
     reset();
+    if (p_.by_class && !prefix.empty())
+      set_root_class(static_cast<std::size_t>(
+          std::find(p_.root_states.begin(), p_.root_states.end(), prefix.front().state) - p_.root_states.begin()));
     for (const Decision& d : prefix) {
       const auto it = std::find(frontier_.begin(), frontier_.end(), d.cell);
       remove_frontier(static_cast<std::size_t>(it - frontier_.begin()));
@@ -219,7 +281,17 @@ class Searcher {
   }
 
  private:
+  void set_root_class(std::size_t c) {
+    t_ = &p_.class_tables[c];
+    root_state_ = p_.root_states[c];
+    root_key_ = p_.root_keys[c];
+    root_chosen_ = true;
+  }
+
   void reset() {
+    t_ = &p_.main;
+    root_state_ = 0;
+    root_chosen_ = false;
     grid_ = p_.initial;
     trail_.clear();
     frontier_.assign(1, p_.origin);
@@ -324,43 +396,131 @@ class Searcher {
     return std::all_of(cells.begin(), cells.end(), [&](int i) { return grid_[static_cast<std::size_t>(i)] == kOccupied; });
   }
 
-  void leaf() {
+  // By root class: whether this placement is its class's canonical one. Every robot of the
+  // root's class, turned so that its state is the root's, gives a placement of the same class
+  // with that robot at the origin; the canonical one has the smallest sorted cell list.
+  // When it is canonical, `symmetries` is the number of turns that map the arrangement onto
+  // itself (1, 2 or 4): the placements equal to this one.
+  bool canonical_placement(int& symmetries) {
+    own_.assign(cells_.begin(), cells_.end());
+    std::sort(own_.begin(), own_.end());
+    symmetries = 1;
+    for (std::size_t r = 0; r < placed_.size(); ++r) {
+      State occupied, empty;
+      masks(placed_[r], occupied, empty);
+      if (p_.class_key(occupied) != root_key_) continue;
+      for (int k = 0; k < 4; ++k) {
+        if ((r == 0 && k == 0) || p_.rotation->turn(occupied, k) != root_state_) continue;
+        other_.clear();
+        for (Cell c : cells_) other_.push_back(core::turn(c - cells_[r], k));
+        std::sort(other_.begin(), other_.end());
+        if (other_ < own_) return false;
+        if (other_ == own_) ++symmetries;
+      }
+    }
+    return true;
+  }
+
+  // Up to turns, at a leaf: turn k of cells_, normalised as a Pattern is (smallest x and y 0,
+  // sorted), into turns_[k].
+  void turn_cells(int k) {
+    auto& t = turns_[static_cast<std::size_t>(k)];
+    t.clear();
+    int min_x = std::numeric_limits<int>::max(), min_y = min_x;
+    for (Cell c : cells_) {
+      const Cell d = core::turn(c, k);
+      t.push_back(d);
+      min_x = std::min(min_x, d.x);
+      min_y = std::min(min_y, d.y);
+    }
+    for (Cell& d : t) d = {d.x - min_x, d.y - min_y};
+    std::sort(t.begin(), t.end());
+  }
+
+  // With turns_[0..3] filled: how many are distinct; `smallest` is set to the first smallest.
+  int leaf_turns(int& smallest) const {
+    int orbit = 0;
+    smallest = 0;
+    for (int k = 0; k < 4; ++k) {
+      const auto& t = turns_[static_cast<std::size_t>(k)];
+      bool seen = false;
+      for (int j = 0; j < k && !seen; ++j) seen = turns_[static_cast<std::size_t>(j)] == t;
+      if (!seen) ++orbit;
+      if (t < turns_[static_cast<std::size_t>(smallest)]) smallest = k;
+    }
+    return orbit;
+  }
+
+  void leaf_up_to_turns() {
     TaskResult& out = *out_;
-    ++out.fixed;
-    bool desired = false;
-    if (!p_.turns) {
-      desired = !p_.desired_cells.empty() && occupied_at(p_.desired_cells);
+    cells_.clear();
+    for (int i : placed_) cells_.push_back(p_.cell_of(i));
+    const bool stopping = control_ && control_->stop_at_counter_example;
+    bool counted = true;  // this leaf stands for its class
+    bool turned = false;  // turns_ filled
+    int orbit = 0;
+    if (p_.by_class) {
+      int symmetries = 1;
+      counted = canonical_placement(symmetries);
+      if (!counted && !stopping) return;
+      orbit = 4 / symmetries;
     } else {
-      // Each class once: only its representative turn counts; the desired pattern in any turn.
-      for (const auto& t : p_.desired_turns) desired = desired || occupied_at(t);
-      std::vector<Cell> cells;
-      cells.reserve(placed_.size());
-      for (int i : placed_) cells.push_back(p_.cell_of(i));
-      Pattern found(std::move(cells));
-      int orbit = 1;
-      const bool representative = class_representative(found, orbit);
-      const bool stopping = !desired && control_ && control_->stop_at_counter_example;
-      if (!representative && !stopping) return;
-      if (!representative) {
-        // Stopping here: keep the class's representative turn.
-        for (int k = 1; k < 4; ++k) {
-          Pattern t = core::turned(found, k);
-          if (t.cells() < found.cells()) found = std::move(t);
+      // The leaf filter: counted when no turn is smaller.
+      ++out.fixed;
+      turn_cells(0);
+      for (int k = 1; k < 4; ++k) {
+        turn_cells(k);
+        if (turns_[static_cast<std::size_t>(k)] < turns_[0]) {
+          counted = false;
+          if (!stopping) return;
         }
       }
-      ++out.count;
-      if (control_) control_->found.fetch_add(1, std::memory_order_relaxed);
-      if (desired) out.desired_found = true;
-      if (out.kept.size() < max_kept_) {
-        out.kept.push_back(std::move(found));
-        out.orbit_sizes.push_back(orbit);
-      }
-      if (stopping) {
-        control_->stop = true;
-        stopped_ = true;
-      }
+      turned = true;
+    }
+    // The desired pattern counts in any turn (compare the smallest turns); only an arrangement
+    // with its bounding box can be it.
+    int min_x = std::numeric_limits<int>::max(), min_y = min_x, max_x = std::numeric_limits<int>::min(), max_y = max_x;
+    for (Cell c : cells_) {
+      min_x = std::min(min_x, c.x);
+      max_x = std::max(max_x, c.x);
+      min_y = std::min(min_y, c.y);
+      max_y = std::max(max_y, c.y);
+    }
+    const int w = max_x - min_x + 1, h = max_y - min_y + 1;
+    const bool maybe_desired = !p_.desired_cells.empty() && ((w == p_.desired_width && h == p_.desired_height) ||
+                                                             (w == p_.desired_height && h == p_.desired_width));
+    if (!turned && (maybe_desired || !counted || out.kept.size() < max_kept_)) {
+      for (int k = 0; k < 4; ++k) turn_cells(k);
+      turned = true;
+    }
+    int smallest = 0;
+    if (turned) orbit = leaf_turns(smallest);
+    const auto& shown = turns_[static_cast<std::size_t>(smallest)];
+    const bool desired = maybe_desired && shown == p_.desired_smallest_turn;
+    if (!counted && (desired || !stopping)) return;
+    // Each class once; it is shown in its turn with the smallest sorted cell list.
+    if (p_.by_class) out.fixed += static_cast<std::uint64_t>(orbit);
+    ++out.count;
+    if (control_) control_->found.fetch_add(1, std::memory_order_relaxed);
+    if (desired) out.desired_found = true;
+    if (out.kept.size() < max_kept_) {
+      out.kept.emplace_back(shown);
+      out.orbit_sizes.push_back(orbit);
+    }
+    if (!desired && stopping) {
+      control_->stop = true;
+      stopped_ = true;
+    }
+  }
+
+  void leaf() {
+    TaskResult& out = *out_;
+    if (p_.turns) {
+      leaf_up_to_turns();
       return;
     }
+    ++out.fixed;
+    const bool desired = !p_.desired_cells.empty() && occupied_at(p_.desired_cells);
     ++out.count;
     if (control_) control_->found.fetch_add(1, std::memory_order_relaxed);
     if (desired) out.desired_found = true;
@@ -413,9 +573,9 @@ class Searcher {
       masks(frontier_[i], o, e);
       std::uint64_t score;
       if (p_.table) {
-        const std::size_t idx = static_cast<std::size_t>((o << p_.links) | e);
-        const std::uint32_t b = p_.table_start[idx], en = p_.table_start[idx + 1];
-        if (b == en || static_cast<std::size_t>(std::popcount(p_.table_states[b]) - std::popcount(o)) > remaining)
+        const std::size_t idx = p_.index(o, e);
+        const std::uint32_t b = t_->start[idx], en = t_->start[idx + 1];
+        if (b == en || static_cast<std::size_t>(std::popcount(t_->states[b]) - std::popcount(o)) > remaining)
           return false;
         score = en - b;
       } else {
@@ -438,14 +598,15 @@ class Searcher {
     out.clear();
     std::vector<State> states;
     if (p_.table) {
-      const std::size_t idx = static_cast<std::size_t>((o << p_.links) | e);
-      for (std::uint32_t j = p_.table_start[idx]; j < p_.table_start[idx + 1]; ++j) states.push_back(p_.table_states[j]);
+      const std::size_t idx = p_.index(o, e);
+      for (std::uint32_t j = t_->start[idx]; j < t_->start[idx + 1]; ++j) states.push_back(t_->states[j]);
     } else {
       generic_candidates(o, e, remaining, states);
     }
     for (State s : states) {
       const std::size_t new_cells = static_cast<std::size_t>(std::popcount(s & ~o));
       if (new_cells > remaining) continue;
+      if (p_.by_class && s == root_state_ && p_.after_origin[static_cast<std::size_t>(cell)]) continue;
       State rev_occupied = 0, rev_unknown = 0;
       for (int i = 0; i < p_.reverse_links; ++i) {
         const std::uint8_t st =
@@ -470,6 +631,19 @@ class Searcher {
     reset();
     double weight = 1;
     std::vector<Decision> options;
+    if (p_.by_class) {
+      // The root: one of the classes that fit.
+      nodes += 1;
+      std::vector<std::size_t> fit;
+      for (std::size_t c = 0; c < p_.root_states.size(); ++c)
+        if (static_cast<std::size_t>(std::popcount(p_.root_states[c])) <= p_.robots - 1) fit.push_back(c);
+      if (fit.empty()) return;
+      const std::size_t c = fit[std::uniform_int_distribution<std::size_t>(0, fit.size() - 1)(rng)];
+      weight *= static_cast<double>(fit.size());
+      set_root_class(c);
+      remove_frontier(0);
+      apply({p_.origin, p_.root_states[c], 0});
+    }
     for (;;) {
       if (frontier_.empty()) {
         if (placed_.size() == p_.robots) leaves += weight;
@@ -520,6 +694,20 @@ class Searcher {
     if (stopped_) return;
     if ((++nodes_ & 0xffff) == 0 && control_) tick();
     const std::size_t remaining = p_.robots - placed_.size();
+    if (p_.by_class && !root_chosen_) {
+      // The root: each class's representative in turn, with that class's candidates.
+      const int cell = frontier_.front();
+      remove_frontier(0);
+      for (std::size_t c = 0; c < p_.root_states.size() && !stopped_; ++c) {
+        const State s = p_.root_states[c];
+        const std::size_t new_cells = static_cast<std::size_t>(std::popcount(s));
+        if (new_cells > remaining) continue;
+        set_root_class(c);
+        branch(cell, s, new_cells, remaining);
+      }
+      restore_frontier(0, cell);
+      return;
+    }
 
     std::size_t best = 0;
     State best_o = 0, best_e = 0;
@@ -528,12 +716,14 @@ class Searcher {
     remove_frontier(best);
     const int occupied_count = std::popcount(best_o);
     if (p_.table) {
-      const std::size_t idx = static_cast<std::size_t>((best_o << p_.links) | best_e);
-      const std::uint32_t b = p_.table_start[idx], en = p_.table_start[idx + 1];
+      const std::size_t idx = p_.index(best_o, best_e);
+      const std::uint32_t b = t_->start[idx], en = t_->start[idx + 1];
       for (std::uint32_t j = b; j < en; ++j) {
-        const State s = p_.table_states[j];
+        const State s = t_->states[j];
         const std::size_t new_cells = static_cast<std::size_t>(std::popcount(s) - occupied_count);
         if (new_cells > remaining) break;  // ranges are sorted by size
+        // By root class: a robot after the origin in the root's state would be a smaller root.
+        if (p_.by_class && s == root_state_ && p_.after_origin[static_cast<std::size_t>(cell)]) continue;
         branch(cell, s, new_cells, remaining);
         if (stopped_) break;
       }
@@ -549,6 +739,12 @@ class Searcher {
   }
 
   const SearchPlan& p_;
+  const CandidateTable* t_ = nullptr;
+  State root_state_ = 0;         // by root class: the root's state and its class key
+  std::uint64_t root_key_ = 0;
+  bool root_chosen_ = false;
+  std::vector<Cell> cells_, own_, other_;  // leaf buffers up to turns
+  std::array<std::vector<Cell>, 4> turns_;
   std::vector<std::uint8_t> grid_;
   std::vector<int> trail_, frontier_, placed_;
   std::vector<Decision> path_;
@@ -562,13 +758,20 @@ class Searcher {
   bool stopped_ = false;
 };
 
+ArrangementEstimate estimate_plan(const SearchPlan& plan, std::size_t probes, std::uint64_t seed);
+
 }  // namespace
 
 ArrangementEstimate estimate_arrangements(const Layout& layout, const StaticSet& statics, std::size_t robots,
                                           std::size_t probes, std::uint64_t seed) {
   if (robots < 2)
     throw InputError(fmt::format("unique: the number of robots must be at least 2 (got {})", robots));
-  const SearchPlan plan = make_plan(layout, statics, robots, nullptr);
+  return estimate_plan(make_plan(layout, statics, robots, nullptr), probes, seed);
+}
+
+namespace {
+
+ArrangementEstimate estimate_plan(const SearchPlan& plan, std::size_t probes, std::uint64_t seed) {
   Searcher searcher(plan);
   std::mt19937_64 rng(seed);
   ArrangementEstimate est;
@@ -589,7 +792,33 @@ ArrangementEstimate estimate_arrangements(const Layout& layout, const StaticSet&
   return est;
 }
 
-namespace {
+// The choice of the method up to turns (docs/unique.md "Without North"): Knuth's estimate of
+// both trees, from a fixed number of probes with a fixed seed (so the choice, and with it the
+// order of the arrangements, does not depend on threads or shards); more probes when the trees
+// are large. The leaf filter's tree is the more irregular one and its estimate the lower
+// (measured: 0.6 to 0.8 of its size against 0.8 to 1.0 for the root class's), hence the factor.
+constexpr std::size_t kChoiceProbes = 1024, kChoiceProbesLarge = 65536;
+// Below kSmallTree estimated nodes (milliseconds of search) the leaf filter is taken without
+// building the root class's tables.
+constexpr double kSmallTree = 1e5, kLargeTree = 2e6, kLeafFilterBias = 1.6;
+
+SearchPlan make_search_plan(const Layout& layout, const StaticSet& statics, std::size_t robots,
+                            const Pattern* desired, bool up_to_turns, TurnMethod method) {
+  if (!up_to_turns || method == TurnMethod::leaf_filter || layout.size() > kMaxTableLinks)
+    return make_plan(layout, statics, robots, desired, up_to_turns, false);
+  if (method == TurnMethod::root_class) return make_plan(layout, statics, robots, desired, true, true);
+  SearchPlan at_leaves = make_plan(layout, statics, robots, desired, true, false);
+  double leaf_nodes = estimate_plan(at_leaves, kChoiceProbes, 1).nodes;
+  if (leaf_nodes < kSmallTree) return at_leaves;
+  SearchPlan by_class = make_plan(layout, statics, robots, desired, true, true);
+  double class_nodes = estimate_plan(by_class, kChoiceProbes, 1).nodes;
+  if (std::max(class_nodes, leaf_nodes) > kLargeTree) {
+    class_nodes = estimate_plan(by_class, kChoiceProbesLarge, 1).nodes;
+    leaf_nodes = estimate_plan(at_leaves, kChoiceProbesLarge, 1).nodes;
+  }
+  if (class_nodes <= kLeafFilterBias * leaf_nodes) return by_class;
+  return at_leaves;
+}
 
 void check_search_inputs(const Layout& layout, const StaticSet& statics, std::size_t robots, bool up_to_turns) {
   if (robots < 2)
@@ -630,7 +859,8 @@ ArrangementSearchResult search_arrangements(const Layout& layout, const StaticSe
                                             const Pattern* desired, const ArrangementSearchOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   check_search_inputs(layout, statics, robots, options.up_to_turns);
-  const SearchPlan plan = make_plan(layout, statics, robots, desired, options.up_to_turns);
+  const SearchPlan plan =
+      make_search_plan(layout, statics, robots, desired, options.up_to_turns, options.turn_method);
 
   std::uint64_t split_nodes = 0;
   const std::vector<std::vector<Decision>> tasks = split_tasks(plan, split_nodes);
@@ -665,6 +895,7 @@ ArrangementSearchResult search_arrangements(const Layout& layout, const StaticSe
   ArrangementSearchResult result;
   result.tasks = tasks.size();
   result.nodes = split_nodes;
+  result.by_root_class = plan.by_class;
   result.complete = !control.stop.load();
   for (auto& r : results) {
     result.count += r.count;
@@ -688,10 +919,10 @@ struct SubtreeSearch::Impl {
 };
 
 SubtreeSearch::SubtreeSearch(const Layout& layout, const StaticSet& statics, std::size_t robots, const Pattern* desired,
-                             bool up_to_turns)
+                             bool up_to_turns, TurnMethod method)
     : impl_(std::make_unique<Impl>()) {
   check_search_inputs(layout, statics, robots, up_to_turns);
-  impl_->plan = make_plan(layout, statics, robots, desired, up_to_turns);
+  impl_->plan = make_search_plan(layout, statics, robots, desired, up_to_turns, method);
   impl_->tasks = split_tasks(impl_->plan, impl_->split_nodes);
 }
 
@@ -718,6 +949,7 @@ ArrangementSearchResult SubtreeSearch::join(std::vector<SubtreeResult> results, 
   ArrangementSearchResult result;
   result.tasks = impl_->tasks.size();
   result.nodes = impl_->split_nodes;
+  result.by_root_class = impl_->plan.by_class;
   for (auto& r : results) {
     result.count += r.count;
     result.fixed_count += r.fixed_count;
