@@ -18,6 +18,7 @@
 #include "optimise/grid_search.hpp"
 #include "optimise/optimiser.hpp"
 #include "optimise/pagerank_objective.hpp"
+#include "optimise/policy_summary.hpp"
 #include "rules/policy.hpp"
 #include "rules/rules_json.hpp"
 #include "support/input_error.hpp"
@@ -58,6 +59,7 @@ struct OptimiseArgs {
   int max_iterations = 100;
   double tolerance = 1e-4;
   double solver_tolerance = 1e-10;
+  std::string store = "auto";
   double step = 1.0;
   int threads = 1;
   std::uint64_t seed = 1;
@@ -77,26 +79,8 @@ struct OptimiseArgs {
 
 std::string number(double v) { return std::isfinite(v) ? fmt::format("{:.2f}", v) : "infinite"; }
 json number_json(double v) { return std::isfinite(v) ? json(v) : json("infinite"); }
-json number_json(const std::optional<double>& v) { return v ? number_json(*v) : json(nullptr); }
 
-json value_json(const ExactValue& v) {
-  return {{"objective", number_json(v.objective)},
-          {"growth", number_json(v.growth)},
-          {"uniform", number_json(v.uniform)},
-          {"line", number_json(v.line)},
-          {"start", number_json(v.start)},
-          {"forward_iterations", v.forward_iterations},
-          {"forward_residual", v.forward_residual},
-          {"adjoint_iterations", v.adjoint_iterations},
-          {"adjoint_residual", v.adjoint_residual},
-          {"converged", v.converged}};
-}
 
-struct Change {
-  State state;
-  double distance;  // total variation between the start policy and the result
-  double weight;    // how often the state acts (expected uses, or its PageRank)
-};
 
 // The exact expected moves of the uniform, the start and the result policy, when the
 // chain of the global analysis fits (docs/optimise.md).
@@ -118,6 +102,7 @@ ExactMeasure measure_exact(const RuleSet& rules, const core::Pattern& pattern, c
   ExactOptions eo;
   eo.tolerance = args.solver_tolerance;
   eo.threads = args.threads;
+  eo.store = args.store;
   try {
     if (!args.quiet) fmt::print(stderr, "optimise: measuring exactly: building G_P and the chain ...\n");
     ExactObjective objective(rules, pattern, start, eo);
@@ -160,48 +145,20 @@ void report(const OptimiseArgs& args, CommandContext& context, const Layout& lay
   const bool floor_holds = smallest >= args.min_probability * (1 - 1e-12);
 
   // The states whose policy changed most, weighted by how often they act.
-  std::vector<Change> changes;
-  for (std::size_t i = 0; i < pl.states.size(); ++i) {
-    const State s = pl.states[i];
-    double tv = 0, w = 0;
-    for (auto j = pl.offset[i]; j < pl.offset[i + 1]; ++j) {
-      tv += std::abs(probabilities[j] - start_policy.probabilities(s)[j - pl.offset[i]]);
-      w += weights.empty() ? 1.0 : weights[j];
-    }
-    changes.push_back({s, tv / 2, w});
-  }
-  std::sort(changes.begin(), changes.end(), [](const Change& a, const Change& b) {
-    return a.distance * a.weight != b.distance * b.weight ? a.distance * a.weight > b.distance * b.weight
-                                                          : a.state < b.state;
-  });
-  if (changes.size() > args.show) changes.resize(args.show);
+  const auto changes = optimise::changed_states(pl, start_policy, probabilities, weights, args.show);
   const std::string start_name = start.kind == "file" ? start.source : start.kind;
 
   if (args.format == "json") {
-    json changed = json::array();
-    for (const auto& c : changes) {
-      json acts = json::array();
-      const auto& a = best.actions(c.state);
-      for (std::size_t j = 0; j < a.size(); ++j)
-        acts.push_back({{"action", a[j]},
-                        {"label", rules.actions().label(a[j])},
-                        {"before", start_policy.probabilities(c.state)[j]},
-                        {"after", best.probabilities(c.state)[j]}});
-      changed.push_back({{"state", c.state},
-                         {"picture", core::state_picture(layout, c.state)},
-                         {"total_variation", c.distance},
-                         {weight_name, c.weight},
-                         {"actions", acts}});
-    }
+    const json changed = optimise::changes_json(changes, rules, start_policy, best, weight_name);
     json ex = {{"measured", exact.measured}};
     if (exact.measured) {
       ex["start"] = start_name;
       ex["arrangements"] = exact.nodes;
       ex["unknowns"] = exact.unknowns;
       ex["transitions"] = exact.entries;
-      ex["uniform_policy"] = value_json(exact.uniform);
-      ex["from_policy"] = value_json(exact.from);
-      ex["result"] = value_json(exact.result);
+      ex["uniform_policy"] = optimise::exact_value_json(exact.uniform);
+      ex["from_policy"] = optimise::exact_value_json(exact.from);
+      ex["result"] = optimise::exact_value_json(exact.result);
     } else {
       ex["why_not"] = exact.why_not;
     }
@@ -250,7 +207,8 @@ void report(const OptimiseArgs& args, CommandContext& context, const Layout& lay
     out += fmt::format("changed    the {} states whose policy changed most (weighted by {}):\n", changes.size(),
                        weight_name);
     for (const auto& c : changes) {
-      out += fmt::format("  state {} (total variation {:.3f}, {} {:.4g})\n", c.state, c.distance, weight_name, c.weight);
+      out += fmt::format("  state {} (total variation {:.3f}, {} {:.4g})\n", c.state, c.total_variation, weight_name,
+                         c.weight);
       const auto pic = core::state_picture(layout, c.state);
       const auto& a = best.actions(c.state);
       for (std::size_t k = 0; k < std::max(pic.size(), a.size()); ++k) {
@@ -467,19 +425,24 @@ void run_optimise(const OptimiseArgs& args, CommandContext& context) {
   ExactOptions eo;
   eo.tolerance = args.solver_tolerance;
   eo.threads = args.threads;
+  eo.store = args.store;
   if (!args.quiet) fmt::print(stderr, "optimise: building G_P and the chain ...\n");
   ExactObjective objective(rules, pattern.pattern, start, eo);
   const auto& pl = objective.layout();
   if (!args.quiet)
-    fmt::print(stderr, "optimise: {} arrangements, {} unknowns, {} transitions, {} parameters ({:.1f} s)\n",
-               objective.nodes(), objective.unknowns(), objective.entries(), pl.size(), objective.setup_seconds());
+    fmt::print(stderr, "optimise: {} arrangements, {} unknowns, {} transitions ({} store{}), {} parameters ({:.1f} s)\n",
+               objective.nodes(), objective.unknowns(), objective.entries(), objective.store(),
+               objective.store() == "implicit" ? fmt::format(": {} edges of G_P", objective.stored_edges()) : "",
+               pl.size(), objective.setup_seconds());
 
   // The uniform policy measured the same way, for the comparison.
   const ExactValue uniform_value = objective.evaluate(pl.flatten(base), false);
+  const char* log_header = "iteration,objective,step,trial_steps,forward_iterations,adjoint_iterations,seconds,gradient_norm";
   auto progress = [&](const IterationRecord& r) {
     log_rows.push_back(fmt::format("{},{:.17g},{:.6g},{},{},{},{:.3f},{:.6g}", r.iteration, r.objective, r.step,
                                    r.trial_steps, r.forward_iterations, r.adjoint_iterations, r.seconds,
                                    r.gradient_norm));
+    write_log(log_header);  // as it goes: an interrupted run keeps its trajectory
     if (!args.quiet)
       fmt::print(stderr, "optimise: iteration {:3d}  expected moves {:.4f}  step {:.3g}  solves {} ({} + {} its)  {:.1f} s\n",
                  r.iteration, r.objective, r.step, r.trial_steps + (r.iteration > 0 ? 1 : 2), r.forward_iterations,
@@ -494,7 +457,7 @@ void run_optimise(const OptimiseArgs& args, CommandContext& context) {
       optimise::descend(objective, pl.flatten(start_policy), args.min_probability, d, progress, checkpoint);
   const Policy best = pl.policy(start_policy, result.probabilities);
   write_policy(best);
-  write_log("iteration,objective,step,trial_steps,forward_iterations,adjoint_iterations,seconds,gradient_norm");
+  write_log(log_header);
 
   ExactMeasure exact;
   exact.measured = true;
@@ -528,9 +491,9 @@ void run_optimise(const OptimiseArgs& args, CommandContext& context) {
   o.extra["unknowns"] = objective.unknowns();
   o.extra["transitions"] = objective.entries();
   o.extra["setup_seconds"] = objective.setup_seconds();
-  o.extra["uniform_policy"] = value_json(uniform_value);
-  o.extra["before"] = value_json(result.before);
-  o.extra["after"] = value_json(result.after);
+  o.extra["uniform_policy"] = optimise::exact_value_json(uniform_value);
+  o.extra["before"] = optimise::exact_value_json(result.before);
+  o.extra["after"] = optimise::exact_value_json(result.after);
   report(args, context, layout, rules, pattern, start, start_policy, best, pl, result.probabilities, exact,
          objective.visits(), "expected_uses", o);
 }
@@ -595,6 +558,10 @@ void register_optimise_command(CLI::App& app, CommandContext& context) {
   cmd->add_option("--tolerance", args->tolerance, "Stop when an iteration improves the objective by less (relative)")
       ->check(finite_at_least(0))
       ->capture_default_str();
+  cmd->add_option("--store", args->store,
+                  "How the exact objective holds the chain: explicit, implicit (edges of G_P only) or auto (explicit "
+                  "when it fits)")
+      ->check(CLI::IsMember({"auto", "explicit", "implicit"}));
   cmd->add_option("--solver-tolerance", args->solver_tolerance, "Relative residual of every solve")
       ->check(finite_positive())
       ->capture_default_str();
