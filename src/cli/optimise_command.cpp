@@ -504,9 +504,10 @@ void register_optimise_command(CLI::App& app, CommandContext& context) {
   auto args = std::make_shared<OptimiseArgs>();
   auto* cmd = app.add_subcommand(
       "optimise",
-      "Optimise the robots' action probabilities (a stochastic policy) for faster formation: gradient descent on the "
-      "exact expected moves of the global analysis, with its adjoint gradient (docs/optimise.md). Exit 1 when a "
-      "solve did not converge or a probability fell below --min-probability.");
+      "Optimise the robots' action probabilities (a stochastic policy) for faster formation: exact (gradient descent "
+      "on the exact expected moves of the global analysis, with its adjoint gradient), pagerank (the authors' local "
+      "fitness, evolutionary search) or grid (Monte Carlo, evolutionary search; --shard and mpirun spread it); "
+      "docs/optimise.md. Exit 1 when a solve did not converge or a probability fell below --min-probability.");
   add_pattern_argument(*cmd, args->pattern);
   args->rules.add_to(*cmd);
   cmd->add_option("--objective", args->objective,
