@@ -56,6 +56,19 @@ TEST(ViewTrace, GridFixtureReplaysToItsFinalArrangement) {
   EXPECT_EQ(t.grid_positions(3)[0], (Cell{0, 1}));
 }
 
+TEST(ViewTrace, FrameEntriesMustBeWholeNumbersInRange) {
+  const std::string header = R"({"kind":"continuous","version":1,"robots":2})";
+  const std::string end = R"({"end":"formed"})";
+  const auto frame = [](const std::string& extra) { return R"({"t":0.5,"pos":[[0.0,0.0],[1.0,0.0]],)" + extra + "}"; };
+  EXPECT_EQ(error_of(header + "\n" + frame(R"("acting":[0,1],"state":[32,34])") + "\n" + end + "\n"), "");
+  EXPECT_NE(error_of(header + "\n" + frame(R"("state":[32,5.5e65])") + "\n" + end).find("t.jsonl:2: \"state\" holds an entry that is not a state id"),
+            std::string::npos);
+  EXPECT_NE(error_of(header + "\n" + frame(R"("state":[32,-1])") + "\n" + end).find("not a state id"), std::string::npos);
+  EXPECT_NE(error_of(header + "\n" + frame(R"("acting":[0,1e300])") + "\n" + end).find("t.jsonl:2: \"acting\" holds an entry that is not a whole number"),
+            std::string::npos);
+  EXPECT_NE(error_of(header + "\n" + frame(R"("acting":[0.5,1])") + "\n" + end).find("not a whole number"), std::string::npos);
+}
+
 TEST(ViewTrace, BadTracesNameTheLine) {
   const std::string end = R"({"end":"formed","steps":1,"final":[[0,0],[1,0],[2,0],[3,1]]})";
   const std::string ok_move = R"({"step":1,"robot":3,"from":[3,0],"to":[3,1],"action":0})";
