@@ -40,6 +40,15 @@ if(SWARMFORM_MPI AND MPI_CXX_FOUND)
 else()
   set(SWARMFORM_MPIRUN "")
 endif()
+if(SWARMFORM_MPIRUN)
+  # Back-to-back run_tasks calls with a slow rank (support/work_pool.cpp, docs/cluster.md).
+  add_executable(work_pool_mpi work_pool_mpi.cpp)
+  target_link_libraries(work_pool_mpi PRIVATE swarmform_support)
+  add_test(NAME cluster.work-pool-back-to-back
+           COMMAND ${SWARMFORM_MPIRUN} -np 3 --oversubscribe --allow-run-as-root --mca btl self,vader
+                   $<TARGET_FILE:work_pool_mpi>)
+  set_tests_properties(cluster.work-pool-back-to-back PROPERTIES TIMEOUT 120)
+endif()
 foreach(cluster_case shard-grid shard-sim shard-unique merge-refusals mpi-same mpi-kill unique-kill optimise-shard optimise-mpi)
   add_test(NAME cluster.${cluster_case}
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cluster_test.py $<TARGET_FILE:swarmform>

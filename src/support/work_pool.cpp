@@ -147,6 +147,23 @@ std::exception_ptr error_from(const std::string& text, int from) {
   return std::make_exception_ptr(std::runtime_error(what + note));
 }
 
+// Every rank leaves run_tasks only when all have finished it. Without this a rank that got its
+// last (empty) batch could start the caller's next run_tasks and send its first request while
+// the root still serves the others in this one: the root would take that request as this
+// call's, count the rank out twice and return before a slower rank's results arrived (they
+// would then land in the next call as its results). A non-blocking barrier polled with short
+// sleeps, so that finished ranks do not spin a core that the working ones need.
+void leave_together() {
+  MPI_Request request;
+  MPI_Ibarrier(MPI_COMM_WORLD, &request);
+  int done = 0;
+  while (true) {
+    MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+    if (done) return;
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+}
+
 // A worker rank: ask, run the batch on its threads, send the results with the next request.
 void remote_worker(const TaskPool& pool) {
   std::string results;
@@ -332,9 +349,19 @@ TaskLoad run_tasks(const std::vector<std::size_t>& pending, const TaskPool& pool
   if (g_mpi && g_ranks > 1) {
     if (g_rank != 0) {
       remote_worker(pool);
+      leave_together();
       return {};
     }
-    return run_root(pending, pool);
+    TaskLoad load;
+    std::exception_ptr failure;
+    try {
+      load = run_root(pending, pool);
+    } catch (...) {
+      failure = std::current_exception();
+    }
+    leave_together();
+    if (failure) std::rethrow_exception(failure);
+    return load;
   }
 #endif
   return run_local(pending, pool);
