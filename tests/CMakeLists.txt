@@ -42,7 +42,7 @@ else()
 endif()
 if(SWARMFORM_MPIRUN)
   # Back-to-back run_tasks calls with a slow rank (support/work_pool.cpp, docs/cluster.md).
-  add_executable(work_pool_mpi work_pool_mpi.cpp)
+  add_executable(work_pool_mpi mpi/work_pool_mpi.cpp)
   target_link_libraries(work_pool_mpi PRIVATE swarmform_support)
   add_test(NAME cluster.work-pool-back-to-back
            COMMAND ${SWARMFORM_MPIRUN} -np 3 --oversubscribe --allow-run-as-root --mca btl self,vader
