@@ -401,14 +401,7 @@ def optimise_mpi():
     killed = False
     while time.time() < deadline and job.poll() is None:
         if os.path.exists(f"{d}/gen-000002/shard-1.txt"):
-            pids = marked_pids(d)
-            os.killpg(job.pid, signal.SIGKILL)
-            for pid in pids:
-                try:
-                    os.kill(pid, signal.SIGKILL)
-                except ProcessLookupError:
-                    pass
-            killed = bool(pids)
+            killed = kill_whole_job(job, d)
             break
         time.sleep(0.02)
     job.wait(timeout=60)
@@ -437,6 +430,19 @@ def subtree_lines(d):
             fail(f"{d}: subtree {t} is in subtrees.jsonl twice")
         lines[t] = line
     return lines
+
+
+def kill_whole_job(job, marker):
+    """As when the job's node dies: mpirun (its process group) and every rank at once.
+    True when ranks (processes of BIN with `marker` on their command line) were found."""
+    pids = marked_pids(marker)
+    os.killpg(job.pid, signal.SIGKILL)
+    for pid in pids:
+        try:
+            os.kill(pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+    return bool(pids)
 
 
 def marked_pids(marker):
@@ -509,17 +515,7 @@ def unique_kill():
             return kill
 
         def whole(job, d):
-            def kill():
-                # As when the job's node dies: mpirun and every rank at once.
-                pids = marked_pids(d)
-                os.killpg(job.pid, signal.SIGKILL)
-                for pid in pids:
-                    try:
-                        os.kill(pid, signal.SIGKILL)
-                    except ProcessLookupError:
-                        pass
-                return bool(pids)
-            return kill
+            return lambda: kill_whole_job(job, d)
         # The other ranks go on for about a second after one is killed, until mpirun ends the
         # job: a longer search (-n 11) there, so that it is still unfinished then.
         cases += [("rank 1 of 3 killed", rank1, 3, UNIQUE_LONGER), ("the whole mpirun killed", whole, 2, UNIQUE_LONG)]
