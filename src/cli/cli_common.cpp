@@ -13,6 +13,7 @@
 #include <fmt/ranges.h>
 
 #include "support/input_error.hpp"
+#include "support/json_file.hpp"
 
 namespace swarmform::cli {
 
@@ -122,6 +123,23 @@ RunDirectoryGuard::~RunDirectoryGuard() {
   for (fs::directory_iterator it(dir_, ec), end; !ec && it != end; it.increment(ec))
     if (std::find(before_.begin(), before_.end(), it->path()) == before_.end()) created.push_back(it->path());
   for (const auto& p : created) fs::remove_all(p, ec);
+}
+
+sim::continuous::SimConfig resolved_sim_config(const std::string& profile, const std::string& config_path,
+                                               const std::string& variant, double time_limit, const CLI::App& cmd) {
+  using sim::continuous::SimConfig;
+  SimConfig config = sim::continuous::sim_profile(profile.empty() ? sim::continuous::kDefaultSimProfile : profile);
+  if (!config_path.empty())
+    config = SimConfig::from_json(support::read_json_file(config_path, "configuration"), config_path, config);
+  if (cmd.count("--variant") > 0) {
+    config.variant = variant;
+    config.validate("--variant");
+  }
+  if (cmd.count("--time-limit") > 0) {
+    config.time_limit = time_limit;
+    config.validate("--time-limit");
+  }
+  return config;
 }
 
 }  // namespace swarmform::cli

@@ -11,6 +11,7 @@
 
 #include "core/layout.hpp"
 #include "core/pattern_file.hpp"
+#include "sim/continuous/sim_config.hpp"
 
 namespace swarmform::cli {
 
@@ -68,5 +69,11 @@ class RunDirectoryGuard {
   bool kept_ = false;
   std::vector<std::filesystem::path> before_;
 };
+
+// A sim configuration as `swarmform sim` and `sweep` resolve it: --profile (or the default),
+// then --config FILE over it, then --variant and --time-limit when given on `cmd` (each
+// validated under its option's name; InputError otherwise).
+sim::continuous::SimConfig resolved_sim_config(const std::string& profile, const std::string& config_path,
+                                               const std::string& variant, double time_limit, const CLI::App& cmd);
 
 }  // namespace swarmform::cli

@@ -87,18 +87,7 @@ void resolve_placement(SimConfig& config, std::size_t robots) {
 
 // The configuration from --profile, --config, --variant and --time-limit, in that order.
 SimConfig resolved_config(const SimArgs& args, const CLI::App& cmd) {
-  SimConfig config = sim::continuous::sim_profile(args.profile.empty() ? sim::continuous::kDefaultSimProfile : args.profile);
-  if (!args.config_path.empty())
-    config = SimConfig::from_json(read_json_file(args.config_path, "configuration"), args.config_path, config);
-  if (cmd.count("--variant") > 0) {
-    config.variant = args.rules.variant;
-    config.validate("--variant");
-  }
-  if (cmd.count("--time-limit") > 0) {
-    config.time_limit = args.time_limit;
-    config.validate("--time-limit");
-  }
-  return config;
+  return resolved_sim_config(args.profile, args.config_path, args.rules.variant, args.time_limit, cmd);
 }
 
 // Whether any behaviour option was given (they do not apply to an imported table).

@@ -57,17 +57,7 @@ struct SweepArgs {
 // --profile, --config, --variant, --exempt and --time-limit.
 json sim_base(const SweepArgs& args, const CLI::App& cmd) {
   const auto file = load_pattern(args.pattern, Layout::moore());
-  SimConfig config = sim::continuous::sim_profile(args.profile.empty() ? sim::continuous::kDefaultSimProfile : args.profile);
-  if (!args.config_path.empty())
-    config = SimConfig::from_json(support::read_json_file(args.config_path, "configuration"), args.config_path, config);
-  if (cmd.count("--variant") > 0) {
-    config.variant = args.rules.variant;
-    config.validate("--variant");
-  }
-  if (cmd.count("--time-limit") > 0) {
-    config.time_limit = args.time_limit;
-    config.validate("--time-limit");
-  }
+  SimConfig config = resolved_sim_config(args.profile, args.config_path, args.rules.variant, args.time_limit, cmd);
   if (config.placement.kind == "pattern" && config.placement.cells.empty())
     config.placement.cells = load_pattern(config.placement.file, Layout::moore()).pattern.cells();
   if (config.placement.kind == "pattern" && config.placement.cells.size() != file.pattern.size())

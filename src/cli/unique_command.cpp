@@ -384,16 +384,7 @@ void run_unique(const UniqueArgs& args, CommandContext& context, const CLI::App*
                  support::rank_count(), fmt::join(load.tasks, " "), load.imbalance());
     std::vector<SubtreeResult> in_order;
     for (auto& [t, r] : done) in_order.push_back(std::move(r));
-    auto found = search.join(std::move(in_order), options.max_kept);
-    result.count = found.count;
-    result.fixed_count = found.fixed_count;
-    result.up_to_turns = options.up_to_turns;
-    result.arrangements = std::move(found.arrangements);
-    result.orbit_sizes = std::move(found.orbit_sizes);
-    result.desired_found = found.desired_found;
-    result.outcome = unique::classify_outcome(result.count, result.desired_found);
-    result.nodes = found.nodes;
-    result.by_root_class = found.by_root_class;
+    result = unique::unique_result_of(search.join(std::move(in_order), options.max_kept), options.up_to_turns);
     // A shard of several holds part of the search: its counts are lower bounds.
     result.complete = !shard || shard->count == 1;
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

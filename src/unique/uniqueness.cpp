@@ -51,11 +51,14 @@ UniqueSearchResult check_uniqueness(const Layout& layout, const StaticSet& stati
   search.stop_at_counter_example = options.stop_at_counter_example;
   search.up_to_turns = options.up_to_turns;
   search.turn_method = options.turn_method;
-  auto found = search_arrangements(layout, statics, robots, desired, search);
+  return unique_result_of(search_arrangements(layout, statics, robots, desired, search), options.up_to_turns);
+}
+
+UniqueSearchResult unique_result_of(ArrangementSearchResult found, bool up_to_turns) {
   UniqueSearchResult result;
   result.count = found.count;
   result.fixed_count = found.fixed_count;
-  result.up_to_turns = options.up_to_turns;
+  result.up_to_turns = up_to_turns;
   result.arrangements = std::move(found.arrangements);
   result.orbit_sizes = std::move(found.orbit_sizes);
   result.desired_found = found.desired_found;

@@ -52,6 +52,10 @@ struct UniqueSearchResult {
 
 UniqueOutcome classify_outcome(std::uint64_t count, bool desired_found);
 
+// The uniqueness verdict of a finished search (a whole one, or subtrees joined): its counts,
+// arrangements, nodes and method, the outcome classified; seconds and complete as the search says.
+UniqueSearchResult unique_result_of(ArrangementSearchResult found, bool up_to_turns);
+
 // S_static of the rule set (actions_of(s) == 0), N robots, compared against `desired`.
 UniqueSearchResult check_uniqueness(const rules::RuleSet& rules, const core::Pattern& desired, const UniqueSearchOptions& options);
 // The same search on an explicit static set. `desired` may be null: nothing is compared and
