@@ -224,7 +224,7 @@ TEST(CliInputs, ProgressOnStderrUnlessQuiet) {
 
 // The same switch for silence on every command that prints progress.
 TEST(CliInputs, EveryCommandWithProgressTakesDashQ) {
-  for (const char* command : {"grid", "sim", "unique", "global", "verify", "optimise"}) {
+  for (const char* command : {"grid", "sim", "unique", "global", "verify", "optimise", "sweep", "merge"}) {
     const auto r = run_cli(std::string(command) + " --help");
     ASSERT_EQ(r.exit_code, 0) << command;
     EXPECT_NE(r.out.find("-q,--quiet"), std::string::npos) << command << " --help lacks -q,--quiet";

@@ -237,7 +237,7 @@ void register_merge_command(CLI::App& app, CommandContext& context) {
       "run; refuses (exit 2) shards of different runs, a missing or doubled shard, or an unfinished one");
   cmd->add_option("dirs", args->dirs, "The shards' run directories")->required();
   cmd->add_option("--out", args->out, "The merged run directory (new)")->required();
-  cmd->add_flag("--quiet", args->quiet, "No progress on stderr");
+  cmd->add_flag("-q,--quiet", args->quiet, "No progress on stderr");
   cmd->callback([args, &context] { run_merge(*args, context); });
 }
 

@@ -213,7 +213,7 @@ void register_sweep_command(CLI::App& app, CommandContext& context) {
   add_threads_option(*cmd, args->threads, "Worker threads (results do not depend on it)");
   cmd->add_option("--out", args->out, "Sweep directory (default out/sweep-<pattern>-<param>)");
   cmd->add_option("--resume", args->resume, "Finish the sweep in this directory (its manifest gives the settings)");
-  cmd->add_flag("--quiet", args->quiet, "No progress output");
+  cmd->add_flag("-q,--quiet", args->quiet, "No progress on stderr");
   cmd->callback([args, cmd, &context] { run_sweep_command(*args, *cmd, context); });
 }
 
