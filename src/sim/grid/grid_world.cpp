@@ -94,6 +94,10 @@ GridWorld::GridWorld(const RuleSet& rules, const std::vector<Cell>& start, bool 
   width_ = height_ = span + 2 * margin;
   grid_.assign(static_cast<std::size_t>(width_) * height_, -1);
   seen_by_.assign(grid_.size(), 0);
+  edge_.assign(grid_.size(), 0);
+  for (int y = 0; y < height_; ++y)
+    for (int x = 0; x < width_; ++x)
+      edge_[static_cast<std::size_t>(x + y * width_)] = x < reach_ || y < reach_ || x >= width_ - reach_ || y >= height_ - reach_;
   if (heading_.empty() && layout.size() <= kCopiedLinks) {
     table_.resize(static_cast<std::size_t>(layout.full_mask()) + 1);
     for (State s = 0; s < table_.size(); ++s) table_[s] = rules.actions_of(s);
@@ -103,7 +107,13 @@ GridWorld::GridWorld(const RuleSet& rules, const std::vector<Cell>& start, bool 
     link_delta_.push_back(o.x + o.y * width_);
     link_bit_.push_back(layout.bit(static_cast<int>(link_bit_.size())));
   }
-  for (auto m : actions.moves()) move_delta_.push_back(m.x + m.y * width_);
+  if (layout.symmetric())
+    for (auto o : layout.offsets()) back_bit_.push_back(layout.bit(layout.link_of(Cell{-o.x, -o.y})));
+  for (auto m : actions.moves()) {
+    move_delta_.push_back(m.x + m.y * width_);
+    const int back = layout.link_of(Cell{-m.x, -m.y});
+    sees_back_.push_back(back >= 0 ? std::uint64_t{1} << back : 0);
+  }
   const std::size_t n = start.size();
   idx_.assign(n, -1);
   state_.assign(n, 0);
@@ -119,10 +129,8 @@ GridWorld::GridWorld(const RuleSet& rules, const std::vector<Cell>& start, bool 
     state_[r] = scan(idx_[r]);
     refresh(static_cast<int>(r));
   }
-  if (layout.size() <= kMaxCachedLinks) {
-    local_checked_.assign(static_cast<std::size_t>(layout.full_mask()) + 1, 0);
-    local_ok_.assign(local_checked_.size(), 0);
-  }
+  if (layout.size() <= kMaxCachedLinks && actions.size() <= 32)
+    local_memo_.assign(static_cast<std::size_t>(layout.full_mask()) + 1, 0);
 }
 
 bool GridWorld::near_edge(Cell c) const {
@@ -143,17 +151,14 @@ void GridWorld::recentre() {
   for (std::size_t r = 0; r < pos_.size(); ++r) {
     idx_[r] = index_of(pos_[r]);
     grid_[idx_[r]] = static_cast<int>(r);
-    mark_seen(idx_[r], true);
+    mark_seen(idx_[r]);
   }
   ++recentres_;
 }
 
-void GridWorld::mark_seen(int index, bool occupied) {
-  const std::size_t links = link_delta_.size();
-  for (std::size_t k = 0; k < links; ++k) {
-    std::uint64_t& w = seen_by_[static_cast<std::size_t>(index + link_delta_[k])];
-    w = occupied ? w | std::uint64_t{1} << k : w & ~(std::uint64_t{1} << k);
-  }
+void GridWorld::mark_seen(int index) {
+  for (std::size_t k = 0; k < link_delta_.size(); ++k)
+    seen_by_[static_cast<std::size_t>(index + link_delta_[k])] |= std::uint64_t{1} << k;
 }
 
 State GridWorld::scan(int index) const {
@@ -173,8 +178,7 @@ ActionMask GridWorld::world_actions(int robot) const {
   return rotation_->turn_actions(mask_[robot], heading_[robot]);
 }
 
-inline void GridWorld::refresh(int robot) {
-  const ActionMask mask = !table_.empty() ? table_[state_[robot]] : own_actions(robot, state_[robot]);
+inline void GridWorld::set_actions(int robot, ActionMask mask) {
   mask_[robot] = mask;
   const bool was = slot_[robot] >= 0;
   if ((mask != 0) == was) return;
@@ -191,14 +195,17 @@ inline void GridWorld::refresh(int robot) {
   }
 }
 
-bool GridWorld::locally_connected(State s, int action) {
-  const ActionMask bit = ActionMask{1} << action;
-  if (!local_checked_.empty() && (local_checked_[s] & bit)) return local_ok_[s] & bit;
-  const bool ok = local_check_.connected(s, action);
-  if (!local_checked_.empty()) {
-    local_checked_[s] |= bit;
-    if (ok) local_ok_[s] |= bit;
+inline bool GridWorld::locally_connected(State s, int action) {
+  if (!local_memo_.empty()) {
+    const std::uint64_t memo = local_memo_[s];
+    if (memo >> action & 1) return memo >> (32 + action) & 1;
   }
+  return check_locally(s, action);
+}
+
+bool GridWorld::check_locally(State s, int action) {
+  const bool ok = local_check_.connected(s, action);
+  if (!local_memo_.empty()) local_memo_[s] |= (std::uint64_t{1} | std::uint64_t{ok} << 32) << action;
   return ok;
 }
 
@@ -211,14 +218,16 @@ inline int bit_count(ActionMask m) {
   return static_cast<int>((((m + (m >> 4)) & 0x0f0f0f0fu) * 0x01010101u) >> 24);
 }
 
-// kth_bit[m][k]: the index of the k-th set bit (from 0) of the byte m.
+// kth_bit[m][k]: the index of the k-th set bit (from 0) of the byte m; count[m] its set bits.
 struct KthBitTable {
   unsigned char at[256][8] = {};
+  unsigned char count[256] = {};
   constexpr KthBitTable() {
     for (int m = 0; m < 256; ++m) {
       int k = 0;
       for (int b = 0; b < 8; ++b)
         if (m >> b & 1) at[m][k++] = static_cast<unsigned char>(b);
+      count[m] = static_cast<unsigned char>(k);
     }
   }
 };
@@ -229,7 +238,7 @@ inline int kth_set_bit(ActionMask m, std::uint64_t k) {
   int base = 0;
   while (true) {
     const unsigned byte = m & 0xffu;
-    const auto here = static_cast<std::uint64_t>(bit_count(byte));
+    const auto here = static_cast<std::uint64_t>(kKthBit.count[byte]);
     if (k < here) return base + kKthBit.at[byte][k];
     k -= here;
     m >>= 8;
@@ -261,7 +270,8 @@ bool GridWorld::step(GridRng& rng, GridMove* move) {
       u -= p[i];
     }
   } else {
-    own = kth_set_bit(mask, rng.below(static_cast<std::uint64_t>(bit_count(mask))));
+    const int choices = mask < 256 ? kKthBit.count[mask] : bit_count(mask);
+    own = kth_set_bit(mask, rng.below(static_cast<std::uint64_t>(choices)));
   }
   // The robot picks an action in its own frame; it moves by that action turned into the world's.
   const GridMove m = apply(robot, heading_.empty() ? own : rotation_->turn_action(own, heading_[robot]));
@@ -282,16 +292,27 @@ GridMove GridWorld::apply(int robot, int action) {
   return move;
 }
 
-void GridWorld::commit(int robot, int action, const GridMove& move) {
+template <int Links>
+void GridWorld::move_and_update(int robot, int action, const GridMove& move) {
+  const int links = Links > 0 ? Links : static_cast<int>(link_delta_.size());
+  const std::ptrdiff_t* delta = link_delta_.data();
+  const State* bit = link_bit_.data();
+  std::uint64_t* seen_by = seen_by_.data();
+  int* grid = grid_.data();
+  State* state = state_.data();
+  const ActionMask* table = table_.empty() ? nullptr : table_.data();
+  auto refresh_robot = [&](int q) { set_actions(q, table ? table[state[q]] : own_actions(q, state[q])); };
   int a = idx_[robot];
   int b = a + move_delta_[action];
-  grid_[a] = -1;
-  grid_[b] = robot;
+  grid[a] = -1;
+  grid[b] = robot;
   pos_[robot] = move.to;
   idx_[robot] = b;
-  mark_seen(a, false);
-  if (!near_edge(move.to)) {
-    mark_seen(b, true);
+  std::uint64_t* around_a = seen_by + a;
+  for (int k = 0; k < links; ++k) around_a[delta[k]] &= ~(std::uint64_t{1} << k);
+  if (!edge_[static_cast<std::size_t>(b)]) {
+    std::uint64_t* around_b = seen_by + b;
+    for (int k = 0; k < links; ++k) around_b[delta[k]] |= std::uint64_t{1} << k;
   } else {  // the cells around b may leave the window: recentre() marks them all again
     recentre();
     a = index_of(move.from);
@@ -300,22 +321,33 @@ void GridWorld::commit(int robot, int action, const GridMove& move) {
   // Robots whose layout holds the old cell lose it, those whose layout holds the new one
   // gain it; each in increasing link order (the order of the refreshes fixes the active
   // list's order, and so every later draw).
-  for (std::uint64_t seen = seen_by_[static_cast<std::size_t>(a)]; seen; seen &= seen - 1) {
+  // (Not the mover, which may see its old cell from the new one.)
+  for (std::uint64_t seen = seen_by[a] & ~sees_back_[static_cast<std::size_t>(action)]; seen; seen &= seen - 1) {
     const int k = std::countr_zero(seen);
-    const int q = grid_[a - link_delta_[static_cast<std::size_t>(k)]];
-    if (q != robot) {
-      state_[q] &= ~link_bit_[static_cast<std::size_t>(k)];
-      refresh(q);
-    }
+    const int q = grid[a - delta[k]];
+    state[q] &= ~bit[k];
+    refresh_robot(q);
   }
-  for (std::uint64_t seen = seen_by_[static_cast<std::size_t>(b)]; seen; seen &= seen - 1) {
+  // The robots that see b are the mover's new neighbours: the one at b - offset k is at the
+  // mover's link of -offset k.
+  State mine = 0;
+  for (std::uint64_t seen = seen_by[b]; seen; seen &= seen - 1) {
     const int k = std::countr_zero(seen);
-    const int q = grid_[b - link_delta_[static_cast<std::size_t>(k)]];
-    state_[q] |= link_bit_[static_cast<std::size_t>(k)];
-    refresh(q);
+    const int q = grid[b - delta[k]];
+    state[q] |= bit[k];
+    if (!back_bit_.empty()) mine |= back_bit_[k];
+    refresh_robot(q);
   }
-  state_[robot] = scan(b);
-  refresh(robot);
+  state[robot] = back_bit_.empty() ? scan(b) : mine;
+  refresh_robot(robot);
+}
+
+void GridWorld::commit(int robot, int action, const GridMove& move) {
+  switch (link_delta_.size()) {
+    case 8: move_and_update<8>(robot, action, move); break;
+    case 4: move_and_update<4>(robot, action, move); break;
+    default: move_and_update<0>(robot, action, move); break;
+  }
   last_mover_ = robot;
   ++steps_;
   ++checked_moves_;
@@ -412,7 +444,7 @@ bool GridWorld::connected() const {
   while (!todo.empty()) {
     const int r = todo.back();
     todo.pop_back();
-    for (int d : link_delta_)
+    for (auto d : link_delta_)
       for (int q : {grid_[idx_[r] + d], grid_[idx_[r] - d]})
         if (q >= 0 && !reached[q]) {
           reached[q] = 1;

@@ -138,10 +138,17 @@ class GridWorld {
   core::State scan(int index) const;
   // The actions of robot `robot` in its own frame, from its world state.
   core::ActionMask own_actions(int robot, core::State world_state) const;
-  void refresh(int robot);
+  void refresh(int robot) { set_actions(robot, !table_.empty() ? table_[state_[robot]] : own_actions(robot, state_[robot])); }
+  // Keeps `mask` as the robot's allowed actions and its place in the active list.
+  void set_actions(int robot, core::ActionMask mask);
   bool locally_connected(core::State s, int action);
+  bool check_locally(core::State s, int action);  // the memo's miss
   // Moves `robot` by world action `action` (the checks are the caller's) and updates the states.
   void commit(int robot, int action, const GridMove& move);
+  // commit's work for a layout of `Links` links (0: any number), so that the loops over the
+  // links of the common layouts unroll with constant bits.
+  template <int Links>
+  void move_and_update(int robot, int action, const GridMove& move);
 
   const rules::RuleSet* rules_;
   bool full_checks_;
@@ -151,15 +158,22 @@ class GridWorld {
   std::vector<int> grid_;         // robot index or -1
   // Per cell, bit k: a robot at cell - link_delta_[k] (it sees the cell by link k).
   std::vector<std::uint64_t> seen_by_;
+  std::vector<char> edge_;        // per cell: within reach_ of the window's edge
   // actions_of by state id, copied for layouts up to kCopiedLinks links without headings (else empty).
   std::vector<core::ActionMask> table_;
   static constexpr int kCopiedLinks = 12;
   std::vector<core::Cell> move_cell_;        // each action's offset
   LocalSeparationCheck local_check_;
-  void mark_seen(int index, bool occupied);
-  std::vector<int> link_delta_;   // grid index offset of each link
+  void mark_seen(int index);  // a robot at `index`: set its bit in the cells it sees
+  std::vector<std::ptrdiff_t> link_delta_;  // grid index offset of each link
   std::vector<core::State> link_bit_;
+  // Symmetric layouts: per link k, the bit by which a robot senses the robot that sees it by
+  // link k (the link of -offset k), so a mover's new state is read off its cell's word.
+  // Empty for layouts that are not closed under negation.
+  std::vector<core::State> back_bit_;
   std::vector<int> move_delta_;   // grid index offset of each action
+  // Per action: the bit of seen_by_ by which the mover sees its old cell from the new one (0: it does not).
+  std::vector<std::uint64_t> sees_back_;
   std::vector<core::Cell> pos_;
   std::vector<int> idx_;          // grid index of each robot
   std::vector<core::State> state_;
@@ -173,8 +187,9 @@ class GridWorld {
   std::uint64_t steps_ = 0;
   std::uint64_t recentres_ = 0;
   std::uint64_t checked_moves_ = 0, globally_checked_moves_ = 0;
-  // Local separation check per (state, action), filled on first use.
-  std::vector<core::ActionMask> local_checked_, local_ok_;
+  // Local separation check per state, filled on first use: bit a whether action a was
+  // checked, bit 32 + a its result.
+  std::vector<std::uint64_t> local_memo_;
 };
 
 // ASCII art of an arbitrary set of cells ('#' robot), North row first.
