@@ -197,3 +197,17 @@ TEST(GridCli, CappedAndCheckedRuns) {
   EXPECT_NE(r.out.find("outcomes   capped 3"), std::string::npos) << r.out;
   EXPECT_NE(slurp(dir / "r" / "steps.svg").find("3 capped at 20000 steps"), std::string::npos);
 }
+
+// Under a layout that is not symmetric the rules may split the swarm (docs/method.md §3.2):
+// every trial ends (no crash, no internal error), each split one as "separated", and the
+// text says why. (It used to run on with a split swarm until it left the window.)
+TEST(GridCli, AsymmetricLayoutSeparationsAreOutcomes) {
+  const auto dir = temp_dir("gridcli-asym");
+  for (const std::string checked : {"", " --checked"}) {
+    const auto r = run_cli("grid triangle9 --layout 'offsets:0,1;1,1;1,0;1,-1;0,-1;-1,-1;-1,1' --trials 12 --seed 6 "
+                           "--max-steps 100000 --out " + (dir / (checked.empty() ? "plain" : "checked")).string() + checked);
+    ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.exit_code << r.err;
+    EXPECT_NE(r.out.find("separated"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("is not symmetric"), std::string::npos) << r.out;
+  }
+}

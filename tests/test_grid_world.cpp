@@ -119,7 +119,7 @@ TEST(GridStart, ConnectedRightSizeNotThePatternAndReproducible) {
 // After every step: every kept state equals the state recomputed from the positions, the
 // active list holds exactly the robots with an allowed action, and the swarm is connected.
 void check_incremental(const std::string& pattern, const std::string& variant, const Layout& layout, int steps,
-                       std::uint64_t seed, std::uint64_t* recentres = nullptr) {
+                       std::uint64_t seed, std::uint64_t* recentres = nullptr, int* separations = nullptr) {
   const Pattern p = bundled(pattern, layout);
   const RuleSet rules = rules_for(p, Behaviour::from_preset(variant), layout);
   GridRng rng(seed);
@@ -139,6 +139,16 @@ void check_incremental(const std::string& pattern, const std::string& variant, c
       }
       ASSERT_EQ(std::set<int>(world.active().begin(), world.active().end()), active);
       ASSERT_EQ(world.active().size(), active.size());
+      // A separation is possible only under a layout that is not symmetric; the world then stops.
+      if (world.separated()) {
+        ASSERT_FALSE(layout.symmetric());
+        ASSERT_FALSE(Pattern(world.positions()).is_connected(layout));
+        ASSERT_FALSE(world.step(rng));
+        ASSERT_NO_THROW(world.verify());
+        ASSERT_NE(separations, nullptr) << "unexpected separation after step " << world.steps();
+        ++*separations;
+        break;
+      }
       ASSERT_TRUE(Pattern(world.positions()).is_connected(layout));
       // The kept per-cell words (which robots see each cell) against the grid.
       if (done % 10 == 0) {
@@ -165,6 +175,36 @@ TEST(GridWorld, IncrementalStatesEqualScratchReach2Layout) {
   const Layout wide = Layout::parse("offsets:0,1;1,1;1,0;1,-1;0,-1;-1,-1;-1,0;-1,1;0,2;2,0;0,-2;-2,0");
   check_incremental("triangle9", "baseline", wide, 20000, 4);
   check_incremental("t12", "alt2", wide, 20000, 5);
+}
+
+TEST(GridWorld, IncrementalStatesEqualScratchAsymmetricLayout) {
+  // Moore without West: not closed under negation, so a mover's new state is scanned, not
+  // read off the robots that see its cell.
+  // Such a robot cannot see a robot that sees it from the West, so the rules may split the
+  // swarm (docs/method.md §3.2): the world must report it and stop, not fail or run on.
+  const Layout no_west = Layout::parse("offsets:0,1;1,1;1,0;1,-1;0,-1;-1,-1;-1,1");
+  ASSERT_FALSE(no_west.symmetric());
+  int separations = 0;
+  check_incremental("triangle9", "baseline", no_west, 20000, 6, nullptr, &separations);
+  EXPECT_GT(separations, 0);
+}
+
+TEST(GridTrial, AsymmetricLayoutEndsAsSeparatedNotAsABug) {
+  const Layout no_west = Layout::parse("offsets:0,1;1,1;1,0;1,-1;0,-1;-1,-1;-1,1");
+  const Pattern p = bundled("triangle9", no_west);
+  const RuleSet rules = rules_for(p, Behaviour::from_preset("baseline"), no_west);
+  int separated = 0;
+  for (std::uint64_t seed = 0; seed < 30; ++seed) {
+    GridRng start_rng(seed);
+    const auto start = random_connected_start(no_west, p.size(), &p, start_rng);
+    GridTrialOptions options;
+    options.max_steps = 100000;
+    const GridTrialResult r = run_grid_trial(rules, p, start, seed, options);
+    const bool connected = Pattern(r.final_cells).is_connected(no_west);
+    EXPECT_EQ(r.outcome == GridOutcome::separated, !connected) << "seed " << seed;
+    separated += r.outcome == GridOutcome::separated;
+  }
+  EXPECT_GT(separated, 0);
 }
 
 TEST(GridWorld, FullChecksPassOnRandomRuns) {

@@ -32,6 +32,11 @@ std::string grid_batch_text(const GridBatchConfig& config, const std::filesystem
                          ? std::string()
                          : fmt::format("; in the {} of {} trials run now, the others were checked when they ran",
                                        summary.run_now, summary.trials));
+  // Without sensing errors a separation comes from the layout, never from a failed check.
+  if (summary.outcomes.count("separated") && !config.noise.any() && !rules.layout().symmetric())
+    out += fmt::format("note       layout {} is not symmetric: a robot cannot see a robot that sees it, so a move "
+                       "the rules allow can split the swarm (docs/method.md §3.2); those trials ended as separated\n",
+                       rules.layout().name());
   return out;
 }
 

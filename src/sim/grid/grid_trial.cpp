@@ -69,6 +69,7 @@ GridTrialResult run_grid_trial(const RuleSet& rules, const Pattern& desired, con
     while (world.steps() < options.max_steps && world.step(rng, &m))
       options.trace->move(world.steps(), {static_cast<std::size_t>(m.robot), m.from, m.to, m.action});
   }
+  if (world.separated()) result.outcome = GridOutcome::separated;
   const bool ended_unsafe = result.outcome == GridOutcome::collision || result.outcome == GridOutcome::separated;
   if (result.outcome != GridOutcome::formed && !ended_unsafe)
     result.outcome = world.active().empty() ? settled(world, desired) : GridOutcome::capped;
@@ -76,7 +77,7 @@ GridTrialResult run_grid_trial(const RuleSet& rules, const Pattern& desired, con
   result.final_cells = world.positions();
   result.checked_moves = world.checked_moves();
   result.globally_checked_moves = world.globally_checked_moves();
-  if (!world.connected()) throw SimulationBug("grid simulator bug: the swarm is not connected at the end of a trial");
+  if (!world.separated() && !world.connected()) throw SimulationBug("grid simulator bug: the swarm is not connected at the end of a trial");
   if (options.trace) options.trace->end(to_string(result.outcome), result.steps, result.final_cells);
   return result;
 }

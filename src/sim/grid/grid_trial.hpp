@@ -13,7 +13,8 @@
 
 namespace swarmform::sim::grid {
 
-// collision and separated: only with sensing errors and unsafe_moves "end" (docs/noise.md).
+// collision: only with sensing errors and unsafe_moves "end" (docs/noise.md); separated: the
+// same, or a move the rules allow under a layout that is not symmetric (docs/method.md §3.2).
 enum class GridOutcome { formed, stuck, capped, collision, separated };
 const char* to_string(GridOutcome o);
 

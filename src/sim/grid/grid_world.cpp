@@ -107,7 +107,8 @@ GridWorld::GridWorld(const RuleSet& rules, const std::vector<Cell>& start, bool 
     link_delta_.push_back(o.x + o.y * width_);
     link_bit_.push_back(layout.bit(static_cast<int>(link_bit_.size())));
   }
-  if (layout.symmetric())
+  symmetric_layout_ = layout.symmetric();
+  if (symmetric_layout_)
     for (auto o : layout.offsets()) back_bit_.push_back(layout.bit(layout.link_of(Cell{-o.x, -o.y})));
   for (auto m : actions.moves()) {
     move_delta_.push_back(m.x + m.y * width_);
@@ -249,7 +250,7 @@ inline int kth_set_bit(ActionMask m, std::uint64_t k) {
 }  // namespace
 
 bool GridWorld::step(GridRng& rng, GridMove* move) {
-  if (active_.empty()) return false;
+  if (active_.empty() || separated_) return false;
   const Behaviour& behaviour = rules_->behaviour();
   const int last_slot = last_mover_ >= 0 ? slot_[last_mover_] : -1;
   const std::size_t count = eligible_mover_count(active_.size(), last_slot, behaviour);
@@ -344,13 +345,20 @@ void GridWorld::move_and_update(int robot, int action, const GridMove& move) {
 
 void GridWorld::commit(int robot, int action, const GridMove& move) {
   switch (link_delta_.size()) {
-    case 8: move_and_update<8>(robot, action, move); break;
-    case 4: move_and_update<4>(robot, action, move); break;
+    case 8: move_and_update<8>(robot, action, move); break;  // moore, the default
     default: move_and_update<0>(robot, action, move); break;
   }
   last_mover_ = robot;
   ++steps_;
   ++checked_moves_;
+  // A robot cannot see one that sees it from outside its own layout, so under a layout that is
+  // not symmetric a move the rules allow may split the swarm (docs/method.md §3.2): that is an
+  // outcome of the rules (the world stops, separated()), not a bug. Symmetric layouts: the
+  // local check above guarantees connectivity, which the checks below test.
+  if (!symmetric_layout_ && !connected()) {
+    separated_ = true;
+    return;
+  }
   if (full_checks_) {
     try {
       verify();
@@ -482,7 +490,7 @@ void GridWorld::verify() const {
     active_count += act;
   }
   if (active_count != active_.size()) throw SimulationBug("the active list holds robots that are not active");
-  if (!connected()) throw SimulationBug("the swarm is not connected");
+  if (!separated_ && !connected()) throw SimulationBug("the swarm is not connected");
 }
 
 void GridWorld::bug(const std::string& what, const GridMove& move) const {

@@ -102,7 +102,7 @@ class GridWorld {
 
   // One step (docs/method.md §8): a uniformly random eligible mover (behaviour's no-repeat rule), then
   // a uniformly random action of its allowed set. Returns false (and does nothing) when no
-  // robot is active.
+  // robot is active or the swarm has separated.
   // With a policy (set_policy) the action is drawn with the policy's probabilities
   // (docs/optimise.md); in a state where the policy is uniform the draw is the uniform one,
   // so a uniform policy gives the same trials bit for bit.
@@ -120,13 +120,17 @@ class GridWorld {
   // Moves `robot` by `action` (which must be allowed in its state), with every check.
   GridMove apply(int robot, int action);
 
+  // The last move split the swarm (possible only under a layout that is not symmetric,
+  // docs/method.md §3.2): the world makes no more steps.
+  bool separated() const { return separated_; }
+
   bool all_desired() const;
   // The arrangement equals `desired` up to translation (and, without North, rotation).
   bool is_formed(const core::Pattern& desired) const;
   core::Pattern arrangement() const { return core::Pattern(pos_); }
 
   // From-scratch checks (slow): states, active set and grid agree with the positions, and
-  // the swarm is connected. Throws SimulationBug.
+  // the swarm is connected (unless it has separated()). Throws SimulationBug.
   void verify() const;
   bool connected() const;
 
@@ -146,7 +150,7 @@ class GridWorld {
   // Moves `robot` by world action `action` (the checks are the caller's) and updates the states.
   void commit(int robot, int action, const GridMove& move);
   // commit's work for a layout of `Links` links (0: any number), so that the loops over the
-  // links of the common layouts unroll with constant bits.
+  // links of the default layout unroll with constant bits.
   template <int Links>
   void move_and_update(int robot, int action, const GridMove& move);
 
@@ -184,6 +188,8 @@ class GridWorld {
   std::vector<int> active_;
   std::vector<int> slot_;         // index in active_, or -1
   int last_mover_ = -1;
+  bool symmetric_layout_ = true;
+  bool separated_ = false;
   std::uint64_t steps_ = 0;
   std::uint64_t recentres_ = 0;
   std::uint64_t checked_moves_ = 0, globally_checked_moves_ = 0;
