@@ -43,6 +43,7 @@ void BM_AllStatic(benchmark::State& state) {
   const StaticSet all = StaticSet::all(moore);
   UniqueSearchOptions options;
   options.robots = static_cast<std::size_t>(state.range(0));
+  options.threads = static_cast<int>(state.range(1));
   options.max_kept = 0;
   UniqueSearchResult r;
   for (auto _ : state) {
@@ -79,4 +80,7 @@ BENCHMARK_CAPTURE(BM_Unique, triangle25_alt2_no_north_root_class, "triangle25", 
     ->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_Unique, triangle25_alt2_no_north_leaf_filter, "triangle25", "alt2", true, TurnMethod::leaf_filter)
     ->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK(BM_AllStatic)->Arg(8)->Arg(10)->Unit(benchmark::kMillisecond)->Iterations(1);
+// {N, threads}: the fixed polyplets of N robots (OEIS A006770); goals N = 11 < 10 s, N = 12 < 60 s
+// on 2 threads (docs/benchmarks.md). Real time, since 2 threads share the work.
+BENCHMARK(BM_AllStatic)->Args({8, 1})->Args({10, 1})->Args({11, 1})->Args({11, 2})->Args({12, 2})
+    ->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();

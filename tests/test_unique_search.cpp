@@ -203,6 +203,30 @@ TEST(UniqueSearch, MaxKeptKeepsTheFirstButCountsAll) {
   EXPECT_TRUE(std::equal(b.arrangements.begin(), b.arrangements.end(), a.arrangements.begin()));
 }
 
+// The workers stop keeping once the finished tasks before them hold max_kept (the memory
+// bound): the kept list must still be the first max_kept of the whole search's, for any
+// thread count and any budget (none, within the first task, across many tasks, all).
+TEST(UniqueSearch, MaxKeptIsTheFirstOfTheWholeListForAnyThreads) {
+  const Layout moore = Layout::moore();
+  const auto all = search_arrangements(moore, StaticSet::all(moore), 7, nullptr, {});
+  ASSERT_EQ(all.arrangements.size(), 23592u);
+  ASSERT_GT(all.tasks, 10u);
+  for (std::size_t kept : {std::size_t{0}, std::size_t{1}, std::size_t{7}, std::size_t{3000}, std::size_t{23591},
+                           std::size_t{30000}}) {
+    for (int t : {1, 2, 3}) {
+      ArrangementSearchOptions o;
+      o.threads = t;
+      o.max_kept = kept;
+      const auto r = search_arrangements(moore, StaticSet::all(moore), 7, nullptr, o);
+      EXPECT_EQ(r.count, 23592u);
+      const std::size_t expected = std::min(kept, all.arrangements.size());
+      ASSERT_EQ(r.arrangements.size(), expected) << kept << " kept, " << t << " threads";
+      EXPECT_TRUE(std::equal(r.arrangements.begin(), r.arrangements.end(), all.arrangements.begin()))
+          << kept << " kept, " << t << " threads";
+    }
+  }
+}
+
 TEST(UniqueSearch, RejectsTooFewRobots) {
   const Layout moore = Layout::moore();
   EXPECT_THROW(search_arrangements(moore, StaticSet::all(moore), 1, nullptr, {}), InputError);

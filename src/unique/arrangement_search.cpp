@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <random>
 #include <thread>
 
@@ -229,6 +230,44 @@ struct TaskResult {
   bool desired_found = false;
   std::vector<Pattern> kept;
   std::vector<int> orbit_sizes;
+};
+
+// Only the first max_kept arrangements in task order are returned. Once the finished tasks
+// 0..p-1 together hold that many, the tasks from p on need keep none: they are told so when
+// they start, and those already finished drop theirs. The result is the same; the memory
+// holds about max_kept arrangements per worker instead of per task.
+class KeptBudget {
+ public:
+  KeptBudget(std::vector<TaskResult>& results, std::size_t max_kept) : results_(results), max_kept_(max_kept),
+                                                                          done_(results.size(), 0) {}
+  std::size_t keep_for(std::size_t task) const {
+    return task >= cutoff_.load(std::memory_order_acquire) ? 0 : max_kept_;
+  }
+  void finished(std::size_t task) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    done_[task] = 1;
+    while (prefix_ < done_.size() && done_[prefix_]) kept_ += results_[prefix_++].kept.size();
+    if (cutoff_.load() == kNone && kept_ >= max_kept_) {
+      cutoff_.store(prefix_, std::memory_order_release);
+      for (std::size_t t = prefix_; t < done_.size(); ++t)
+        if (done_[t]) drop(t);
+    } else if (task >= cutoff_.load()) {
+      drop(task);
+    }
+  }
+
+ private:
+  static constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+  void drop(std::size_t t) {
+    std::vector<Pattern>().swap(results_[t].kept);
+    std::vector<int>().swap(results_[t].orbit_sizes);
+  }
+  std::vector<TaskResult>& results_;
+  const std::size_t max_kept_;
+  std::mutex mutex_;
+  std::vector<char> done_;
+  std::size_t prefix_ = 0, kept_ = 0;
+  std::atomic<std::size_t> cutoff_{kNone};
 };
 
 // Shared by the workers: the arrangements found so far (for progress) and the stop flag.
@@ -874,10 +913,12 @@ ArrangementSearchResult search_arrangements(const Layout& layout, const StaticSe
     control.deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                    std::chrono::duration<double>(options.max_seconds));
   std::atomic<std::size_t> next{0};
+  KeptBudget budget(results, options.max_kept);
   auto worker = [&] {
     Searcher searcher(plan, &control);
     for (std::size_t t; (t = next.fetch_add(1)) < tasks.size();) {
-      searcher.run(tasks[t], options.max_kept, results[t]);
+      searcher.run(tasks[t], budget.keep_for(t), results[t]);
+      budget.finished(t);
       if (searcher.stopped()) break;
       progress.advance(1, fmt::format("{} arrangements", control.found.load()));
     }
