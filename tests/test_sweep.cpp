@@ -122,6 +122,22 @@ TEST(Sweep, GridSweepWritesItsTableAndResumes) {
   fs::remove_all(dir);
 }
 
+// The text table names the parameter in full however long it is, and counts right.
+TEST(Sweep, TextTableNamesTheParameterInFull) {
+  const auto dir = temp_dir("sweep-text");
+  const auto one = run_cli("sweep triangle4 --simulator grid --param misread_occupied --values 0.01 --trials 3 --quiet --out " +
+                           (dir / "one").string());
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  EXPECT_NE(one.out.find("misread_occupied = 1 value, 3 trials"), std::string::npos) << one.out;
+  EXPECT_NE(one.out.find("  misread_occupied    formed"), std::string::npos) << one.out;
+  const auto two = run_cli("sweep triangle4 --simulator grid --param misread --values 0,0.5 --trials 2 --quiet --out " +
+                           (dir / "two").string());
+  ASSERT_EQ(two.exit_code, 0) << two.err;
+  EXPECT_NE(two.out.find("misread = 2 values"), std::string::npos) << two.out;
+  EXPECT_NE(two.out.find("\n  misread    formed"), std::string::npos) << two.out;
+  EXPECT_NE(two.out.find("\n      0.5 "), std::string::npos) << two.out;
+}
+
 TEST(Sweep, SimSweepAndBadValuesNameTheKey) {
   const auto dir = temp_dir("sweep-sim");
   const auto r = run_cli("sweep triangle4 --param noise_bearing_sd_deg --values 0,10 --trials 2 --seed 5 "

@@ -1,6 +1,7 @@
 // swarmform sweep: one batch per value of one parameter, one table and one figure
 // (docs/noise.md, "Sweeps"). The sweep runner is in src/sim/runner/sweep.*, each simulator's
 // side in src/sim/continuous/sim_sweep.* and src/sim/grid/grid_sweep.*.
+#include <algorithm>
 #include <filesystem>
 #include <optional>
 
@@ -163,16 +164,19 @@ void run_sweep_command(const SweepArgs& args, const CLI::App& cmd, CommandContex
   const sim::SweepResult result = guard ? guard->run([&] { return sim::run_sweep(spec); }) : sim::run_sweep(spec);
   if (guard) guard->keep();
 
-  fmt::print("sweep {} ({}): {} = {} values, {} trials each, seed {} -> {}\n", source, spec.simulator, spec.parameter,
-             spec.values.size(), spec.trials, spec.master_seed, spec.out_dir.string());
-  fmt::print("  {:>12}  {:>8}  {:>17}  {:>12}  {}\n", spec.parameter.substr(0, 12), spec.success_outcome, "95 % interval",
+  fmt::print("sweep {} ({}): {} = {} value{}, {} trials each, seed {} -> {}\n", source, spec.simulator, spec.parameter,
+             spec.values.size(), spec.values.size() == 1 ? "" : "s", spec.trials, spec.master_seed, spec.out_dir.string());
+  // The first column is as wide as the parameter's name (never cut) or its widest value.
+  std::size_t width = spec.parameter.size();
+  for (const auto& r : result.rows) width = std::max(width, fmt::format("{}", r.value).size());
+  fmt::print("  {:>{}}  {:>8}  {:>17}  {:>12}  {}\n", spec.parameter, width, spec.success_outcome, "95 % interval",
              "median", "other outcomes");
   for (const auto& r : result.rows) {
     std::string others;
     for (const auto& [o, n] : r.outcomes)
       if (o != spec.success_outcome) others += fmt::format("{}{} {}", others.empty() ? "" : ", ", o, n);
-    fmt::print("  {:>12}  {:>4}/{:<3}  [{:.3f}, {:.3f}]  {:>12}  {}\n", r.value, r.successes, r.trials, r.ci_low, r.ci_high,
-               r.measure.count ? fmt::format("{:.6g}", r.measure.median) : std::string("-"), others);
+    fmt::print("  {:>{}}  {:>4}/{:<3}  [{:.3f}, {:.3f}]  {:>12}  {}\n", r.value, width, r.successes, r.trials, r.ci_low,
+               r.ci_high, r.measure.count ? fmt::format("{:.6g}", r.measure.median) : std::string("-"), others);
   }
   fmt::print("  table {}, {}; figure {}\n", (spec.out_dir / "sweep.csv").string(), (spec.out_dir / "sweep.json").string(),
              (spec.out_dir / "sweep.svg").string());
