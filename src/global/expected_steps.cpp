@@ -71,6 +71,7 @@ class Chain {
     for (std::size_t i = 0; i < P; ++i) position_[order[i]] = static_cast<std::uint32_t>(i);
     unknown_.assign(P * slots_, 0);
     compact_eligible_.assign(P * slots_, 0);
+    eligible_count_.assign(P * slots_, 0);
     begin_.assign(P + 1, 0);
     middle_.assign(P, 0);
     edges_.clear();
@@ -82,6 +83,7 @@ class Chain {
       for (int m = 0; m < slots_; ++m) {
         unknown_[i * slots_ + m] = unknown_by_node[x * slots_ + m];
         compact_eligible_[i * slots_ + m] = eligible_[x * slots_ + m];
+        eligible_count_[i * slots_ + m] = static_cast<std::uint8_t>(std::popcount(eligible_[x * slots_ + m]));
       }
       begin_[i] = edges_.size();
       std::uint8_t count[kMaxRobots] = {};
@@ -122,6 +124,9 @@ class Chain {
   }
 
   // part = 0: L v, 1: U v, 2: P v, for the slots of position i (compact vectors).
+  // The arithmetic is fixed (docs/global.md): per mover the sum of its edges' values in edge
+  // order, divided by its action count; per slot the sum of its eligible movers' terms in
+  // ascending mover order, divided by their number.
   void rows(std::size_t i, int part, const double* v, double* out) const {
     double sum[kMaxRobots] = {};
     double count[kMaxRobots];
@@ -139,13 +144,39 @@ class Chain {
       for (auto e = from; e < to; ++e) sum[edges_[e].mover] += weights_[e] * v[edges_[e].successor];
     }
     const std::size_t base = i * slots_;
-    for (int m = 0; m < slots_; ++m) {
-      const std::uint16_t mask = compact_eligible_[base + m];
+    const std::uint16_t* mask = compact_eligible_.data() + base;
+    if (slots_ == 1) {
       double total = 0;
-      for (std::uint16_t k = mask; k; k &= k - 1) total += sum[std::countr_zero(k)];
-      out[m] = mask ? total / std::popcount(mask) : 0.0;
+      for (std::uint16_t k = mask[0]; k; k &= k - 1) total += sum[std::countr_zero(k)];
+      out[0] = mask[0] ? total / eligible_count_[base] : 0.0;
+      return;
     }
+    // With no-repeat every slot (last mover) sums nearly the same movers: all slots are
+    // summed in one pass over the movers, so their additions run side by side. A mover a slot
+    // does not count adds +0.0, which leaves its sum as it is (it starts at +0.0, so it is
+    // never -0.0): the same numbers as summing each slot's own movers.
+    double total[kMaxRobots] = {};
+    std::uint16_t any = 0;
+    for (int m = 0; m < slots_; ++m) any |= mask[m];
+    for (std::uint16_t k = any; k; k &= k - 1) {
+      const int r = std::countr_zero(k);
+      const double term = sum[r];
+      for (int m = 0; m < slots_; ++m) total[m] += (mask[m] >> r & 1) ? term : 0.0;
+    }
+    for (int m = 0; m < slots_; ++m) out[m] = mask[m] ? total[m] / eligible_count_[base + m] : 0.0;
   }
+
+  // Asks the memory for the values row `i`'s `part` will read, a few rows before it is
+  // reached: with no-repeat (slots > 1) a row computes long enough to hide the scattered
+  // loads of the next ones. (Measured, docs/benchmarks.md: it helps there, and costs more
+  // than it saves on the one-slot chains.)
+  void prefetch_row(std::size_t i, int part, const double* v) const {
+    if (slots_ == 1) return;
+    const std::uint64_t from = part == 1 ? middle_[i] : begin_[i];
+    const std::uint64_t to = part == 0 ? middle_[i] : begin_[i + 1];
+    for (auto e = from; e < to; ++e) __builtin_prefetch(v + edges_[e].successor);
+  }
+  static constexpr std::size_t kPrefetchRows = 2;
 
   // out = w - part(v) on the unknown states, 0 elsewhere (part 2, w = v: (I - P) v;
   // part 1: w - U v).
@@ -172,6 +203,7 @@ class Chain {
     double row[kMaxRobots];
     for (std::size_t i = 0; i < order_.size(); ++i) {
       const std::size_t base = i * slots_;
+      if (i + kPrefetchRows < order_.size()) prefetch_row(i + kPrefetchRows, 0, z.data());
       rows(i, 0, z.data(), row);
       for (int m = 0; m < slots_; ++m) z[base + m] = unknown_[base + m] ? r[base + m] + row[m] : 0.0;
       if (!diagonal_of_.empty()) solve_diagonal(i, z.data() + base);
@@ -184,6 +216,7 @@ class Chain {
     double row[kMaxRobots];
     for (std::size_t i = order_.size(); i-- > 0;) {
       const std::size_t base = i * slots_;
+      if (i >= kPrefetchRows) prefetch_row(i - kPrefetchRows, 1, z.data());
       rows(i, 1, z.data(), row);
       for (int m = 0; m < slots_; ++m) z[base + m] = unknown_[base + m] ? r[base + m] + row[m] : 0.0;
       if (!diagonal_of_.empty()) solve_diagonal(i, z.data() + base);
@@ -198,6 +231,7 @@ class Chain {
     double diag[kMaxRobots];
     for (std::size_t i = 0; i < order_.size(); ++i) {
       const std::size_t base = i * slots_;
+      if (i + kPrefetchRows < order_.size()) prefetch_row(i + kPrefetchRows, 0, z.data());
       rows(i, 0, z.data(), row);
       for (int m = 0; m < slots_; ++m)
         z[base + m] = unknown_[base + m] ? w[base + m] - t[base + m] + row[m] : 0.0;
@@ -218,7 +252,7 @@ class Chain {
   bool has_diagonal() const { return !diagonal_of_.empty(); }
 
   std::size_t memory_bytes() const {
-    return eligible_.capacity() * 2 + compact_eligible_.capacity() * 2 + unknown_.capacity() +
+    return eligible_.capacity() * 2 + compact_eligible_.capacity() * 2 + eligible_count_.capacity() + unknown_.capacity() +
            edges_.capacity() * sizeof(ChainEdge) + weights_.capacity() * 8 + begin_.capacity() * 8 + middle_.capacity() * 8 +
            order_.capacity() * 4 + position_.capacity() * 4;
   }
@@ -326,6 +360,7 @@ class Chain {
   std::vector<std::uint32_t> order_, position_;
   std::vector<std::uint8_t> unknown_;
   std::vector<std::uint16_t> compact_eligible_;
+  std::vector<std::uint8_t> eligible_count_;  // popcount of compact_eligible_ (the divisor of a slot's sum)
   std::vector<ChainEdge> edges_;
   std::vector<double> weights_;  // per chain edge, with a policy
   std::vector<std::uint64_t> begin_, middle_;
@@ -337,24 +372,33 @@ class Chain {
   std::vector<double> multiplier_;          // S per block
 };
 
-// Chain states that can reach `targets` (reverse search over the chain's transitions).
+// Chain states that can reach `targets` (reverse search over the chain's transitions). The
+// search goes by node: a node waits in the queue with the set of its slots marked since it
+// was last visited, so its incoming edges are read once for all of them.
 std::vector<std::uint8_t> can_reach(const PatternGraph& g, const Chain& chain, std::vector<std::uint8_t> marked) {
   const auto& in = g.incoming();
   const int slots = chain.slots();
-  std::vector<std::size_t> queue;
+  std::vector<std::uint16_t> pending(g.node_count(), 0);
+  std::vector<std::uint32_t> queue;
+  auto mark = [&](std::size_t node, int slot) {
+    if (!pending[node]) queue.push_back(static_cast<std::uint32_t>(node));
+    pending[node] = static_cast<std::uint16_t>(pending[node] | 1u << slot);
+  };
   for (std::size_t s = 0; s < marked.size(); ++s)
-    if (marked[s]) queue.push_back(s);
+    if (marked[s]) mark(s / slots, static_cast<int>(s % slots));
   for (std::size_t head = 0; head < queue.size(); ++head) {
-    const std::size_t y = queue[head] / slots;
-    const int j = static_cast<int>(queue[head] % slots);
+    const std::size_t y = queue[head];
+    const std::uint16_t slots_of_y = pending[y];
+    pending[y] = 0;
     for (auto k = in.offsets[y]; k < in.offsets[y + 1]; ++k) {
       const GraphEdge& e = g.edge(in.edge[k]);
-      if (slots > 1 && e.moved_to != j) continue;
-      const std::size_t base = static_cast<std::size_t>(in.source[k]) * slots;
+      if (slots > 1 && !(slots_of_y >> e.moved_to & 1)) continue;
+      const std::size_t source = in.source[k];
+      const std::size_t base = source * slots;
       for (int m = 0; m < slots; ++m)
         if (!marked[base + m] && (chain.eligible(base + m) >> e.mover & 1)) {
           marked[base + m] = 1;
-          queue.push_back(base + m);
+          mark(source, m);
         }
     }
   }
