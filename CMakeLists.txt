@@ -27,7 +27,10 @@ if(SWARMFORM_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(SWARMFORM_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # -O1 as AddressSanitizer's documentation advises: at -O0 the suite runs about 40 times
+  # slower than Release (hours on two cores); a Debug build keeps NDEBUG unset, so every
+  # debug-only invariant check is still on (docs/reliability.md).
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -O1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
