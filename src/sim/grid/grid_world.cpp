@@ -196,6 +196,20 @@ inline void GridWorld::set_actions(int robot, ActionMask mask) {
   }
 }
 
+inline void GridWorld::flip_activity(int robot) {
+  if (slot_[robot] < 0) {
+    slot_[robot] = static_cast<int>(active_.size());
+    active_.push_back(robot);
+  } else {
+    const int slot = slot_[robot];
+    const int moved = active_.back();
+    active_[slot] = moved;
+    slot_[moved] = slot;
+    active_.pop_back();
+    slot_[robot] = -1;
+  }
+}
+
 inline bool GridWorld::locally_connected(State s, int action) {
   if (!local_memo_.empty()) {
     const std::uint64_t memo = local_memo_[s];
@@ -302,7 +316,19 @@ void GridWorld::move_and_update(int robot, int action, const GridMove& move) {
   int* grid = grid_.data();
   State* state = state_.data();
   const ActionMask* table = table_.empty() ? nullptr : table_.data();
-  auto refresh_robot = [&](int q) { set_actions(q, table ? table[state[q]] : own_actions(q, state[q])); };
+  ActionMask* mask = mask_.data();
+  // A robot's new actions are kept at once; whether it turns active or idle is noted and
+  // applied to the active list after all updates, in the same order (so the list, and every
+  // later draw, is the one of updating it robot by robot): the update loops then have no
+  // branch on that outcome, which the processor cannot predict.
+  int flipped[2 * core::Layout::kMaxLinks + 1];
+  int flips = 0;
+  auto update = [&](int q) {
+    const ActionMask now = table ? table[state[q]] : own_actions(q, state[q]);
+    flipped[flips] = q;
+    flips += (now != 0) != (mask[q] != 0);
+    mask[q] = now;
+  };
   int a = idx_[robot];
   int b = a + move_delta_[action];
   grid[a] = -1;
@@ -320,14 +346,14 @@ void GridWorld::move_and_update(int robot, int action, const GridMove& move) {
     b = idx_[robot];
   }
   // Robots whose layout holds the old cell lose it, those whose layout holds the new one
-  // gain it; each in increasing link order (the order of the refreshes fixes the active
+  // gain it; each in increasing link order (the order of the updates fixes the active
   // list's order, and so every later draw).
   // (Not the mover, which may see its old cell from the new one.)
   for (std::uint64_t seen = seen_by[a] & ~sees_back_[static_cast<std::size_t>(action)]; seen; seen &= seen - 1) {
     const int k = std::countr_zero(seen);
     const int q = grid[a - delta[k]];
     state[q] &= ~bit[k];
-    refresh_robot(q);
+    update(q);
   }
   // The robots that see b are the mover's new neighbours: the one at b - offset k is at the
   // mover's link of -offset k.
@@ -337,10 +363,11 @@ void GridWorld::move_and_update(int robot, int action, const GridMove& move) {
     const int q = grid[b - delta[k]];
     state[q] |= bit[k];
     if (!back_bit_.empty()) mine |= back_bit_[k];
-    refresh_robot(q);
+    update(q);
   }
   state[robot] = back_bit_.empty() ? scan(b) : mine;
-  refresh_robot(robot);
+  update(robot);
+  for (int i = 0; i < flips; ++i) flip_activity(flipped[i]);
 }
 
 void GridWorld::commit(int robot, int action, const GridMove& move) {

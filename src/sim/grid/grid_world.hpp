@@ -145,6 +145,7 @@ class GridWorld {
   void refresh(int robot) { set_actions(robot, !table_.empty() ? table_[state_[robot]] : own_actions(robot, state_[robot])); }
   // Keeps `mask` as the robot's allowed actions and its place in the active list.
   void set_actions(int robot, core::ActionMask mask);
+  void flip_activity(int robot);  // joins or leaves the active list (swap-remove)
   bool locally_connected(core::State s, int action);
   bool check_locally(core::State s, int action);  // the memo's miss
   // Moves `robot` by world action `action` (the checks are the caller's) and updates the states.
