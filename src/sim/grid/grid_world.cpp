@@ -181,19 +181,7 @@ ActionMask GridWorld::world_actions(int robot) const {
 
 inline void GridWorld::set_actions(int robot, ActionMask mask) {
   mask_[robot] = mask;
-  const bool was = slot_[robot] >= 0;
-  if ((mask != 0) == was) return;
-  if (mask) {
-    slot_[robot] = static_cast<int>(active_.size());
-    active_.push_back(robot);
-  } else {
-    const int slot = slot_[robot];
-    const int moved = active_.back();
-    active_[slot] = moved;
-    slot_[moved] = slot;
-    active_.pop_back();
-    slot_[robot] = -1;
-  }
+  if ((mask != 0) != (slot_[robot] >= 0)) flip_activity(robot);
 }
 
 inline void GridWorld::flip_activity(int robot) {
