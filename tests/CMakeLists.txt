@@ -55,3 +55,10 @@ foreach(cluster_case shard-grid shard-sim shard-unique merge-refusals mpi-same m
                    ${cluster_case} "${SWARMFORM_MPIRUN}")
   set_tests_properties(cluster.${cluster_case} PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
 endforeach()
+# Under the sanitizers (make asan, docs/reliability.md): OpenMPI does not free what MPI_Init and
+# its plugins allocate (the plugins are unloaded, so their frames have no name to suppress), so
+# LeakSanitizer is off for the tests that run mpirun; AddressSanitizer and UBSan stay on.
+if(SWARMFORM_SANITIZE AND SWARMFORM_MPIRUN)
+  set_tests_properties(cluster.work-pool-back-to-back cluster.mpi-same cluster.mpi-kill cluster.unique-kill
+                       cluster.optimise-mpi PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+endif()
