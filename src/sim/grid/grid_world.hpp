@@ -138,11 +138,16 @@ class GridWorld {
   [[noreturn]] void bug(const std::string& what, const GridMove& move) const;
   int index_of(core::Cell c) const { return (c.x - origin_.x) + (c.y - origin_.y) * width_; }
   bool near_edge(core::Cell c) const;
+  bool near_window_edge(int x, int y) const;  // window coordinates
   void recentre();
   core::State scan(int index) const;
   // The actions of robot `robot` in its own frame, from its world state.
   core::ActionMask own_actions(int robot, core::State world_state) const;
-  void refresh(int robot) { set_actions(robot, !table_.empty() ? table_[state_[robot]] : own_actions(robot, state_[robot])); }
+  // The actions of robot `robot` in its kept state (own frame).
+  core::ActionMask actions_now(int robot) const {
+    return !table_.empty() ? table_[state_[robot]] : own_actions(robot, state_[robot]);
+  }
+  void refresh(int robot) { set_actions(robot, actions_now(robot)); }
   // Keeps `mask` as the robot's allowed actions and its place in the active list.
   void set_actions(int robot, core::ActionMask mask);
   void flip_activity(int robot);  // joins or leaves the active list (swap-remove)
@@ -172,9 +177,9 @@ class GridWorld {
   void mark_seen(int index);  // a robot at `index`: set its bit in the cells it sees
   std::vector<std::ptrdiff_t> link_delta_;  // grid index offset of each link
   std::vector<core::State> link_bit_;
-  // Symmetric layouts: per link k, the bit by which a robot senses the robot that sees it by
-  // link k (the link of -offset k), so a mover's new state is read off its cell's word.
-  // Empty for layouts that are not closed under negation.
+  // Symmetric layouts (symmetric_layout_): per link k, the bit by which a robot senses the
+  // robot that sees it by link k (the link of -offset k), so a mover's new state is read off
+  // its cell's word. Empty otherwise.
   std::vector<core::State> back_bit_;
   std::vector<int> move_delta_;   // grid index offset of each action
   // Per action: the bit of seen_by_ by which the mover sees its old cell from the new one (0: it does not).
