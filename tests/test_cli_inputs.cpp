@@ -204,7 +204,15 @@ TEST(CliInputs, ReportRefusesARunOfAnotherPatternOrBehaviour) {
   EXPECT_NE(r.err.find(run + ": is about another pattern"), std::string::npos) << r.err;
   r = run_cli("report triangle4 --variant alt3 --skip proof,unique --run " + run + " --out " + (dir / "b.html").string());
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("under baseline; this report shows alt3"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("under baseline; this report shows alt3 (--variant baseline or --presets ...,baseline shows it)"),
+            std::string::npos)
+      << r.err;
+  // A behaviour that is no preset gets no --variant hint (there is no such value).
+  const auto custom = (dir / "custom").string();
+  ASSERT_EQ(run_cli("grid triangle4 --no-repeat --trials 2 --quiet --out " + custom).exit_code, 0);
+  r = run_cli("report triangle4 --skip proof,unique --run " + custom + " --out " + (dir / "c.html").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("under baseline+no-repeat; this report shows baseline\n"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "a.html"));
   EXPECT_FALSE(std::filesystem::exists(dir / "b.html"));
 }

@@ -13,6 +13,7 @@
 #include "report/run_directory.hpp"
 #include "report/run_facts.hpp"
 #include "report/state_graph_figures.hpp"
+#include "rules/behaviour.hpp"
 #include "rules/rules_json.hpp"
 #include "support/input_error.hpp"
 #include "unique/static_set.hpp"
@@ -155,6 +156,17 @@ void attach_global(ReportInput& in, nlohmann::json global, const std::string& so
   if (preset && preset == &in.presets.front()) in.global = *slot;
 }
 
+namespace {
+
+// How to show a run of preset `label` (nothing for a behaviour that is not a preset).
+std::string preset_hint(const std::string& label) {
+  const auto& names = rules::Behaviour::preset_names();
+  if (std::find(names.begin(), names.end(), label) == names.end()) return {};
+  return fmt::format(" (--variant {0} or --presets ...,{0} shows it)", label);
+}
+
+}  // namespace
+
 void attach_run(ReportInput& in, nlohmann::json run) {
   const RunFacts f = run_facts(run);
   const std::string source = f.dir.empty() ? std::string("run directory") : f.dir;
@@ -162,9 +174,9 @@ void attach_run(ReportInput& in, nlohmann::json run) {
   if (in.pattern) {
     PresetReport* preset = nullptr;
     if (!global_slot(in, f.behaviour, &preset))
-      throw InputError(fmt::format("{}: a {} run under {}; this report shows {}", source, f.command,
+      throw InputError(fmt::format("{}: a {} run under {}; this report shows {}{}", source, f.command,
                                    f.behaviour.empty() ? std::string("an unnamed behaviour") : f.behaviour,
-                                   shown_behaviours(in)));
+                                   shown_behaviours(in), preset_hint(f.behaviour)));
   }
   in.runs.push_back(std::move(run));
 }
