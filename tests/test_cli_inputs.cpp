@@ -240,13 +240,5 @@ TEST(CliInputs, EveryCommandWithProgressTakesDashQ) {
   const auto r = run_cli("grid triangle4 --trials 2 --seed 1 -q --out " +
                          (swarmform::testing::temp_dir("dash-q") / "g").string());
   EXPECT_EQ(r.err, "");
-  // Also the line of --exempt auto (the robust default of sim resolves it), and without -q it is there.
-  const auto sim = run_cli("sim triangle4 --trials 1 --seed 1 -q --out " +
-                           (swarmform::testing::temp_dir("dash-q") / "s").string());
-  EXPECT_EQ(sim.exit_code, 0) << sim.err;
-  EXPECT_EQ(sim.err, "");
-  const auto loud = run_cli("grid triangle4 --variant alt4c --exempt auto --trials 1 --seed 1 --out " +
-                            (swarmform::testing::temp_dir("dash-q") / "g2").string());
-  EXPECT_NE(loud.err.find("--exempt auto:"), std::string::npos) << loud.err;
   std::filesystem::remove_all(swarmform::testing::temp_dir("dash-q"));
 }

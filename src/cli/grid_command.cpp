@@ -62,7 +62,7 @@ GridBatchConfig config_from_args(const GridArgs& args) {
   const Layout layout = args.rules.build_layout();
   const auto file = load_pattern(args.pattern, layout);
   // --exempt auto is resolved once here; the manifest records the list.
-  c.rule_spec = resolve_auto_exempt(args.rules, file.pattern, 1, args.quiet);
+  c.rule_spec = resolve_auto_exempt(args.rules, file.pattern);
   c.pattern_source = file.source;
   c.desired = file.pattern;
   if (args.init != "random") {

@@ -6,14 +6,14 @@
 
 namespace swarmform::cli {
 
-rules::RuleSpec resolve_auto_exempt(rules::RuleSpec spec, const core::Pattern& pattern, int threads, bool quiet) {
+rules::RuleSpec resolve_auto_exempt(rules::RuleSpec spec, const core::Pattern& pattern, int threads) {
   if (spec.exempt != "auto") return spec;
   spec.exempt = "default";
   const rules::Behaviour behaviour = spec.build_behaviour();
   if (!behaviour.require_cardinal && !behaviour.cardinal_connected) return spec;  // no exemption list to grow
   const rules::RuleSet default_rules = spec.build_rules(pattern);
   const auto found = unique::auto_exempt(default_rules, pattern, threads);
-  if (!quiet) fmt::print(stderr, "{}\n", unique::describe(found));
+  fmt::print(stderr, "{}\n", unique::describe(found));
   // Nothing added: the behaviour keeps its own list (and its label).
   if (found.exempt == default_rules.north_exempt()) return spec;
   std::string ids;

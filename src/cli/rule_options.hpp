@@ -9,10 +9,8 @@
 namespace swarmform::cli {
 
 // `spec` with `--exempt auto` replaced by the list unique::auto_exempt finds for `pattern`
-// (the line it prints goes to stderr unless `quiet`: a batch's -q); any other spec is returned
-// as it is.
-rules::RuleSpec resolve_auto_exempt(rules::RuleSpec spec, const core::Pattern& pattern, int threads = 1,
-                                    bool quiet = false);
+// (the line it prints goes to stderr); any other spec is returned as it is.
+rules::RuleSpec resolve_auto_exempt(rules::RuleSpec spec, const core::Pattern& pattern, int threads = 1);
 
 // The rule options of a subcommand: a rules::RuleSpec filled by CLI11.
 struct RuleOptions : rules::RuleSpec {

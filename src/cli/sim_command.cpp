@@ -138,7 +138,7 @@ void run_sim(const SimArgs& args, CommandContext& context, const CLI::App& cmd) 
       // once here and the manifest records the list.
       rules.spec.variant = config.variant;
       if (rules.spec.exempt.empty()) rules.spec.exempt = config.exempt;
-      rules.spec = resolve_auto_exempt(rules.spec, file.pattern, args.threads, args.quiet);
+      rules.spec = resolve_auto_exempt(rules.spec, file.pattern, args.threads);
     }
     configuration = sim::continuous::sim_batch_configuration(file.source, file.pattern, config, rules, args.trace);
     if (args.policy_transfer && args.policy.empty()) throw InputError("--policy-transfer: needs --policy FILE");

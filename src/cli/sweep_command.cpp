@@ -66,7 +66,7 @@ json sim_base(const SweepArgs& args, const CLI::App& cmd) {
   sim::continuous::SimRulesSource rules{args.rules, "", ""};
   rules.spec.variant = config.variant;
   if (rules.spec.exempt.empty()) rules.spec.exempt = config.exempt;
-  rules.spec = resolve_auto_exempt(rules.spec, file.pattern, args.threads, args.quiet);
+  rules.spec = resolve_auto_exempt(rules.spec, file.pattern, args.threads);
   return sim::continuous::sim_batch_configuration(file.source, file.pattern, config, rules, false);
 }
 
@@ -74,7 +74,7 @@ json grid_base(const SweepArgs& args) {
   const Layout layout = args.rules.build_layout();
   const auto file = load_pattern(args.pattern, layout);
   sim::grid::GridBatchConfig c;
-  c.rule_spec = resolve_auto_exempt(args.rules, file.pattern, args.threads, args.quiet);
+  c.rule_spec = resolve_auto_exempt(args.rules, file.pattern, args.threads);
   c.pattern_source = file.source;
   c.desired = file.pattern;
   c.max_steps = args.max_steps;
