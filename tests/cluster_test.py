@@ -517,8 +517,10 @@ def unique_kill():
         def whole(job, d):
             return lambda: kill_whole_job(job, d)
         # The other ranks go on for about a second after one is killed, until mpirun ends the
-        # job: a longer search (-n 11) there, so that it is still unfinished then.
-        cases += [("rank 1 of 3 killed", rank1, 3, UNIQUE_LONGER), ("the whole mpirun killed", whole, 2, UNIQUE_LONG)]
+        # job: a longer search (-n 11) there, so that it is still unfinished then. The whole
+        # job's kill too: -n 10 takes about a second on 2 ranks, and a CI run where this poll
+        # was starved by the tests beside it saw the search end before the kill landed.
+        cases += [("rank 1 of 3 killed", rank1, 3, UNIQUE_LONGER), ("the whole mpirun killed", whole, 2, UNIQUE_LONGER)]
     else:
         print("(MPI cases skipped: swarmform was built without MPI)")
     for n, (what, make_kill, np_, search) in enumerate(cases):
