@@ -236,7 +236,10 @@ def rank_pids(rank, marker):
 
 def mpi_kill():
     need_mpi()
-    args = ["grid", "triangle9", "--trials", "400", "--seed", "11", "--quiet"]
+    # 2,000 trials (about 2.5 s on 2 threads): a batch of a fifth of that took half a second,
+    # so a poll starved by the tests running beside it could miss the whole run.
+    count = 2000
+    args = ["grid", "triangle9", "--trials", str(count), "--seed", "11", "--quiet"]
     ref = f"{TMP}/kill-ref"
     run(args + ["--out", ref, "--threads", "2"], expect=(0, 1))
     d = f"{TMP}/kill-run"
@@ -260,19 +263,19 @@ def mpi_kill():
     if not killed:
         fail("rank 1 was not found or the job ended before it was killed (make the batch longer)")
     rows = read(f"{d}/trials.csv").count("\n") - 1
-    if rows >= 400:
+    if rows >= count:
         fail("the job finished although a rank was killed")
-    print(f"rank 1 killed; the run directory holds {rows} of 400 trials; mpirun exit {job.returncode}")
+    print(f"rank 1 killed; the run directory holds {rows} of {count} trials; mpirun exit {job.returncode}")
     run(["grid", "--resume", d, "--quiet"], expect=(0, 1), mpi=2)
     trials = trials_without_wall(f"{d}/trials.csv")
     indices = [int(r[0]) for r in trials[1:]]
-    if indices != list(range(400)):
+    if indices != list(range(count)):
         fail(f"after --resume: trials lost or doubled ({len(indices)} rows, {len(set(indices))} distinct)")
     if trials != trials_without_wall(f"{ref}/trials.csv"):
         fail("after --resume: trials.csv differs from one process's")
     if read(f"{d}/summary.json") != read(f"{ref}/summary.json"):
         fail("after --resume: summary.json differs")
-    print("resumed: 400 trials, none lost or doubled, = one process")
+    print(f"resumed: {count} trials, none lost or doubled, = one process")
 
 OPTIMISE = ["optimise", "triangle4", "--objective", "grid", "--trials", "12", "--population", "6",
             "--generations", "4", "--no-exact", "--format", "json", "--quiet"]
@@ -417,8 +420,7 @@ def optimise_mpi():
         fail(f"optimise --objective exact under mpirun: exit {p.returncode}, {p.stderr[-500:]}")
 
 
-UNIQUE_LONG = ["unique", "--all-static", "-n", "10", "--format", "json", "--max-listed", "5", "--quiet"]
-UNIQUE_LONGER = ["unique", "--all-static", "-n", "11", "--format", "json", "--max-listed", "5", "--quiet"]
+UNIQUE_LONG = ["unique", "--all-static", "-n", "11", "--format", "json", "--max-listed", "5", "--quiet"]
 
 
 def subtree_lines(d):
@@ -516,11 +518,10 @@ def unique_kill():
 
         def whole(job, d):
             return lambda: kill_whole_job(job, d)
-        # The other ranks go on for about a second after one is killed, until mpirun ends the
-        # job: a longer search (-n 11) there, so that it is still unfinished then. The whole
-        # job's kill too: -n 10 takes about a second on 2 ranks, and a CI run where this poll
-        # was starved by the tests beside it saw the search end before the kill landed.
-        cases += [("rank 1 of 3 killed", rank1, 3, UNIQUE_LONGER), ("the whole mpirun killed", whole, 2, UNIQUE_LONGER)]
+        # A search of several seconds (-n 11): the other ranks go on for about a second after
+        # one is killed, until mpirun ends the job, and the 1-second -n 10 search once ended
+        # in CI before the kill of the whole job landed (the poll starved by the tests beside it).
+        cases += [("rank 1 of 3 killed", rank1, 3, UNIQUE_LONG), ("the whole mpirun killed", whole, 2, UNIQUE_LONG)]
     else:
         print("(MPI cases skipped: swarmform was built without MPI)")
     for n, (what, make_kill, np_, search) in enumerate(cases):
@@ -540,6 +541,7 @@ def unique_kill():
         print(f"unique: {what}, resumed: {tasks} subtrees once each, counts and counter-examples = one run")
     ref, tasks, _ = reference_of(UNIQUE_LONG)
     # Without MPI: one shard of three killed (SIGKILL) mid-run, refused by merge, resumed, merged.
+    # (A third of -n 10 takes half a second, which a starved poll can miss: -n 11 here too.)
     shards = [f"{TMP}/uk-shard{i}" for i in (1, 2, 3)]
     for i in (1, 3):
         run(UNIQUE_LONG + ["--shard", f"{i}/3", "--out", shards[i - 1]], expect=(0, 1))
