@@ -1,6 +1,8 @@
 // Speed goals of `swarmform global`: triangle9 baseline build + reachability
 // < 5 s and < 2 GiB; exact expected steps for triangle9 under baseline and alt1 < 60 s and
-// < 4 GiB each. Peak memory: run under /usr/bin/time -v.
+// < 4 GiB each (alt1 < 10 s, the next goal); the whole analysis of 10 robots (block2x5
+// baseline: enumerate, build, reachability, expected steps) < 60 s and < 8 GiB on one
+// thread. Peak memory: run under /usr/bin/time -v.
 #include <benchmark/benchmark.h>
 
 #include "core/pattern_file.hpp"
@@ -65,8 +67,29 @@ void BM_ExpectedSteps(benchmark::State& state, const std::string& name, const st
   }
 }
 
+// The whole analysis as `swarmform global P` runs it on one thread, without the averages.
+void BM_WholeAnalysis(benchmark::State& state, const std::string& name, const std::string& preset) {
+  const auto s = setup(name, preset);
+  for (auto _ : state) {
+    const auto space =
+        ArrangementSpace::enumerate(s.rules.layout(), static_cast<int>(s.pattern.size()), s.rules.no_north());
+    const PatternGraph g(space, s.rules, threads_from(state));
+    const auto reach = analyse_reachability(g, *space.find(*space.node_key(s.pattern.cells())));
+    ExpectedStepsOptions options;
+    options.threads = threads_from(state);
+    const auto steps = solve_expected_steps(g, reach, s.rules.behaviour(), options);
+    state.counters["nodes"] = static_cast<double>(space.size());
+    state.counters["edges"] = static_cast<double>(g.edge_count());
+    state.counters["iterations"] = steps.iterations;
+    state.counters["graph_MiB"] = static_cast<double>(space.memory_bytes() + g.memory_bytes()) / 1048576.0;
+    state.counters["solver_MiB"] = static_cast<double>(steps.memory_bytes) / 1048576.0;
+  }
+}
+
 }  // namespace
 
+BENCHMARK_CAPTURE(BM_WholeAnalysis, block2x5_baseline, std::string("block2x5"), std::string("baseline"))
+    ->Arg(1)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_BuildAndReachability, triangle9_baseline, std::string("triangle9"), std::string("baseline"))
     ->Arg(1)->Arg(2)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_ExpectedSteps, triangle9_baseline, std::string("triangle9"), std::string("baseline"))

@@ -21,8 +21,8 @@ using swarmform::testing::source_path;
 
 namespace {
 
-const std::vector<std::string> kPatterns{"diagonal3", "hexagon", "line5",      "ring8",      "square4",
-                                         "t12",       "triangle16", "triangle25", "triangle4", "triangle9"};
+const std::vector<std::string> kPatterns{"block2x5", "diagonal3",  "hexagon",    "line5",     "ring8",    "square4",
+                                         "t12",      "triangle16", "triangle25", "triangle4", "triangle9"};
 const std::vector<std::string> kPresets{"baseline", "alt1", "alt2", "alt3", "alt4"};
 
 Pattern bundled(const std::string& name) {
@@ -39,14 +39,19 @@ RuleSet rules_for(const Pattern& p, const std::string& variant, bool no_north) {
 
 TEST(NoNorthSurvey, ConditionsThatFailOnlyWithoutNorthAndTheirTurns) {
   // docs/no-north.md: Lemma 2 (2) for hexagon under baseline, alt1, alt2 (turns by 90 and 270
-  // degrees), Lemma 2 (1) for t12 under baseline and alt1 (each of the three turns); condition
-  // 2 with them; nothing else anywhere.
+  // degrees), Lemma 2 (1) for t12 under baseline and alt1 (each of the three turns) and for
+  // block2x5 under every preset (turns by 90 and 270 degrees); condition 2 with them where it
+  // held with North; nothing else anywhere.
   using Expected = std::map<std::string, std::vector<int>>;  // condition -> causing turns
   const Expected hexagon{{"lemma2.2", {1, 3}}, {"theorem.2", {1, 3}}};
   const Expected t12{{"lemma2.1", {1, 2, 3}}, {"theorem.2", {1, 2, 3}}};
+  const Expected block{{"lemma2.1", {1, 3}}, {"theorem.2", {1, 3}}};
+  const Expected block_l2_2{{"lemma2.1", {1, 3}}};  // alt3/alt4: condition 2 fails with North (Lemma 2 (2))
   const std::map<std::pair<std::string, std::string>, Expected> expected{
       {{"hexagon", "baseline"}, hexagon}, {{"hexagon", "alt1"}, hexagon}, {{"hexagon", "alt2"}, hexagon},
-      {{"t12", "baseline"}, t12},         {{"t12", "alt1"}, t12}};
+      {{"t12", "baseline"}, t12},         {{"t12", "alt1"}, t12},
+      {{"block2x5", "baseline"}, block},  {{"block2x5", "alt1"}, block},  {{"block2x5", "alt2"}, block},
+      {{"block2x5", "alt3"}, block_l2_2}, {{"block2x5", "alt4"}, block_l2_2}};
   int cases = 0;
   for (const auto& name : kPatterns)
     for (const auto& v : kPresets) {
@@ -65,7 +70,7 @@ TEST(NoNorthSurvey, ConditionsThatFailOnlyWithoutNorthAndTheirTurns) {
       EXPECT_EQ(found, it == expected.end() ? Expected{} : it->second) << name << " " << v;
       ++cases;
     }
-  EXPECT_EQ(cases, 50);
+  EXPECT_EQ(cases, 55);
 }
 
 TEST(NoNorthSurvey, CausingTurnIsReallyACause) {
@@ -103,7 +108,8 @@ TEST(NoNorthSurvey, PatternsThatLoseUniquenessWithoutNorth) {
   }
   // And some that survive: unique both ways.
   for (const auto& [name, preset] : std::vector<std::pair<std::string, std::string>>{
-           {"triangle4", "alt4"}, {"triangle9", "alt2"}, {"square4", "alt3"}, {"triangle16", "alt1"}}) {
+           {"triangle4", "alt4"}, {"triangle9", "alt2"}, {"square4", "alt3"}, {"triangle16", "alt1"},
+           {"block2x5", "alt2"}}) {
     const Pattern p = bundled(name);
     const auto without = swarmform::unique::check_uniqueness(rules_for(p, preset, true), p, {});
     EXPECT_EQ(without.outcome, swarmform::unique::UniqueOutcome::desired_unique) << name << " " << preset;

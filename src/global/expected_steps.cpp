@@ -4,7 +4,9 @@
 #include <bit>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <numeric>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -29,6 +31,12 @@ constexpr int kMaxRobots = 16;
 // The chain's transition structure on top of G_P: for chain state (x, m) the eligible movers
 // (a bit mask over robot numbers, from eligible_movers) and the successor states.
 class Chain {
+  struct ChainEdge {
+    std::uint32_t successor;
+    std::uint8_t mover;
+    std::uint8_t actions;  // of that mover in this node
+  };
+
  public:
   Chain(const PatternGraph& g, const Behaviour& behaviour, int threads, const std::vector<double>* edge_probability)
       : g_(g), slots_(behaviour.no_repeat ? g.space().robots() : 1), threads_(threads),
@@ -88,28 +96,38 @@ class Chain {
       begin_[i] = edges_.size();
       std::uint8_t count[kMaxRobots] = {};
       for (auto e = g_.edge_begin(x); e < g_.edge_end(x); ++e) ++count[g_.edge(e).mover];
-      for (int pass = 0; pass < 2; ++pass) {
-        if (pass == 1) middle_[i] = edges_.size();
-        for (auto e = g_.edge_begin(x); e < g_.edge_end(x); ++e) {
-          const GraphEdge& ge = g_.edge(e);
-          const std::uint32_t to = position_[ge.target];
-          if (to == kNoPosition) continue;
-          if (to == i) {
-            // A move onto the node itself: without North a move that turns the arrangement
-            // into a rotation of itself; these go into the node's diagonal block.
-            if (!allow_self_loops_) self_loops_ = true;
-            if (pass == 1 && allow_self_loops_ && unknown_by_node[successor(ge)])
-              add_diagonal(i, x, ge, count, probability_ ? (*probability_)[e] : 0.0);
-            continue;
-          }
-          const std::size_t succ = static_cast<std::size_t>(to) * slots_ + (slots_ == 1 ? 0 : ge.moved_to);
-          if (!unknown_by_node[successor(ge)]) continue;
-          if ((to < i) == (pass == 0)) {
-            edges_.push_back({static_cast<std::uint32_t>(succ), ge.mover, count[ge.mover]});
-            if (probability_) weights_.push_back((*probability_)[e]);
-          }
+      // One pass over the node's edges: those to earlier positions go straight to edges_,
+      // the others wait in upper_ and follow them (the order of two passes, one lookup of
+      // each target's position).
+      upper_.clear();
+      upper_weights_.clear();
+      for (auto e = g_.edge_begin(x); e < g_.edge_end(x); ++e) {
+        const GraphEdge& ge = g_.edge(e);
+        const std::uint32_t to = position_[ge.target];
+        if (to == kNoPosition) continue;
+        if (to == i) {
+          // A move onto the node itself: without North a move that turns the arrangement
+          // into a rotation of itself; these go into the node's diagonal block.
+          if (!allow_self_loops_) self_loops_ = true;
+          if (allow_self_loops_ && unknown_by_node[successor(ge)]) self_edges_.push_back(e);
+          continue;
+        }
+        const std::size_t succ = static_cast<std::size_t>(to) * slots_ + (slots_ == 1 ? 0 : ge.moved_to);
+        if (!unknown_by_node[successor(ge)]) continue;
+        const ChainEdge ce{static_cast<std::uint32_t>(succ), ge.mover, count[ge.mover]};
+        if (to < i) {
+          edges_.push_back(ce);
+          if (probability_) weights_.push_back((*probability_)[e]);
+        } else {
+          upper_.push_back(ce);
+          if (probability_) upper_weights_.push_back((*probability_)[e]);
         }
       }
+      middle_[i] = edges_.size();
+      edges_.insert(edges_.end(), upper_.begin(), upper_.end());
+      weights_.insert(weights_.end(), upper_weights_.begin(), upper_weights_.end());
+      for (auto e : self_edges_) add_diagonal(i, x, g_.edge(e), count, probability_ ? (*probability_)[e] : 0.0);
+      self_edges_.clear();
     }
     begin_[P] = edges_.size();
     finish_diagonal();
@@ -129,16 +147,22 @@ class Chain {
   // ascending mover order, divided by their number.
   void rows(std::size_t i, int part, const double* v, double* out) const {
     double sum[kMaxRobots] = {};
-    double count[kMaxRobots];
-    std::fill(count, count + kMaxRobots, 1.0);
     const std::uint64_t from = part == 1 ? middle_[i] : begin_[i];
     const std::uint64_t to = part == 0 ? middle_[i] : begin_[i + 1];
+    // Only movers that have edges are divided: every other sum is +0.0 and stays so (the
+    // same values as dividing all of them by 1).
     if (weights_.empty()) {
+      std::uint32_t seen = 0;
+      double count[kMaxRobots];
       for (auto e = from; e < to; ++e) {
         sum[edges_[e].mover] += v[edges_[e].successor];
         count[edges_[e].mover] = edges_[e].actions;
+        seen |= 1u << edges_[e].mover;
       }
-      for (int r = 0; r < kMaxRobots; ++r) sum[r] /= count[r];
+      for (std::uint32_t k = seen; k; k &= k - 1) {
+        const int r = std::countr_zero(k);
+        sum[r] /= count[r];
+      }
     } else {
       // A policy: each edge weighs its action's probability (docs/optimise.md).
       for (auto e = from; e < to; ++e) sum[edges_[e].mover] += weights_[e] * v[edges_[e].successor];
@@ -348,11 +372,7 @@ class Chain {
     }
   }
 
-  struct ChainEdge {
-    std::uint32_t successor;
-    std::uint8_t mover;
-    std::uint8_t actions;  // of that mover in this node
-  };
+
   const PatternGraph& g_;
   int slots_;
   int threads_;
@@ -362,6 +382,9 @@ class Chain {
   std::vector<std::uint16_t> compact_eligible_;
   std::vector<std::uint8_t> eligible_count_;  // popcount of compact_eligible_ (the divisor of a slot's sum)
   std::vector<ChainEdge> edges_;
+  std::vector<ChainEdge> upper_;             // split's scratch: a node's edges to later positions
+  std::vector<double> upper_weights_;        // their weights, with a policy
+  std::vector<std::uint64_t> self_edges_;    // split's scratch: a node's G_P edges onto itself
   std::vector<double> weights_;  // per chain edge, with a policy
   std::vector<std::uint64_t> begin_, middle_;
   bool self_loops_ = false;
@@ -521,29 +544,64 @@ std::vector<double> edge_probabilities(const PatternGraph& g, const Layout& layo
 
 std::vector<double> growth_distribution(const Layout& layout, const ArrangementSpace& space) {
   const auto neighbours = link_neighbour_offsets(layout);
+  int reach = 0;
+  for (auto o : neighbours) reach = std::max({reach, std::abs(o.x), std::abs(o.y)});
+  // Arrangements whose grown keys are looked up together (find_many overlaps the lookups'
+  // cache misses); the additions into q are then made in the order of the plain loop (x
+  // ascending, each x's perimeter cells in sorted order), so every sum is the same.
+  constexpr std::size_t kBatch = 512;
   std::vector<double> p{1.0};
   ArrangementSpace level = ArrangementSpace::enumerate(layout, 1, space.up_to_turns());
   for (int n = 1; n < space.robots(); ++n) {
     ArrangementSpace next =
         n + 1 == space.robots() ? space : ArrangementSpace::enumerate(layout, n + 1, space.up_to_turns());
     std::vector<double> q(next.size(), 0.0);
-    std::vector<Cell> cells, grown;
-    std::vector<Cell> perimeter;
-    for (std::size_t x = 0; x < level.size(); ++x) {
-      cells = level.cells(x);
-      perimeter.clear();
-      for (auto c : cells)
-        for (auto o : neighbours) {
-          const Cell d = c + o;
-          if (std::find(cells.begin(), cells.end(), d) == cells.end()) perimeter.push_back(d);
+    // Cells of a level-n arrangement lie in [0, box)^2; its perimeter within reach of that.
+    const int side = level.box_side() + 2 * reach;
+    auto at = [&](Cell c) { return static_cast<std::size_t>(c.y + reach) * side + (c.x + reach); };
+    std::vector<std::uint8_t> mark(static_cast<std::size_t>(side) * side, 0);  // 1 cell, 2 perimeter
+    std::vector<Cell> cells(static_cast<std::size_t>(n) + 1), perimeter;
+    std::vector<ArrangementKey> keys;
+    std::vector<std::uint32_t> found, grown_count;
+    std::vector<double> share;
+    for (std::size_t first = 0; first < level.size(); first += kBatch) {
+      const std::size_t last = std::min(level.size(), first + kBatch);
+      keys.clear();
+      grown_count.clear();
+      share.clear();
+      for (std::size_t x = first; x < last; ++x) {
+        level.decode(level.key(x), cells.data());
+        for (int i = 0; i < n; ++i) mark[at(cells[i])] = 1;
+        perimeter.clear();
+        for (int i = 0; i < n; ++i)
+          for (auto o : neighbours) {
+            const Cell d = cells[i] + o;
+            if (!mark[at(d)]) {
+              mark[at(d)] = 2;
+              perimeter.push_back(d);
+            }
+          }
+        for (int i = 0; i < n; ++i) mark[at(cells[i])] = 0;
+        for (auto d : perimeter) mark[at(d)] = 0;
+        std::sort(perimeter.begin(), perimeter.end());
+        for (auto d : perimeter) {
+          cells[n] = d;
+          const auto key = next.node_key(cells.data(), n + 1);
+          if (!key) throw std::logic_error("growth: a connected arrangement does not fit the node box");
+          keys.push_back(*key);
         }
-      std::sort(perimeter.begin(), perimeter.end());
-      perimeter.erase(std::unique(perimeter.begin(), perimeter.end()), perimeter.end());
-      for (auto d : perimeter) {
-        grown = cells;
-        grown.push_back(d);
-        q[*next.find(*next.node_key(grown))] += p[x] / static_cast<double>(perimeter.size());
+        grown_count.push_back(static_cast<std::uint32_t>(perimeter.size()));
+        share.push_back(p[x] / static_cast<double>(perimeter.size()));
       }
+      found.resize(keys.size());
+      next.find_many(keys.data(), keys.size(), found.data());
+      std::size_t k = 0;
+      for (std::size_t b = 0; b < grown_count.size(); ++b)
+        for (std::uint32_t g = 0; g < grown_count[b]; ++g, ++k) {
+          if (found[k] == ArrangementSpace::kMissing)
+            throw std::logic_error("growth: a connected arrangement is missing from the node index");
+          q[found[k]] += share[b];
+        }
     }
     p = std::move(q);
     level = std::move(next);

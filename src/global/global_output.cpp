@@ -69,8 +69,9 @@ std::string global_report_text(const GlobalResult& r, const RuleSet& rules, cons
   }
   out += fmt::format("memory     node keys + hash index {}, edges (out + in) {}\n", mib(space.memory_bytes()),
                      mib(g.memory_bytes()));
-  out += fmt::format("time       enumerate {:.2f} s, build G_P {:.2f} s, reachability {:.2f} s\n", r.timings.enumerate,
-                     r.timings.build, r.timings.reachability);
+  out += fmt::format("time       enumerate {:.2f} s, build G_P {:.2f} s, reachability {:.2f} s{}\n", r.timings.enumerate,
+                     r.timings.build, r.timings.reachability,
+                     r.steps ? fmt::format(", growth-process start distribution {:.2f} s", r.timings.growth) : "");
   if (r.all_edges_safe()) {
     out += fmt::format("edges      every edge is safe (target empty, swarm connected after the move): {} moves "
                        "checked{}\n",
@@ -182,6 +183,7 @@ nlohmann::json global_report_json(const GlobalResult& r, const RuleSet& rules, c
   j["memory_bytes"] = {{"index", space.memory_bytes()}, {"graph", g.memory_bytes()}};
   j["seconds"] = {{"enumerate", r.timings.enumerate}, {"build", r.timings.build},
                   {"reachability", r.timings.reachability}};
+  if (r.steps) j["seconds"]["growth"] = r.timings.growth;
   json violations = json::array();
   for (const auto& v : g.violations())
     violations.push_back({{"node", v.node}, {"robot", v.mover}, {"action", v.action}, {"reason", v.reason},

@@ -75,8 +75,19 @@ class EdgeBuilder {
         occupant_[index_[i]] = static_cast<std::int16_t>(i + 1);
       }
       compute_adjacency();
+      // The node's key is normalised (smallest x and y are 0); the smallest x of the others
+      // when robot r leaves is 0 unless r is the only robot at x = 0 (then the next smallest).
+      const ArrangementKey node_key = space_.key(node);
+      const int box = space_.box_side();
+      int at_x0 = 0, at_y0 = 0, next_x = box, next_y = box;
+      for (int i = 0; i < n; ++i) {
+        if (cells_[i].x == 0) ++at_x0; else next_x = std::min(next_x, cells_[i].x);
+        if (cells_[i].y == 0) ++at_y0; else next_y = std::min(next_y, cells_[i].y);
+      }
       int active = 0;
       for (int r = 0; r < n; ++r) {
+        const int others_min_x = cells_[r].x == 0 && at_x0 == 1 ? next_x : 0;
+        const int others_min_y = cells_[r].y == 0 && at_y0 == 1 ? next_y : 0;
         State s = 0;
         for (int k = 0; k < L.size(); ++k)
           if (occupant_[index_[r] + link_steps_[k]]) s |= L.bit(k);
@@ -101,8 +112,6 @@ class EdgeBuilder {
             ++out.violation_count;
             continue;
           }
-          for (int i = 0; i < n; ++i) moved_[i] = cells_[i];
-          moved_[r] = cells_[r] + A.move(a);
           if (kRecheckMoves) {
             // Debug builds: the component check is checked again by a plain flood fill of the
             // arrangement after the move (docs/reliability.md, "Invariants").
@@ -114,17 +123,28 @@ class EdgeBuilder {
           int bit = 0;
           if (space_.up_to_turns()) {
             // Without North the target is the class of the arrangement after the move.
+            for (int i = 0; i < n; ++i) moved_[i] = cells_[i];
+            moved_[r] = cells_[r] + A.move(a);
             key = space_.node_key(moved_.data(), n, nullptr, r, &bit);
             if (!key) throw std::logic_error("G_P: a connected arrangement does not fit the node box");
           } else {
-            key = space_.encode(moved_.data(), n);
-            if (!key) throw std::logic_error("G_P: a connected arrangement does not fit the node box");
-            int min_x = moved_[0].x, min_y = moved_[0].y;
-            for (int i = 1; i < n; ++i) {
-              min_x = std::min(min_x, moved_[i].x);
-              min_y = std::min(min_y, moved_[i].y);
+            // The target's key from the node's: the mover's bit cleared, the rest translated
+            // so that the smallest x and y are 0 again (a shift of the row-major bits, valid
+            // because every cell stays inside the box: the arrangement after a safe move is
+            // connected), and the mover's new bit set. Debug builds compare it with encode().
+            const Cell to = cells_[r] + A.move(a);
+            const int min_x = std::min(others_min_x, to.x), min_y = std::min(others_min_y, to.y);
+            const int shift = min_y * box + min_x;
+            ArrangementKey k = node_key & ~(ArrangementKey{1} << (cells_[r].y * box + cells_[r].x));
+            k = shift >= 0 ? k >> shift : k << -shift;
+            bit = (to.y - min_y) * box + (to.x - min_x);
+            key = k | ArrangementKey{1} << bit;
+            if (kRecheckMoves) {
+              for (int i = 0; i < n; ++i) moved_[i] = cells_[i];
+              moved_[r] = to;
+              if (space_.encode(moved_.data(), n) != key)
+                throw std::logic_error("G_P: the incremental key of a move differs from the arrangement's");
             }
-            bit = (moved_[r].y - min_y) * space_.box_side() + (moved_[r].x - min_x);
           }
           keys_.push_back(*key);
           out.edges.push_back({0, static_cast<std::uint8_t>(r), static_cast<std::uint8_t>(popcount_below(*key, bit)),
@@ -132,22 +152,32 @@ class EdgeBuilder {
         }
       }
       for (int i = 0; i < n; ++i) occupant_[index_[i]] = 0;
-      if (!keys_.empty()) {
-        found_.resize(keys_.size());
-        space_.find_many(keys_.data(), keys_.size(), found_.data());
-        for (std::size_t k = 0; k < keys_.size(); ++k) {
-          if (found_[k] == ArrangementSpace::kMissing)
-            throw std::logic_error("G_P: a connected arrangement is missing from the node index");
-          out.edges[before + k].target = found_[k];
-        }
-        keys_.clear();
-      }
+      // The targets are looked up for several nodes at once (find_many overlaps more of
+      // the hash index's cache misses than one node's few edges give it).
+      if (keys_.size() >= kLookupBatch) resolve(out);
       out.degree.push_back(static_cast<std::uint32_t>(out.edges.size() - before));
       out.active.push_back(static_cast<std::uint8_t>(active));
     }
+    resolve(out);
   }
 
  private:
+  static constexpr std::size_t kLookupBatch = 256;
+
+  // Sets the targets of the last keys_.size() edges of `out` (keys_ holds their keys in order).
+  void resolve(Result& out) {
+    if (keys_.empty()) return;
+    found_.resize(keys_.size());
+    space_.find_many(keys_.data(), keys_.size(), found_.data());
+    const std::size_t first = out.edges.size() - keys_.size();
+    for (std::size_t k = 0; k < keys_.size(); ++k) {
+      if (found_[k] == ArrangementSpace::kMissing)
+        throw std::logic_error("G_P: a connected arrangement is missing from the node index");
+      out.edges[first + k].target = found_[k];
+    }
+    keys_.clear();
+  }
+
   int step(Offset o) const { return o.y * side_ + o.x; }
   int grid(Cell c) const { return (c.y + margin_) * side_ + (c.x + margin_); }
 
