@@ -70,7 +70,7 @@ void BM_Sim9Robust(benchmark::State& state) {
 }
 BENCHMARK(BM_Sim9Robust)->Unit(benchmark::kMillisecond);
 
-void sim1000(benchmark::State& state, SimConfig config) {
+void sim1000(benchmark::State& state, SimConfig config, double span = 5.0) {
   config.time_limit = 1e9;
   config.variant = "baseline";
   config.placement.kind = "pattern";
@@ -80,7 +80,7 @@ void sim1000(benchmark::State& state, SimConfig config) {
   auto rules = sim_rules(bundled("triangle9"), config);
   Rng rng(7);
   const auto start = place_robots(config, 1000, rng).positions;
-  run_span(state, config, rules, start, 5.0);
+  run_span(state, config, rules, start, span);
 }
 void BM_Sim1000(benchmark::State& state) { sim1000(state, SimConfig{}); }
 BENCHMARK(BM_Sim1000)->Unit(benchmark::kMillisecond);
@@ -109,5 +109,12 @@ void BM_Sim1000RobustNoHistory(benchmark::State& state) {
   sim1000(state, config);
 }
 BENCHMARK(BM_Sim1000RobustNoHistory)->Unit(benchmark::kMillisecond);
+
+void BM_Sim1000RobustLong(benchmark::State& state) {
+  SimConfig config = sim_profile("robust");
+  config.exempt = "";
+  sim1000(state, config, 40.0);
+}
+BENCHMARK(BM_Sim1000RobustLong)->Unit(benchmark::kMillisecond);
 
 }  // namespace

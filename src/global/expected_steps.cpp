@@ -147,22 +147,16 @@ class Chain {
   // ascending mover order, divided by their number.
   void rows(std::size_t i, int part, const double* v, double* out) const {
     double sum[kMaxRobots] = {};
+    double count[kMaxRobots];
+    std::fill(count, count + kMaxRobots, 1.0);
     const std::uint64_t from = part == 1 ? middle_[i] : begin_[i];
     const std::uint64_t to = part == 0 ? middle_[i] : begin_[i + 1];
-    // Only movers that have edges are divided: every other sum is +0.0 and stays so (the
-    // same values as dividing all of them by 1).
     if (weights_.empty()) {
-      std::uint32_t seen = 0;
-      double count[kMaxRobots];
       for (auto e = from; e < to; ++e) {
         sum[edges_[e].mover] += v[edges_[e].successor];
         count[edges_[e].mover] = edges_[e].actions;
-        seen |= 1u << edges_[e].mover;
       }
-      for (std::uint32_t k = seen; k; k &= k - 1) {
-        const int r = std::countr_zero(k);
-        sum[r] /= count[r];
-      }
+      for (int r = 0; r < kMaxRobots; ++r) sum[r] /= count[r];
     } else {
       // A policy: each edge weighs its action's probability (docs/optimise.md).
       for (auto e = from; e < to; ++e) sum[edges_[e].mover] += weights_[e] * v[edges_[e].successor];
