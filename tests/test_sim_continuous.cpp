@@ -580,6 +580,85 @@ TEST(SimWorld, NeighbourListsAgreeWithAScanWhileRobotsMove) {
   EXPECT_GT(w.pairs_version(), first_version + 3);  // the lists were rebuilt along the way
 }
 
+// The same for the stepped model (the authors' particle, the default profile's): the lists
+// rely on a tick's largest jump times the ticks that fit in a world step, a tighter bound
+// than the speed bound; 40 robots are ticked as often as their clock allows with saturated
+// commands: 20 turn round at every tick (v <- alpha (c - v) then approaches |c|, the largest
+// speed the model allows, while they stay in place), 20 keep theirs (they travel, a third as
+// fast, so the lists must be rebuilt).
+TEST(SimWorld, NeighbourListsAgreeWithAScanUnderTheSteppedModel) {
+  Rng rng(12);
+  std::vector<Vec2> pts;
+  for (int i = 0; i < 300; ++i) pts.push_back({rng.uniform(-9, 9), rng.uniform(-8, 8)});
+  MotionModel m;
+  m.k_v = 15;
+  m.v_max = 1;
+  m.per_axis = true;
+  m.stepped = true;
+  m.step = 1.0 / 30;
+  m.tick_min = 0.9 / (30 * 1.02);
+  const double dt = 0.02, r = 1.6;
+  m.world_step = dt;
+  // The bound: one tick at most, 1.5 h |v| with |v| <= sqrt(2) (alpha = 0.5), per world step.
+  EXPECT_NEAR(m.displacement_bound(dt), 1.5 * std::sqrt(2.0) / 30, 1e-12);
+  EXPECT_NEAR(m.displacement_bound(2 * m.tick_min + 1e-6), 3 * 1.5 * std::sqrt(2.0) / 30, 1e-12);
+  World w(pts, m, r + 2 * m.speed_bound() * dt);
+  w.track_pairs(r, 0.3, dt * (1 + 1e-9));
+  const auto first_version = w.pairs_version();
+  std::vector<Vec2> command(40);
+  for (auto& c : command) c = {rng.uniform(0, 1) < 0.5 ? -3.0 : 3.0, rng.uniform(0, 1) < 0.5 ? -3.0 : 3.0};
+  std::vector<double> last(40, -1.0);
+  std::size_t compared = 0;
+  double fastest = 0;
+  for (int step = 0; step < 150; ++step) {
+    const double t0 = step * dt;
+    for (int e = 0; e < 40; ++e) {
+      const double t = t0 + dt * (e + 1) / 41.0;
+      for (std::size_t i = 0; i < command.size(); ++i)
+        if (t - last[i] >= m.tick_min) {
+          const Vec2 before = w.position_at(i, t);
+          if (i < 20) command[i] = -1.0 * command[i];
+          w.set_command(i, t, command[i], false);
+          fastest = std::max(fastest, norm(w.position_at(i, t) - before));
+          last[i] = t;
+        }
+      for (int k = 0; k < 2; ++k) {
+        // Half the queries next to the movers, where the lists are stressed.
+        const auto q = static_cast<std::size_t>(k == 0 ? rng.below(40) : rng.below(pts.size()));
+        std::vector<std::pair<std::size_t, Vec2>> by_list, by_scan;
+        w.for_each_within(q, t, r, [&](std::size_t j, Vec2 d) { by_list.push_back({j, d}); });
+        const Vec2 pq = w.position_at(q, t);
+        for (std::size_t j = 0; j < pts.size(); ++j) {
+          if (j == q) continue;
+          const Vec2 d = w.position_at(j, t) - pq;
+          if (norm2(d) <= r * r) by_scan.push_back({j, d});
+        }
+        ASSERT_EQ(by_list.size(), by_scan.size()) << "step " << step;
+        for (std::size_t n = 0; n < by_list.size(); ++n) {
+          EXPECT_EQ(by_list[n].first, by_scan[n].first);
+          EXPECT_EQ(by_list[n].second, by_scan[n].second);
+        }
+        compared += by_scan.size();
+      }
+    }
+    w.rebase(t0 + dt);
+    std::set<std::pair<std::size_t, std::size_t>> listed, scanned;
+    w.for_each_pair_within_squared(r, [&](std::size_t i, std::size_t j, double) {
+      listed.insert({std::min(i, j), std::max(i, j)});
+    });
+    const auto& p = w.indexed_positions();
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (std::size_t j = i + 1; j < p.size(); ++j)
+        if (norm2(p[j] - p[i]) <= r * r) scanned.insert({i, j});
+    ASSERT_EQ(listed, scanned) << "step " << step;
+  }
+  EXPECT_GT(compared, 3000u);
+  EXPECT_GT(w.pairs_version(), first_version + 3);
+  // The movers reached nearly the largest jump the bound allows (so the bound is what is tested).
+  EXPECT_GT(fastest, 0.9 * m.displacement_bound(dt));
+  EXPECT_LE(fastest, m.displacement_bound(dt) * (1 + 1e-9));  // reached up to rounding
+}
+
 namespace {
 
 // sector_of as first written, one branch per quadrant: the reference for the table version.

@@ -143,7 +143,8 @@ Vec2 AlignmentLaw::command(const SensorReading& r) const {
   int count = 0;
   auto add = [&](const SensedNeighbour& n) {
     if (n.distance <= 0) return;
-    v += term(n.offset, n.distance, n.sector);
+    // term(n.offset, n.distance, n.sector), inlined where the sector gives the bearing.
+    v += all_bearings_ ? term_with(n.offset, n.distance, n.sector % 4) : term(n.offset);
     ++count;
   };
   if (state_set_) {

@@ -31,6 +31,9 @@ struct MotionModel {
   // An upper bound on any robot's displacement over an interval of at least world_step,
   // divided by the interval: the speed the neighbour lists rely on.
   double speed_bound() const;
+  // An upper bound on any robot's displacement over any interval of length at most L
+  // (stepped: the ticks such an interval can hold times the largest jump of one tick).
+  double displacement_bound(double L) const;
 };
 
 class World {
@@ -192,6 +195,7 @@ class World {
   NeighbourGrid grid_;
   // Pair (Verlet) lists for one radius, see track_pairs.
   double pair_radius_ = -1, pair_skin_ = 0, pair_max_step_ = 0;
+  double step_displacement_ = 0;  // a robot's largest displacement within pair_max_step_
   std::uint64_t pairs_version_ = 0;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs_;  // i < j
   std::vector<std::uint32_t> list_start_, list_;  // per robot its list candidates, by index
