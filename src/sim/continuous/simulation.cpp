@@ -142,6 +142,9 @@ void Simulation::world_step(double t) {
   // that go on past their end) the components cannot change it and are not computed.
   const double r2 = config_.rho_sensor * config_.rho_sensor;
   const auto& pairs = world_.listed_pairs();
+  // Only a link that broke can split the sensing graph: links that formed can only join
+  // parts, so while it is in one piece (components_.count == 1) they need no union-find. After
+  // a rebuild of the list every flag starts again, so the union-find runs then.
   bool changed = false;
   if (world_.pairs_version() != within_version_) {
     within_version_ = world_.pairs_version();
@@ -150,15 +153,16 @@ void Simulation::world_step(double t) {
   }
   double nearest2 = std::numeric_limits<double>::infinity();
   const std::vector<Vec2>& p = world_.indexed_positions();
+  unsigned char broke = 0, formed = 0;
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     const double d2 = norm2(p[pairs[k].second] - p[pairs[k].first]);
     const unsigned char within = d2 <= r2 ? 1 : 0;
     if (within) nearest2 = std::min(nearest2, d2);
-    if (within != within_[k]) {
-      within_[k] = within;
-      changed = true;
-    }
+    broke |= within_[k] & (within ^ 1);
+    formed |= within & (within_[k] ^ 1);
+    within_[k] = within;
   }
+  changed = changed || broke || (formed && components_.count != 1);
   const bool decided = stats_.outcome != SimOutcome::running;
   if (!decided && changed) {
     components_.reset(world_.size());
