@@ -3,6 +3,8 @@
 // < 4 GiB each (alt1 < 10 s, the next goal); the whole analysis of 10 robots (block2x5
 // baseline: enumerate, build, reachability, expected steps) < 60 s and < 8 GiB on one
 // thread. Peak memory: run under /usr/bin/time -v.
+#include <memory>
+
 #include <benchmark/benchmark.h>
 
 #include "core/pattern_file.hpp"
@@ -36,30 +38,39 @@ Setup setup(const std::string& name, std::string preset) {
 
 int threads_from(const benchmark::State& state) { return static_cast<int>(state.range(0)); }
 
+// Enumerate, build G_P, reachability (the graph keeps a pointer to the space: both on the heap).
+struct Analysed {
+  std::unique_ptr<ArrangementSpace> space;
+  std::unique_ptr<PatternGraph> graph;
+  Reachability reach;
+};
+Analysed analyse(const Setup& s, int threads) {
+  Analysed a;
+  a.space = std::make_unique<ArrangementSpace>(
+      ArrangementSpace::enumerate(s.rules.layout(), static_cast<int>(s.pattern.size()), s.rules.no_north()));
+  a.graph = std::make_unique<PatternGraph>(*a.space, s.rules, threads);
+  a.reach = analyse_reachability(*a.graph, *a.space->find(*a.space->node_key(s.pattern.cells())));
+  return a;
+}
+
 void BM_BuildAndReachability(benchmark::State& state, const std::string& name, const std::string& preset) {
   const auto s = setup(name, preset);
   for (auto _ : state) {
-    const auto space =
-        ArrangementSpace::enumerate(s.rules.layout(), static_cast<int>(s.pattern.size()), s.rules.no_north());
-    const PatternGraph g(space, s.rules, threads_from(state));
-    const auto reach = analyse_reachability(g, *space.find(*space.node_key(s.pattern.cells())));
-    benchmark::DoNotOptimize(reach.reaching);
-    state.counters["nodes"] = static_cast<double>(space.size());
-    state.counters["edges"] = static_cast<double>(g.edge_count());
-    state.counters["MiB"] = static_cast<double>(space.memory_bytes() + g.memory_bytes()) / 1048576.0;
+    const auto a = analyse(s, threads_from(state));
+    benchmark::DoNotOptimize(a.reach.reaching);
+    state.counters["nodes"] = static_cast<double>(a.space->size());
+    state.counters["edges"] = static_cast<double>(a.graph->edge_count());
+    state.counters["MiB"] = static_cast<double>(a.space->memory_bytes() + a.graph->memory_bytes()) / 1048576.0;
   }
 }
 
 void BM_ExpectedSteps(benchmark::State& state, const std::string& name, const std::string& preset) {
   const auto s = setup(name, preset);
-  const auto space =
-      ArrangementSpace::enumerate(s.rules.layout(), static_cast<int>(s.pattern.size()), s.rules.no_north());
-  const PatternGraph g(space, s.rules, threads_from(state));
-  const auto reach = analyse_reachability(g, *space.find(*space.node_key(s.pattern.cells())));
+  const auto a = analyse(s, threads_from(state));
   for (auto _ : state) {
     ExpectedStepsOptions options;
     options.threads = threads_from(state);
-    const auto steps = solve_expected_steps(g, reach, s.rules.behaviour(), options);
+    const auto steps = solve_expected_steps(*a.graph, a.reach, s.rules.behaviour(), options);
     state.counters["chain_states"] = static_cast<double>(steps.chain_states);
     state.counters["iterations"] = steps.iterations;
     state.counters["residual"] = steps.residual;
@@ -71,17 +82,14 @@ void BM_ExpectedSteps(benchmark::State& state, const std::string& name, const st
 void BM_WholeAnalysis(benchmark::State& state, const std::string& name, const std::string& preset) {
   const auto s = setup(name, preset);
   for (auto _ : state) {
-    const auto space =
-        ArrangementSpace::enumerate(s.rules.layout(), static_cast<int>(s.pattern.size()), s.rules.no_north());
-    const PatternGraph g(space, s.rules, threads_from(state));
-    const auto reach = analyse_reachability(g, *space.find(*space.node_key(s.pattern.cells())));
+    const auto a = analyse(s, threads_from(state));
     ExpectedStepsOptions options;
     options.threads = threads_from(state);
-    const auto steps = solve_expected_steps(g, reach, s.rules.behaviour(), options);
-    state.counters["nodes"] = static_cast<double>(space.size());
-    state.counters["edges"] = static_cast<double>(g.edge_count());
+    const auto steps = solve_expected_steps(*a.graph, a.reach, s.rules.behaviour(), options);
+    state.counters["nodes"] = static_cast<double>(a.space->size());
+    state.counters["edges"] = static_cast<double>(a.graph->edge_count());
     state.counters["iterations"] = steps.iterations;
-    state.counters["graph_MiB"] = static_cast<double>(space.memory_bytes() + g.memory_bytes()) / 1048576.0;
+    state.counters["graph_MiB"] = static_cast<double>(a.space->memory_bytes() + a.graph->memory_bytes()) / 1048576.0;
     state.counters["solver_MiB"] = static_cast<double>(steps.memory_bytes) / 1048576.0;
   }
 }

@@ -530,6 +530,39 @@ TEST(SimCli, ManifestWithTwoRobotsOnOneCellIsBadInput) {
   std::filesystem::remove_all(dir);
 }
 
+namespace {
+
+// What the lists report for robot q at time t against a plain scan over every robot: the same
+// robots in index order, bit-equal offsets. Returns how many neighbours were compared.
+std::size_t expect_query_matches_scan(const World& w, std::size_t q, double t, double r) {
+  std::vector<std::pair<std::size_t, Vec2>> by_list, by_scan;
+  w.for_each_within(q, t, r, [&](std::size_t j, Vec2 d) { by_list.push_back({j, d}); });
+  const Vec2 pq = w.position_at(q, t);
+  for (std::size_t j = 0; j < w.size(); ++j) {
+    if (j == q) continue;
+    const Vec2 d = w.position_at(j, t) - pq;
+    if (norm2(d) <= r * r) by_scan.push_back({j, d});
+  }
+  EXPECT_EQ(by_list, by_scan) << "robot " << q << " at t = " << t;
+  return by_scan.size();
+}
+
+// The pairs within r at the last rebase, from the lists, against a scan (each pair once).
+void expect_pairs_match_scan(const World& w, double r) {
+  std::set<std::pair<std::size_t, std::size_t>> listed, scanned;
+  w.for_each_pair_within_squared(r, [&](std::size_t i, std::size_t j, double d2) {
+    EXPECT_TRUE(listed.insert({std::min(i, j), std::max(i, j)}).second) << "pair seen twice";
+    EXPECT_EQ(d2, norm2(w.indexed_positions()[j] - w.indexed_positions()[i]));
+  });
+  const auto& p = w.indexed_positions();
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t j = i + 1; j < p.size(); ++j)
+      if (norm2(p[j] - p[i]) <= r * r) scanned.insert({i, j});
+  EXPECT_EQ(listed, scanned) << "at t = " << w.index_time();
+}
+
+}  // namespace
+
 // The neighbour (Verlet) lists must report exactly what a plain scan over all robots finds,
 // in the same (index) order and with the same offsets, while robots move at full speed.
 TEST(SimWorld, NeighbourListsAgreeWithAScanWhileRobotsMove) {
@@ -549,32 +582,12 @@ TEST(SimWorld, NeighbourListsAgreeWithAScanWhileRobotsMove) {
       // Full speed in a random direction (every command is bounded to v_max = 1).
       w.set_command(i, t, {rng.uniform(-3, 3), rng.uniform(-3, 3)}, false);
       const auto q = static_cast<std::size_t>(rng.below(pts.size()));
-      std::vector<std::pair<std::size_t, Vec2>> by_list, by_scan;
-      w.for_each_within(q, t, r, [&](std::size_t j, Vec2 d) { by_list.push_back({j, d}); });
-      const Vec2 pq = w.position_at(q, t);
-      for (std::size_t j = 0; j < pts.size(); ++j) {
-        if (j == q) continue;
-        const Vec2 d = w.position_at(j, t) - pq;
-        if (norm2(d) <= r * r) by_scan.push_back({j, d});
-      }
-      ASSERT_EQ(by_list.size(), by_scan.size()) << "step " << step;
-      for (std::size_t k = 0; k < by_list.size(); ++k) {
-        EXPECT_EQ(by_list[k].first, by_scan[k].first);
-        EXPECT_EQ(by_list[k].second, by_scan[k].second);  // bit-equal offsets
-      }
-      compared += by_scan.size();
+      compared += expect_query_matches_scan(w, q, t, r);
+      if (::testing::Test::HasFailure()) return;  // one mismatch is enough to read
     }
     w.rebase(t0 + dt);
-    std::set<std::pair<std::size_t, std::size_t>> listed, scanned;
-    w.for_each_pair_within_squared(r, [&](std::size_t i, std::size_t j, double d2) {
-      EXPECT_TRUE(listed.insert({std::min(i, j), std::max(i, j)}).second) << "pair seen twice";
-      EXPECT_EQ(d2, norm2(w.indexed_positions()[j] - w.indexed_positions()[i]));
-    });
-    const auto& p = w.indexed_positions();
-    for (std::size_t i = 0; i < p.size(); ++i)
-      for (std::size_t j = i + 1; j < p.size(); ++j)
-        if (norm2(p[j] - p[i]) <= r * r) scanned.insert({i, j});
-    ASSERT_EQ(listed, scanned) << "step " << step;
+    expect_pairs_match_scan(w, r);
+    if (::testing::Test::HasFailure()) return;
   }
   EXPECT_GT(compared, 3000u);
   EXPECT_GT(w.pairs_version(), first_version + 3);  // the lists were rebuilt along the way
@@ -625,32 +638,13 @@ TEST(SimWorld, NeighbourListsAgreeWithAScanUnderTheSteppedModel) {
       for (int k = 0; k < 2; ++k) {
         // Half the queries next to the movers, where the lists are stressed.
         const auto q = static_cast<std::size_t>(k == 0 ? rng.below(40) : rng.below(pts.size()));
-        std::vector<std::pair<std::size_t, Vec2>> by_list, by_scan;
-        w.for_each_within(q, t, r, [&](std::size_t j, Vec2 d) { by_list.push_back({j, d}); });
-        const Vec2 pq = w.position_at(q, t);
-        for (std::size_t j = 0; j < pts.size(); ++j) {
-          if (j == q) continue;
-          const Vec2 d = w.position_at(j, t) - pq;
-          if (norm2(d) <= r * r) by_scan.push_back({j, d});
-        }
-        ASSERT_EQ(by_list.size(), by_scan.size()) << "step " << step;
-        for (std::size_t n = 0; n < by_list.size(); ++n) {
-          EXPECT_EQ(by_list[n].first, by_scan[n].first);
-          EXPECT_EQ(by_list[n].second, by_scan[n].second);
-        }
-        compared += by_scan.size();
+        compared += expect_query_matches_scan(w, q, t, r);
+        if (::testing::Test::HasFailure()) return;  // one mismatch is enough to read
       }
     }
     w.rebase(t0 + dt);
-    std::set<std::pair<std::size_t, std::size_t>> listed, scanned;
-    w.for_each_pair_within_squared(r, [&](std::size_t i, std::size_t j, double) {
-      listed.insert({std::min(i, j), std::max(i, j)});
-    });
-    const auto& p = w.indexed_positions();
-    for (std::size_t i = 0; i < p.size(); ++i)
-      for (std::size_t j = i + 1; j < p.size(); ++j)
-        if (norm2(p[j] - p[i]) <= r * r) scanned.insert({i, j});
-    ASSERT_EQ(listed, scanned) << "step " << step;
+    expect_pairs_match_scan(w, r);
+    if (::testing::Test::HasFailure()) return;
   }
   EXPECT_GT(compared, 3000u);
   EXPECT_GT(w.pairs_version(), first_version + 3);
