@@ -366,7 +366,6 @@ class Chain {
     }
   }
 
-
   const PatternGraph& g_;
   int slots_;
   int threads_;

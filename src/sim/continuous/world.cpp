@@ -5,25 +5,25 @@
 
 namespace swarmform::sim::continuous {
 
-double MotionModel::speed_bound() const {
-  const double command = per_axis ? std::sqrt(2.0) * v_max : v_max;
-  if (!stepped) return command;
+double MotionModel::largest_jump() const {
   // v <- alpha (c - v) with alpha = k_v h < 1 keeps |v| <= alpha |c| / (1 - alpha); a tick
-  // moves by 1.5 |v| h, and an interval of length L holds at most L / tick_min + 1 ticks.
+  // moves by 1.5 |v| h.
+  const double command = per_axis ? std::sqrt(2.0) * v_max : v_max;
   const double alpha = k_v * step;
   const double v = alpha * command / (1 - alpha);
-  const double jump = 1.5 * v * step;
-  return jump * (1 / tick_min + 1 / world_step);
+  return 1.5 * v * step;
+}
+
+double MotionModel::speed_bound() const {
+  // An interval of length L holds at most L / tick_min + 1 ticks.
+  if (!stepped) return per_axis ? std::sqrt(2.0) * v_max : v_max;
+  return largest_jump() * (1 / tick_min + 1 / world_step);
 }
 
 double MotionModel::displacement_bound(double L) const {
-  const double command = per_axis ? std::sqrt(2.0) * v_max : v_max;
-  if (!stepped) return command * L;
-  // As in speed_bound: one tick moves by at most 1.5 |v| h; an interval of length L holds at
-  // most floor(L / tick_min) + 1 ticks (the factor covers rounding in the tick times).
-  const double alpha = k_v * step;
-  const double jump = 1.5 * (alpha * command / (1 - alpha)) * step;
-  return jump * (std::floor(L / tick_min * (1 + 1e-9)) + 1);
+  if (!stepped) return speed_bound() * L;
+  // At most floor(L / tick_min) + 1 ticks (the factor covers rounding in the tick times).
+  return largest_jump() * (std::floor(L / tick_min * (1 + 1e-9)) + 1);
 }
 
 World::World(std::vector<Vec2> start, double k_v, double v_max, double grid_cell)
@@ -136,9 +136,9 @@ void World::rebase(double t) {
     grid_.build(indexed_, grid_cell_);
     return;
   }
-  // A pair now within r was within r + 2 (D + v_max max_step) when the lists were built, D
-  // the largest displacement since: rebuild before that can exceed r + skin. The margin
-  // covers rounding in the distances.
+  // A pair now within r was within r + 2 (D + S) when the lists were built, D the largest
+  // displacement since and S the largest within max_step after now: rebuild before that can
+  // exceed r + skin. The margin covers rounding in the distances.
   const double limit = pair_skin_ / 2 - step_displacement_ - 1e-9;
   for (std::size_t i = 0; i < indexed_.size(); ++i)
     if (norm2(indexed_[i] - pairs_built_at_[i]) > limit * limit) {
@@ -151,10 +151,10 @@ void World::track_pairs(double r, double skin, double max_step) {
   pair_radius_ = r;
   pair_max_step_ = max_step;
   // The lists must outlast at least one step.
-  // The largest displacement of a robot within max_step of a rebase: exact for the plain
-  // model (v_max max_step); for the stepped one the ticks that fit in max_step times a tick's
-  // largest jump, which is tighter than the speed bound (a bound over longer intervals).
-  step_displacement_ = model_.per_axis || model_.stepped ? model_.displacement_bound(max_step) : v_max_ * max_step;
+  // The largest displacement of a robot within max_step of a rebase: the speed bound times
+  // max_step for the exact model; for the stepped one the ticks that fit in max_step times a
+  // tick's largest jump, tighter than the speed bound (a bound over longer intervals).
+  step_displacement_ = model_.displacement_bound(max_step);
   pair_skin_ = std::max(skin, 4 * step_displacement_ + 1e-6);
   build_pairs();
 }

@@ -34,6 +34,8 @@ struct MotionModel {
   // An upper bound on any robot's displacement over any interval of length at most L
   // (stepped: the ticks such an interval can hold times the largest jump of one tick).
   double displacement_bound(double L) const;
+  // Stepped: the largest move of one tick.
+  double largest_jump() const;
 };
 
 class World {
