@@ -73,6 +73,8 @@ void BM_ExpectedSteps(benchmark::State& state, const std::string& name, const st
     const auto steps = solve_expected_steps(*a.graph, a.reach, s.rules.behaviour(), options);
     state.counters["chain_states"] = static_cast<double>(steps.chain_states);
     state.counters["iterations"] = steps.iterations;
+    state.counters["unknowns"] = static_cast<double>(steps.solved_states);
+    state.counters["symmetries"] = static_cast<double>(steps.symmetries.size());
     state.counters["residual"] = steps.residual;
     state.counters["solver_MiB"] = static_cast<double>(steps.memory_bytes) / 1048576.0;
   }
@@ -89,6 +91,7 @@ void BM_WholeAnalysis(benchmark::State& state, const std::string& name, const st
     state.counters["nodes"] = static_cast<double>(a.space->size());
     state.counters["edges"] = static_cast<double>(a.graph->edge_count());
     state.counters["iterations"] = steps.iterations;
+    state.counters["unknowns"] = static_cast<double>(steps.solved_states);
     state.counters["graph_MiB"] = static_cast<double>(a.space->memory_bytes() + a.graph->memory_bytes()) / 1048576.0;
     state.counters["solver_MiB"] = static_cast<double>(steps.memory_bytes) / 1048576.0;
   }

@@ -396,7 +396,7 @@ TEST(GlobalExpectedSteps, ProgressHooksSeeEveryIterationAndChangeNothing) {
   const auto b = solve_expected_steps(g, reach, rules.behaviour(), watched);
   EXPECT_EQ(a.h, b.h);
   EXPECT_EQ(a.iterations, b.iterations);
-  ASSERT_EQ(stages.size(), 2u);
+  ASSERT_EQ(stages.size(), 3u);
   EXPECT_NE(stages[0].find(std::to_string(a.chain_states) + " states"), std::string::npos) << stages[0];
   ASSERT_FALSE(seen.empty());
   for (std::size_t i = 1; i < seen.size(); ++i) EXPECT_GE(seen[i].first, seen[i - 1].first);

@@ -44,6 +44,24 @@ TEST(GlobalCli, ThreadsDoNotChangeTheAnswer) {
   EXPECT_EQ(without_timings(nlohmann::json::parse(a.out)), without_timings(nlohmann::json::parse(b.out)));
 }
 
+// The solve lumps triangle4's chain by its mirror image and says so; --no-symmetry solves one
+// unknown per state, with the same expected steps to the solver's tolerance.
+TEST(GlobalCli, SymmetryLumpingIsReportedAndCanBeTurnedOff) {
+  const auto a = run_cli("global triangle4 --variant alt1 --format json -q");
+  const auto b = run_cli("global triangle4 --variant alt1 --format json -q --no-symmetry");
+  const auto text = run_cli("global triangle4 --variant alt1 -q");
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  const auto ja = nlohmann::json::parse(a.out)["expected_steps"], jb = nlohmann::json::parse(b.out)["expected_steps"];
+  EXPECT_EQ(ja["symmetries"], (nlohmann::json{"identity", "mirrored East-West (about a North-South axis)"}));
+  EXPECT_EQ(jb["symmetries"], (nlohmann::json{"identity"}));
+  EXPECT_EQ(jb["solved_states"], jb["transient_states"]);
+  EXPECT_LT(ja["solved_states"].get<int>(), jb["solved_states"].get<int>());
+  for (const char* mean : {"uniform", "growth"})
+    EXPECT_NEAR(ja[mean]["mean"].get<double>(), jb[mean]["mean"].get<double>(), 1e-7) << mean;
+  EXPECT_NE(text.out.find("symmetry   the chain is unchanged mirrored East-West"), std::string::npos) << text.out;
+}
+
 TEST(GlobalCli, HexagonUnderAlt3FailsReachabilityWithExit1) {
   const auto r = run_cli("global hexagon --variant alt3");
   EXPECT_EQ(r.exit_code, 1) << r.err;

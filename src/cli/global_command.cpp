@@ -30,6 +30,7 @@ struct GlobalArgs {
   std::string format = "text";
   int threads = 1;
   bool no_expected = false;
+  bool no_symmetry = false;
   double tolerance = 1e-9;
   int max_iterations = 5000;
   std::size_t show = 5;
@@ -47,6 +48,7 @@ void run_global(const GlobalArgs& args, bool solver_bounds_from_user, CommandCon
   options.expected_steps = !args.no_expected;
   options.solver.tolerance = args.tolerance;
   options.solver.max_iterations = args.max_iterations;
+  options.solver.use_symmetry = !args.no_symmetry;
   options.show = args.show;
   if (!args.policy.empty()) {
     options.policy = rules::read_policy_file(args.policy, rules);
@@ -106,6 +108,8 @@ void register_global_command(CLI::App& app, CommandContext& context) {
       ->capture_default_str();
   add_threads_option(*cmd, args->threads, "Worker threads (results do not depend on it)");
   cmd->add_flag("--no-expected", args->no_expected, "Skip the expected-steps solve");
+  cmd->add_flag("--no-symmetry", args->no_symmetry,
+                "Solve one unknown per chain state, not one per orbit of the pattern's symmetries (slower; for comparison)");
   cmd->add_option("--tolerance", args->tolerance, "Relative residual the solve must reach")
       ->check(finite_positive())
       ->capture_default_str();

@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include "global/chain_symmetry.hpp"
 #include "global/sgs_solver.hpp"
 #include "rules/movers.hpp"
 #include "support/limit_error.hpp"
@@ -61,6 +62,7 @@ class Chain {
 
   int slots() const { return slots_; }
   std::size_t states() const { return eligible_.size(); }
+  const std::vector<std::uint16_t>& eligible_masks() const { return eligible_; }
   std::uint16_t eligible(std::size_t state) const { return eligible_[state]; }
   std::size_t successor(const GraphEdge& e) const {
     return static_cast<std::size_t>(e.target) * slots_ + (slots_ == 1 ? 0 : e.moved_to);
@@ -71,8 +73,17 @@ class Chain {
   // node's edges into those to earlier positions (the lower part L of P in the Gauss-Seidel
   // order) and the rest (U). Edges to states that are not unknown (the pattern, value 0) are
   // dropped; each edge keeps its mover's action count.
-  void split(const std::vector<std::uint32_t>& order, const std::vector<std::uint8_t>& unknown_by_node) {
+  //
+  // With a symmetry (docs/global.md, "Lumping by the pattern's symmetry") `order` holds
+  // only representatives, and an edge's target state is replaced by its representative's
+  // (the robot renumbered): the chain that moves to the representative after every step,
+  // whose expected steps are those of the chain. A move onto an image of the node itself
+  // goes into the node's diagonal block.
+  void split(const std::vector<std::uint32_t>& order, const std::vector<std::uint8_t>& unknown_by_node,
+             const ChainSymmetry& symmetry) {
     const std::size_t n = g_.node_count();
+    const bool lumped = !symmetry.representative.empty();
+    const int robots = g_.space().robots();
     order_ = order;
     const std::size_t P = order.size();
     position_.assign(n, kNoPosition);
@@ -103,16 +114,26 @@ class Chain {
       upper_weights_.clear();
       for (auto e = g_.edge_begin(x); e < g_.edge_end(x); ++e) {
         const GraphEdge& ge = g_.edge(e);
-        const std::uint32_t to = position_[ge.target];
+        std::uint32_t target = ge.target;
+        int last = slots_ == 1 ? 0 : ge.moved_to;
+        if (lumped) {
+          if (slots_ > 1) last = symmetry.robot[static_cast<std::size_t>(target) * robots + last];
+          target = symmetry.representative[target];
+        }
+        const std::uint32_t to = position_[target];
         if (to == kNoPosition) continue;
         if (to == i) {
           // A move onto the node itself: without North a move that turns the arrangement
-          // into a rotation of itself; these go into the node's diagonal block.
-          if (!allow_self_loops_) self_loops_ = true;
-          if (allow_self_loops_ && unknown_by_node[successor(ge)]) self_edges_.push_back(e);
+          // into a rotation of itself, with a symmetry one onto an image of it; these go
+          // into the node's diagonal block. With North and no image, a translate of itself.
+          if (!allow_self_loops_ && ge.target == x) {
+            self_loops_ = true;
+            continue;
+          }
+          if (unknown_by_node[successor(ge)]) self_edges_.push_back({e, last});
           continue;
         }
-        const std::size_t succ = static_cast<std::size_t>(to) * slots_ + (slots_ == 1 ? 0 : ge.moved_to);
+        const std::size_t succ = static_cast<std::size_t>(to) * slots_ + last;
         if (!unknown_by_node[successor(ge)]) continue;
         const ChainEdge ce{static_cast<std::uint32_t>(succ), ge.mover, count[ge.mover]};
         if (to < i) {
@@ -126,7 +147,8 @@ class Chain {
       middle_[i] = edges_.size();
       edges_.insert(edges_.end(), upper_.begin(), upper_.end());
       weights_.insert(weights_.end(), upper_weights_.begin(), upper_weights_.end());
-      for (auto e : self_edges_) add_diagonal(i, x, g_.edge(e), count, probability_ ? (*probability_)[e] : 0.0);
+      for (auto [e, last] : self_edges_)
+        add_diagonal(i, x, g_.edge(e).mover, last, count, probability_ ? (*probability_)[e] : 0.0);
       self_edges_.clear();
     }
     begin_[P] = edges_.size();
@@ -281,7 +303,7 @@ class Chain {
   // The diagonal block of position i: S[m][m'] is the probability of moving from (node, m)
   // to (node, m') (docs/global.md, without North). Built densely, slots x slots, for the few
   // positions that have such moves; the sweeps solve (I - S) z_i = rhs there.
-  void add_diagonal(std::size_t i, std::size_t x, const GraphEdge& ge, const std::uint8_t* count,
+  void add_diagonal(std::size_t i, std::size_t x, int mover, int to, const std::uint8_t* count,
                     double action_probability) {
     if (diagonal_of_.empty()) diagonal_of_.assign(order_.size(), kNoPosition);
     const std::size_t cells = static_cast<std::size_t>(slots_) * slots_;
@@ -290,12 +312,11 @@ class Chain {
       diagonal_.resize(diagonal_.size() + cells, 0.0);
     }
     double* S = diagonal_.data() + static_cast<std::size_t>(diagonal_of_[i]) * cells;
-    const int to = slots_ == 1 ? 0 : ge.moved_to;
     for (int m = 0; m < slots_; ++m) {
       const std::uint16_t mask = eligible_[x * slots_ + m];
-      if (!unknown_[i * slots_ + m] || !(mask >> ge.mover & 1)) continue;
+      if (!unknown_[i * slots_ + m] || !(mask >> mover & 1)) continue;
       S[m * slots_ + to] += probability_ ? action_probability / std::popcount(mask)
-                                         : 1.0 / std::popcount(mask) / count[ge.mover];
+                                         : 1.0 / std::popcount(mask) / count[mover];
     }
   }
 
@@ -377,7 +398,9 @@ class Chain {
   std::vector<ChainEdge> edges_;
   std::vector<ChainEdge> upper_;             // split's scratch: a node's edges to later positions
   std::vector<double> upper_weights_;        // their weights, with a policy
-  std::vector<std::uint64_t> self_edges_;    // split's scratch: a node's G_P edges onto itself
+  // split's scratch: a node's G_P edges onto itself (or an image of itself), with the slot
+  // they lead to.
+  std::vector<std::pair<std::uint64_t, int>> self_edges_;
   std::vector<double> weights_;  // per chain edge, with a policy
   std::vector<std::uint64_t> begin_, middle_;
   bool self_loops_ = false;
@@ -388,20 +411,35 @@ class Chain {
   std::vector<double> multiplier_;          // S per block
 };
 
+// Per node and robot: the slots (last movers) of the node's chain states in which that robot
+// is an eligible mover (bit m for slot m), for the reverse searches.
+std::vector<std::uint16_t> slots_by_mover(const PatternGraph& g, const Chain& chain) {
+  const int slots = chain.slots(), robots = g.space().robots();
+  std::vector<std::uint16_t> out(g.node_count() * robots, 0);
+  for (std::size_t x = 0; x < g.node_count(); ++x)
+    for (int m = 0; m < slots; ++m)
+      for (std::uint16_t k = chain.eligible(x * slots + m); k; k &= k - 1)
+        out[x * robots + std::countr_zero(k)] |= static_cast<std::uint16_t>(1u << m);
+  return out;
+}
+
 // Chain states that can reach `targets` (reverse search over the chain's transitions). The
 // search goes by node: a node waits in the queue with the set of its slots marked since it
-// was last visited, so its incoming edges are read once for all of them.
-std::vector<std::uint8_t> can_reach(const PatternGraph& g, const Chain& chain, std::vector<std::uint8_t> marked) {
+// was last visited, so its incoming edges are read once for all of them, and each incoming
+// edge marks all the source's slots in which its mover is eligible at once (a bit mask).
+std::vector<std::uint8_t> can_reach(const PatternGraph& g, const Chain& chain, const std::vector<std::uint16_t>& by_mover,
+                                    std::vector<std::uint8_t> marked) {
   const auto& in = g.incoming();
-  const int slots = chain.slots();
-  std::vector<std::uint16_t> pending(g.node_count(), 0);
+  const int slots = chain.slots(), robots = g.space().robots();
+  std::vector<std::uint16_t> done(g.node_count(), 0), pending(g.node_count(), 0);
   std::vector<std::uint32_t> queue;
-  auto mark = [&](std::size_t node, int slot) {
+  auto mark = [&](std::size_t node, std::uint16_t fresh) {
+    done[node] = static_cast<std::uint16_t>(done[node] | fresh);
     if (!pending[node]) queue.push_back(static_cast<std::uint32_t>(node));
-    pending[node] = static_cast<std::uint16_t>(pending[node] | 1u << slot);
+    pending[node] = static_cast<std::uint16_t>(pending[node] | fresh);
   };
   for (std::size_t s = 0; s < marked.size(); ++s)
-    if (marked[s]) mark(s / slots, static_cast<int>(s % slots));
+    if (marked[s]) mark(s / slots, static_cast<std::uint16_t>(1u << (s % slots)));
   for (std::size_t head = 0; head < queue.size(); ++head) {
     const std::size_t y = queue[head];
     const std::uint16_t slots_of_y = pending[y];
@@ -410,15 +448,52 @@ std::vector<std::uint8_t> can_reach(const PatternGraph& g, const Chain& chain, s
       const GraphEdge& e = g.edge(in.edge[k]);
       if (slots > 1 && !(slots_of_y >> e.moved_to & 1)) continue;
       const std::size_t source = in.source[k];
-      const std::size_t base = source * slots;
-      for (int m = 0; m < slots; ++m)
-        if (!marked[base + m] && (chain.eligible(base + m) >> e.mover & 1)) {
-          marked[base + m] = 1;
-          mark(source, m);
-        }
+      const std::uint16_t fresh = static_cast<std::uint16_t>(by_mover[source * robots + e.mover] & ~done[source]);
+      if (fresh) mark(source, fresh);
     }
   }
+  for (std::size_t s = 0; s < marked.size(); ++s) marked[s] = done[s / slots] >> (s % slots) & 1;
   return marked;
+}
+
+// The relative residual ||1 - (I - P) h|| / ||1|| of the chain's equations on every unknown
+// state, from G_P's edges (not from the lumped system that gave h).
+double chain_residual(const PatternGraph& g, const Chain& chain, const std::vector<std::uint8_t>& unknown,
+                      const std::vector<double>& h, const std::vector<double>* probability, int threads) {
+  const int slots = chain.slots();
+  const std::size_t nodes = g.node_count();
+  std::vector<double> partial((nodes + kNodeChunk - 1) / kNodeChunk, 0.0);
+  std::vector<std::uint64_t> counted(partial.size(), 0);
+  for_each_chunk(nodes, kNodeChunk, threads, [&](std::size_t c, std::size_t begin, std::size_t end) {
+    double squares = 0;
+    for (std::size_t x = begin; x < end; ++x) {
+      double term[kMaxRobots] = {};
+      for (auto e = g.edge_begin(x); e < g.edge_end(x);) {
+        const int r = g.edge(e).mover;
+        double sum = 0;
+        int count = 0;
+        for (; e < g.edge_end(x) && g.edge(e).mover == r; ++e, ++count) {
+          const GraphEdge& ge = g.edge(e);
+          const std::size_t t = static_cast<std::size_t>(ge.target) * slots + (slots == 1 ? 0 : ge.moved_to);
+          if (unknown[t]) sum += (probability ? (*probability)[e] : 1.0) * h[t];
+        }
+        term[r] = probability ? sum : sum / count;
+      }
+      for (int m = 0; m < slots; ++m) {
+        const std::size_t s = x * slots + m;
+        if (!unknown[s]) continue;
+        const std::uint16_t mask = chain.eligible(s);
+        double total = 0;
+        for (std::uint16_t k = mask; k; k &= k - 1) total += term[std::countr_zero(k)];
+        const double residual = 1 - h[s] + (mask ? total / std::popcount(mask) : 0.0);
+        squares += residual * residual;
+        ++counted[c];
+      }
+    }
+    partial[c] = squares;
+  });
+  const double n = static_cast<double>(std::accumulate(counted.begin(), counted.end(), std::uint64_t{0}));
+  return n == 0 ? 0.0 : std::sqrt(std::accumulate(partial.begin(), partial.end(), 0.0) / n);
 }
 
 }  // namespace
@@ -447,13 +522,14 @@ ExpectedSteps solve_expected_steps(const PatternGraph& g, const Reachability& re
   // Finite expected time <=> no reachable chain state is cut off from the pattern.
   std::vector<std::uint8_t> target(states, 0);
   for (int m = 0; m < slots; ++m) target[static_cast<std::size_t>(reach.pattern_node) * slots + m] = 1;
-  const auto reaching = can_reach(g, chain, target);
+  const auto by_mover = slots_by_mover(g, chain);
+  const auto reaching = can_reach(g, chain, by_mover, target);
   std::vector<std::uint8_t> cut_off(states, 0);
   for (std::size_t s = 0; s < states; ++s) {
     cut_off[s] = !reaching[s];
     result.unreaching_states += cut_off[s];
   }
-  const auto infinite = can_reach(g, chain, std::move(cut_off));
+  const auto infinite = can_reach(g, chain, by_mover, std::move(cut_off));
   std::vector<std::uint8_t> unknown(states, 0);
   for (std::size_t s = 0; s < states; ++s) {
     result.infinite_states += infinite[s];
@@ -461,15 +537,27 @@ ExpectedSteps solve_expected_steps(const PatternGraph& g, const Reachability& re
     result.transient_states += unknown[s];
   }
 
+  // The pattern's symmetries that map the chain onto itself: one unknown per orbit.
+  ChainSymmetry symmetry;
+  if (options.use_symmetry) {
+    stage("looking for symmetries of the chain");
+    symmetry = chain_symmetry(g, reach.pattern_node,
+                              ChainView{slots, &chain.eligible_masks(), &unknown, options.edge_probability.get()},
+                              threads);
+  }
+  const bool lumped = symmetry.order() > 1;
+  result.symmetries = symmetry.names;
+
   // Gauss-Seidel order: breadth-first from the pattern (nearest first, and the nodes found
-  // from one node next to each other).
+  // from one node next to each other); with a symmetry the representatives only.
   std::vector<std::uint32_t> order;
   for (auto x : reach.bfs_order) {
+    if (lumped && symmetry.representative[x] != x) continue;
     bool any = false;
     for (int m = 0; m < slots; ++m) any |= unknown[static_cast<std::size_t>(x) * slots + m] != 0;
     if (any) order.push_back(x);
   }
-  chain.split(order, unknown);
+  chain.split(order, unknown, symmetry);
   const std::size_t size = chain.compact_states();
   const auto& known = chain.unknown();
   std::vector<double> b(size, 0.0);
@@ -481,17 +569,51 @@ ExpectedSteps solve_expected_steps(const PatternGraph& g, const Reachability& re
 
   // The solver of docs/global.md (global/sgs_solver.hpp), on the chain's operator.
   result.memory_bytes = 11 * size * sizeof(double) + chain.memory_bytes();
-  stage(fmt::format("{} unknowns in Gauss-Seidel order; iterating to a relative residual below {:g}", size,
+  result.solved_states = static_cast<std::uint64_t>(std::count(known.begin(), known.end(), std::uint8_t{1}));
+  // With a symmetry the lumped system's residual is that of the chain's equations on the
+  // representatives; the chain's residual weighs each by its orbit (at most the group's
+  // order), so the lumped solve aims that much lower, and the chain's residual is
+  // recomputed from scratch on every state at the end.
+  const double tolerance =
+      lumped ? options.tolerance * std::sqrt(static_cast<double>(result.transient_states) /
+                                             (static_cast<double>(symmetry.order()) * result.solved_states))
+             : options.tolerance;
+  stage(fmt::format("{} unknowns in Gauss-Seidel order{}; iterating to a relative residual below {:g}", size,
+                    lumped ? fmt::format(" (one per orbit of a symmetry group of order {})", symmetry.order()) : "",
                     options.tolerance));
-  SgsSolve solved = solve_sgs_bicgstab(chain, b, options.tolerance, options.max_iterations, threads, options.on_iteration);
+  SgsSolve solved = solve_sgs_bicgstab(chain, b, tolerance, options.max_iterations, threads, options.on_iteration);
   const std::vector<double>& x = solved.x;
   result.iterations = solved.iterations;
   result.residual = solved.residual;
   result.converged = solved.converged;
 
+  const int robots = g.space().robots();
+  auto solved_index = [&](std::size_t s) {
+    if (!lumped) return chain.compact_index(s);
+    const std::size_t node = s / slots;
+    const int last = slots == 1 ? 0 : symmetry.robot[node * robots + s % slots];
+    return chain.compact_index(static_cast<std::size_t>(symmetry.representative[node]) * slots + last);
+  };
   result.h.assign(states, 0.0);
   for (std::size_t s = 0; s < states; ++s)
-    result.h[s] = infinite[s] ? ExpectedSteps::kInfinite : (unknown[s] ? x[chain.compact_index(s)] : 0.0);
+    result.h[s] = infinite[s] ? ExpectedSteps::kInfinite : (unknown[s] ? x[solved_index(s)] : 0.0);
+  if (lumped) {
+    result.residual = chain_residual(g, chain, unknown, result.h, options.edge_probability.get(), threads);
+    result.converged = result.residual < options.tolerance;
+    if (solved.converged && !result.converged) {
+      // The lumped system met its target but the chain's equations do not: the bound on the
+      // orbits was not enough (or the symmetry check let a non-symmetry through). Solve again
+      // with one unknown per state rather than report a solve that missed.
+      stage(fmt::format("the lumped solution's residual on the whole chain is {:.2e}; solving again without lumping",
+                        result.residual));
+      ExpectedStepsOptions plain = options;
+      plain.use_symmetry = false;
+      ExpectedSteps again = solve_expected_steps(g, reach, behaviour, plain);
+      again.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      return again;
+    }
+    if (options.on_iteration) options.on_iteration(result.iterations, result.residual);
+  }
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;
 }

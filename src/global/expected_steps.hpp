@@ -23,6 +23,9 @@ namespace swarmform::global {
 struct ExpectedStepsOptions {
   double tolerance = 1e-9;  // relative residual ||1 - (I-P)h|| / ||1|| on the transient states
   int max_iterations = 5000;
+  // One unknown per orbit of the pattern's symmetries that map the chain onto itself
+  // (docs/global.md, "Lumping by the pattern's symmetry"); false: one per state.
+  bool use_symmetry = true;
   int threads = 1;
   // The probability of every edge of G_P given that its mover moves (docs/optimise.md: a
   // policy's probability of the edge's action in the mover's state), indexed like the
@@ -47,6 +50,10 @@ struct ExpectedSteps {
   std::uint64_t transient_states = 0;  // unknowns of the linear system
   std::uint64_t infinite_states = 0;   // chain states that may never form the pattern
   std::uint64_t unreaching_states = 0; // chain states with no path at all to the pattern
+  // The symmetries the solve used, identity first (one: none), and its unknowns: one per
+  // orbit of transient states (per orbit of nodes, times the slots it has unknown).
+  std::vector<std::string> symmetries{"identity"};
+  std::uint64_t solved_states = 0;
   int iterations = 0;
   double residual = 0;  // relative, recomputed from scratch at the end
   bool converged = false;

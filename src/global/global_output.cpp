@@ -136,6 +136,13 @@ std::string global_report_text(const GlobalResult& r, const RuleSet& rules, cons
                        "the pattern at all)\n",
                        s.no_repeat ? "arrangement x last mover (no-repeat rule)" : "arrangement", s.chain_states,
                        s.transient_states, s.infinite_states, s.unreaching_states);
+    if (s.symmetries.size() > 1) {
+      std::string names;
+      for (std::size_t k = 1; k < s.symmetries.size(); ++k)
+        names += (k == 1 ? "" : k + 1 == s.symmetries.size() ? " and " : ", ") + s.symmetries[k];
+      out += fmt::format("symmetry   the chain is unchanged {}: {} unknowns, one per orbit (group of order {})\n", names,
+                         s.solved_states, s.symmetries.size());
+    }
     out += fmt::format("solve      BiCGSTAB, symmetric Gauss-Seidel split preconditioner: {} iterations, relative residual {:.2e}{}, {:.2f} s, "
                        "{}\n",
                        s.iterations, s.residual, s.converged ? "" : " (NOT CONVERGED)", s.seconds,
@@ -239,6 +246,8 @@ nlohmann::json global_report_json(const GlobalResult& r, const RuleSet& rules, c
                            {"transient_states", s.transient_states},
                            {"infinite_states", s.infinite_states},
                            {"unreaching_states", s.unreaching_states},
+                           {"symmetries", s.symmetries},
+                           {"solved_states", s.solved_states},
                            {"iterations", s.iterations},
                            {"relative_residual", s.residual},
                            {"converged", s.converged},
