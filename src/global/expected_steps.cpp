@@ -69,7 +69,7 @@ class Chain {
   }
 
   // Lays the unknowns out in `order` (position-major, so a sweep walks memory in order and
-  // nodes near each other in a breadth-first order sit near each other) and splits every
+  // nodes near each other in that order sit near each other) and splits every
   // node's edges into those to earlier positions (the lower part L of P in the Gauss-Seidel
   // order) and the rest (U). Edges to states that are not unknown (the pattern, value 0) are
   // dropped; each edge keeps its mover's action count.
@@ -548,10 +548,12 @@ ExpectedSteps solve_expected_steps(const PatternGraph& g, const Reachability& re
   const bool lumped = symmetry.order() > 1;
   result.symmetries = symmetry.names;
 
-  // Gauss-Seidel order: breadth-first from the pattern (nearest first, and the nodes found
-  // from one node next to each other); with a symmetry the representatives only.
+  // Gauss-Seidel order: the nodes' own order (their keys ascending: arrangements that share
+  // their upper rows next to each other), with a symmetry the representatives only.
+  // Measured against breadth-first order from the pattern (docs/benchmarks.md): as many
+  // iterations, closer successors.
   std::vector<std::uint32_t> order;
-  for (auto x : reach.bfs_order) {
+  for (std::uint32_t x = 0; x < g.node_count(); ++x) {
     if (lumped && symmetry.representative[x] != x) continue;
     bool any = false;
     for (int m = 0; m < slots; ++m) any |= unknown[static_cast<std::size_t>(x) * slots + m] != 0;

@@ -5,7 +5,8 @@
 // it is (arrangement, the last mover's robot number), and eligible_movers decides who may
 // move. The hitting times solve (I - P) h = 1 on the states that form the pattern with
 // probability 1 (BiCGSTAB with a symmetric Gauss-Seidel split preconditioner, states in
-// breadth-first order from the pattern); every other state has infinite expected time.
+// node order, one per orbit of the pattern's symmetries that map the chain onto itself);
+// every other state has infinite expected time.
 #include <cstdint>
 #include <functional>
 #include <limits>
