@@ -13,6 +13,7 @@
 #include "global/chain_symmetry.hpp"
 #include "global/sgs_solver.hpp"
 #include "rules/movers.hpp"
+#include "support/huge_pages.hpp"
 #include "support/limit_error.hpp"
 #include "support/parallel.hpp"
 
@@ -95,6 +96,7 @@ class Chain {
     middle_.assign(P, 0);
     edges_.clear();
     edges_.reserve(g_.edge_count());
+    support::advise_huge_pages(edges_);
     weights_.clear();
     if (probability_) weights_.reserve(g_.edge_count());
     for (std::size_t i = 0; i < P; ++i) {
@@ -596,7 +598,7 @@ ExpectedSteps solve_expected_steps(const PatternGraph& g, const Reachability& re
     const int last = slots == 1 ? 0 : symmetry.robot[node * robots + s % slots];
     return chain.compact_index(static_cast<std::size_t>(symmetry.representative[node]) * slots + last);
   };
-  result.h.assign(states, 0.0);
+  result.h = support::large_vector(states, 0.0);
   for (std::size_t s = 0; s < states; ++s)
     result.h[s] = infinite[s] ? ExpectedSteps::kInfinite : (unknown[s] ? x[solved_index(s)] : 0.0);
   if (lumped) {

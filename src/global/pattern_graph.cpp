@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "support/huge_pages.hpp"
 #include "support/parallel.hpp"
 
 namespace swarmform::global {
@@ -277,6 +278,7 @@ PatternGraph::PatternGraph(const ArrangementSpace& space, const RuleSet& rules, 
   std::size_t total = 0;
   for (auto& r : results) total += r.edges.size();
   edges_.reserve(total);
+  support::advise_huge_pages(edges_);
   offsets_.reserve(n + 1);
   active_.reserve(n);
   offsets_.push_back(0);
@@ -312,6 +314,10 @@ const PatternGraph::Incoming& PatternGraph::incoming() const {
   incoming_.offsets.assign(n + 1, 0);
   for (const auto& e : edges_) ++incoming_.offsets[e.target + 1];
   for (std::size_t i = 0; i < n; ++i) incoming_.offsets[i + 1] += incoming_.offsets[i];
+  incoming_.source.reserve(edges_.size());
+  incoming_.edge.reserve(edges_.size());
+  support::advise_huge_pages(incoming_.source);
+  support::advise_huge_pages(incoming_.edge);
   incoming_.source.resize(edges_.size());
   incoming_.edge.resize(edges_.size());
   std::vector<std::uint64_t> fill(incoming_.offsets.begin(), incoming_.offsets.end() - 1);

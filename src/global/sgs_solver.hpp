@@ -20,6 +20,7 @@
 #include <numeric>
 #include <vector>
 
+#include "support/huge_pages.hpp"
 #include "support/parallel.hpp"
 
 namespace swarmform::global {
@@ -61,8 +62,11 @@ SgsSolve solve_sgs_bicgstab(const Op& chain, const std::vector<double>& b, doubl
   //   (I-L)^-1 A (I-U)^-1 w = t + (I-L)^-1 (w - t),  t = (I-U)^-1 w,
   // one backward and one forward sweep: one pass over the edges per product. BiCGSTAB solves
   // that system for u; x = (I-U)^-1 u; the residual reported is that of (I - P) x = b.
-  std::vector<double> x(size, 0.0), u(size, 0.0), bhat(size), r(size), rhat(size), p(size, 0.0), v(size, 0.0),
-      s_vec(size), t(size), back(size), fwd(size);
+  using support::large_vector;
+  std::vector<double> x = large_vector(size, 0.0), u = large_vector(size, 0.0), bhat = large_vector(size, 0.0),
+                      r = large_vector(size, 0.0), rhat = large_vector(size, 0.0), p = large_vector(size, 0.0),
+                      v = large_vector(size, 0.0), s_vec = large_vector(size, 0.0), t = large_vector(size, 0.0),
+                      back = large_vector(size, 0.0), fwd = large_vector(size, 0.0);
   auto product = [&](const std::vector<double>& w, std::vector<double>& out) {
     chain.backward_sweep(w, back);
     chain.forward_sweep_of_difference(w, back, fwd);
