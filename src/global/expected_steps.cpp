@@ -51,10 +51,17 @@ class Chain {
         active.clear();
         for (auto e = g.edge_begin(x); e < g.edge_end(x); ++e)
           if (active.empty() || active.back() != g.edge(e).mover) active.push_back(g.edge(e).mover);
+        // eligible_movers' rule through its list-free form (rules/movers.hpp): no list is
+        // built for each of the 8.5 M states of a 9-robot no-repeat chain.
         for (int m = 0; m < slots_; ++m) {
+          int last_slot = -1;
+          if (slots_ > 1)
+            for (std::size_t k = 0; k < active.size(); ++k)
+              if (active[k] == m) last_slot = static_cast<int>(k);
           std::uint16_t mask = 0;
-          for (int r : eligible_movers(active, slots_ == 1 ? -1 : m, behaviour))
-            mask |= static_cast<std::uint16_t>(1u << r);
+          const std::size_t count = rules::eligible_mover_count(active.size(), last_slot, behaviour);
+          for (std::size_t k = 0; k < count; ++k)
+            mask |= static_cast<std::uint16_t>(1u << rules::eligible_mover_at(active, last_slot, behaviour, k));
           eligible_[x * slots_ + m] = mask;
         }
       }
