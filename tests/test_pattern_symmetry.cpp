@@ -82,3 +82,21 @@ TEST(PatternSymmetry, TriangleRelations) {
   EXPECT_FALSE(symmetry_relation(from_rows({"#########"}), triangle9).has_value());
   EXPECT_FALSE(symmetry_relation(from_rows({"..#..", ".###.", "####."}), triangle9).has_value());
 }
+
+// compose(outer, inner) is applying inner, then outer, on every cell of a grid patch; the
+// eight are closed under it, and same_map ignores the name.
+TEST(PatternSymmetry, ComposeIsApplyingOneAfterTheOther) {
+  const auto& all = grid_symmetries();
+  for (const auto& outer : all)
+    for (const auto& inner : all) {
+      const GridSymmetry c = compose(outer, inner);
+      EXPECT_NE(std::string(c.name), "") << outer.name << " after " << inner.name;
+      for (int x = -2; x <= 2; ++x)
+        for (int y = -2; y <= 2; ++y) EXPECT_EQ(c.apply({x, y}), outer.apply(inner.apply({x, y})));
+    }
+  GridSymmetry unnamed = all[5];
+  unnamed.name = "";
+  EXPECT_TRUE(same_map(unnamed, all[5]));
+  EXPECT_FALSE(same_map(all[4], all[5]));
+  EXPECT_TRUE(same_map(compose(all[1], all[3]), all[0]));  // a quarter turn each way
+}

@@ -17,6 +17,17 @@ const std::array<GridSymmetry, 8>& grid_symmetries() {
   return symmetries;
 }
 
+bool same_map(const GridSymmetry& s, const GridSymmetry& t) {
+  return s.a == t.a && s.b == t.b && s.c == t.c && s.d == t.d;
+}
+
+GridSymmetry compose(const GridSymmetry& o, const GridSymmetry& i) {
+  const GridSymmetry product{o.a * i.a + o.b * i.c, o.a * i.b + o.b * i.d, o.c * i.a + o.d * i.c, o.c * i.b + o.d * i.d, ""};
+  for (const auto& s : grid_symmetries())
+    if (same_map(s, product)) return s;
+  return product;  // unreachable: the eight form a group
+}
+
 Pattern transformed(const Pattern& pattern, const GridSymmetry& symmetry) {
   std::vector<Cell> cells;
   cells.reserve(pattern.size());

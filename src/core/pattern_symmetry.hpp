@@ -22,6 +22,11 @@ struct GridSymmetry {
 // mirror images (North-South axis, East-West axis, the two diagonals).
 const std::array<GridSymmetry, 8>& grid_symmetries();
 
+// Whether two symmetries are the same map (names aside).
+bool same_map(const GridSymmetry& s, const GridSymmetry& t);
+// `inner` first, then `outer`, named as in grid_symmetries().
+GridSymmetry compose(const GridSymmetry& outer, const GridSymmetry& inner);
+
 Pattern transformed(const Pattern& pattern, const GridSymmetry& symmetry);
 
 // How `arrangement` relates to `desired`: nullopt when it is no symmetric image of it;

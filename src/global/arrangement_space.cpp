@@ -156,14 +156,7 @@ std::optional<ArrangementKey> ArrangementSpace::node_key(const Cell* cells, int 
   if (!turns_ || count > kMaxCells) {
     const auto key = encode(cells, count);
     if (turns) *turns = 0;
-    if (key && which >= 0 && bit) {
-      int min_x = cells[0].x, min_y = cells[0].y;
-      for (int i = 1; i < count; ++i) {
-        min_x = std::min(min_x, cells[i].x);
-        min_y = std::min(min_y, cells[i].y);
-      }
-      *bit = (cells[which].y - min_y) * box_ + (cells[which].x - min_x);
-    }
+    if (key && which >= 0 && bit) *bit = bit_of(cells, count, which);
     return key;
   }
   Cell turned[kMaxCells];
@@ -175,16 +168,37 @@ std::optional<ArrangementKey> ArrangementSpace::node_key(const Cell* cells, int 
     if (best && *key >= *best) continue;
     best = key;
     if (turns) *turns = k;
-    if (which >= 0 && bit) {
-      int min_x = turned[0].x, min_y = turned[0].y;
-      for (int i = 1; i < count; ++i) {
-        min_x = std::min(min_x, turned[i].x);
-        min_y = std::min(min_y, turned[i].y);
-      }
-      *bit = (turned[which].y - min_y) * box_ + (turned[which].x - min_x);
-    }
+    if (which >= 0 && bit) *bit = bit_of(turned, count, which);
   }
   return best;
+}
+
+int ArrangementSpace::bit_of(const Cell* cells, int count, int which) const {
+  int min_x = cells[0].x, min_y = cells[0].y;
+  for (int i = 1; i < count; ++i) {
+    min_x = std::min(min_x, cells[i].x);
+    min_y = std::min(min_y, cells[i].y);
+  }
+  return (cells[which].y - min_y) * box_ + (cells[which].x - min_x);
+}
+
+std::optional<ArrangementKey> ArrangementSpace::numbered_node_key(const Cell* cells, int count,
+                                                                  std::uint8_t* numbers) const {
+  constexpr int kMaxCells = 128;
+  if (count > kMaxCells) return std::nullopt;
+  int turns = 0;
+  const auto key = node_key(cells, count, &turns);
+  if (!key) return key;
+  // The cells as the node's key packs them: turned by `turns` (0 with North), translated.
+  Cell turned[kMaxCells];
+  for (int i = 0; i < count; ++i) turned[i] = core::turn(cells[i], turns);
+  for (int i = 0; i < count; ++i) numbers[i] = static_cast<std::uint8_t>(robot_at_bit(*key, bit_of(turned, count, i)));
+  return key;
+}
+
+int ArrangementSpace::robot_at_bit(ArrangementKey key, int bit) {
+  const ArrangementKey below = key & ((ArrangementKey{1} << bit) - 1);
+  return std::popcount(static_cast<std::uint64_t>(below)) + std::popcount(static_cast<std::uint64_t>(below >> 64));
 }
 
 int ArrangementSpace::orbit_size(std::size_t node) const {

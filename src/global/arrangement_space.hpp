@@ -47,6 +47,11 @@ class ArrangementSpace {
   std::optional<ArrangementKey> node_key(const std::vector<core::Cell>& cells) const {
     return node_key(cells.data(), static_cast<int>(cells.size()));
   }
+  // node_key with every cell's robot number in the node's numbering: numbers[i] for cells[i]
+  // (robots are numbered in the key's bit order).
+  std::optional<ArrangementKey> numbered_node_key(const core::Cell* cells, int count, std::uint8_t* numbers) const;
+  // The number of the robot at bit `bit` of a node's key: the set bits below it.
+  static int robot_at_bit(ArrangementKey key, int bit);
   // How many arrangements up to translation a node stands for: 1 with North; without it
   // the number of distinct turns (1, 2 or 4).
   int orbit_size(std::size_t node) const;
@@ -71,6 +76,8 @@ class ArrangementSpace {
  private:
   ArrangementSpace(int robots, int box, std::vector<ArrangementKey> keys, bool up_to_turns);
   void build_index();
+  // The bit of cells[which] once the cells are translated so their smallest x and y are 0.
+  int bit_of(const core::Cell* cells, int count, int which) const;
 
   int robots_ = 0;
   int box_ = 0;

@@ -4,10 +4,8 @@
 #include <atomic>
 #include <bit>
 #include <cstring>
-#include <limits>
 #include <utility>
 
-#include "core/rotation.hpp"
 #include "support/parallel.hpp"
 
 namespace swarmform::global {
@@ -19,37 +17,16 @@ using support::for_each_chunk;
 namespace {
 
 constexpr std::size_t kNodeChunk = 4096;
-constexpr int kMaxRobots = 16;
 constexpr std::uint32_t kMissing = ArrangementSpace::kMissing;
 
-// The number of a robot whose cell is bit `bit` of `key`: robots are numbered in bit order.
-int robot_number(ArrangementKey key, int bit) {
-  const ArrangementKey below = bit == 0 ? ArrangementKey{0} : (ArrangementKey{1} << bit) - 1;
-  const ArrangementKey k = key & below;
-  return std::popcount(static_cast<std::uint64_t>(k)) + std::popcount(static_cast<std::uint64_t>(k >> 64));
-}
-
-// The image key of one node's cells and, in `robot`, each robot's number in it.
+// The image key of one node's cells and, in `robot`, each robot's number in it (0 when the
+// image is no arrangement of the space).
 ArrangementKey image_key(const ArrangementSpace& space, const GridSymmetry& symmetry, std::size_t node,
                          std::uint8_t* robot) {
-  const int n = space.robots();
   Cell cells[128];
   space.decode(space.key(node), cells);
-  for (int i = 0; i < n; ++i) cells[i] = symmetry.apply(cells[i]);
-  int turns = 0;
-  const auto key = space.node_key(cells, n, &turns);
-  if (!key) return 0;
-  // The cells as the image node's key packs them: turned by `turns`, then translated.
-  int min_x = std::numeric_limits<int>::max(), min_y = min_x;
-  for (int i = 0; i < n; ++i) {
-    cells[i] = core::turn(cells[i], turns);
-    min_x = std::min(min_x, cells[i].x);
-    min_y = std::min(min_y, cells[i].y);
-  }
-  for (int i = 0; i < n; ++i)
-    robot[i] = static_cast<std::uint8_t>(
-        robot_number(*key, (cells[i].y - min_y) * space.box_side() + (cells[i].x - min_x)));
-  return *key;
+  for (int i = 0; i < space.robots(); ++i) cells[i] = symmetry.apply(cells[i]);
+  return space.numbered_node_key(cells, space.robots(), robot).value_or(0);
 }
 
 }  // namespace
@@ -147,14 +124,9 @@ namespace {
 // The images of two symmetries composed: first `inner`, then `outer`.
 // Without `with_robots` the robots' numbers are left out (a one-slot chain needs them only
 // for the check, which composed symmetries skip).
-NodeImages compose(const NodeImages& outer, const NodeImages& inner, int robots, bool with_robots, int threads) {
+NodeImages compose_images(const NodeImages& outer, const NodeImages& inner, int robots, bool with_robots, int threads) {
   NodeImages out;
-  const auto& o = outer.symmetry;
-  const auto& i = inner.symmetry;
-  out.symmetry = {o.a * i.a + o.b * i.c, o.a * i.b + o.b * i.d, o.c * i.a + o.d * i.c, o.c * i.b + o.d * i.d, ""};
-  for (const auto& s : core::grid_symmetries())
-    if (s.a == out.symmetry.a && s.b == out.symmetry.b && s.c == out.symmetry.c && s.d == out.symmetry.d)
-      out.symmetry.name = s.name;
+  out.symmetry = core::compose(outer.symmetry, inner.symmetry);
   const std::size_t nodes = inner.node.size();
   out.node.resize(nodes);
   if (with_robots) out.robot.resize(nodes * robots);
@@ -170,8 +142,6 @@ NodeImages compose(const NodeImages& outer, const NodeImages& inner, int robots,
   return out;
 }
 
-bool same(const GridSymmetry& s, const GridSymmetry& t) { return s.a == t.a && s.b == t.b && s.c == t.c && s.d == t.d; }
-
 }  // namespace
 
 ChainSymmetry chain_symmetry(const PatternGraph& g, std::uint32_t pattern_node, const ChainView& chain, int threads) {
@@ -184,16 +154,16 @@ ChainSymmetry chain_symmetry(const PatternGraph& g, std::uint32_t pattern_node, 
   std::vector<NodeImages> group, generators;
   const auto& all = core::grid_symmetries();
   auto in_group = [&](const GridSymmetry& s) {
-    if (same(s, all[0])) return true;
+    if (core::same_map(s, all[0])) return true;
     for (const auto& e : group)
-      if (same(e.symmetry, s)) return true;
+      if (core::same_map(e.symmetry, s)) return true;
     return false;
   };
   // Up to turns the turns act on no class; every mirror image acts as the first one does.
   const std::size_t last = space.up_to_turns() ? 5 : all.size();
   for (std::size_t s = space.up_to_turns() ? 4 : 1; s < last; ++s) {
     if (in_group(all[s])) continue;
-    std::uint8_t robot[kMaxRobots];
+    std::uint8_t robot[kMaxChainRobots];
     const auto key = image_key(space, all[s], pattern_node, robot);
     if (!key || space.find(key) != pattern_node) continue;
     NodeImages images = node_images(space, all[s], threads);
@@ -203,14 +173,14 @@ ChainSymmetry chain_symmetry(const PatternGraph& g, std::uint32_t pattern_node, 
     // Close the group: every element times every generator.
     for (std::size_t k = 0; k < group.size(); ++k)
       for (std::size_t j = 0; j < generators.size(); ++j) {
-        NodeImages product = compose(generators[j], group[k], n, chain.slots > 1, threads);
+        NodeImages product = compose_images(generators[j], group[k], n, chain.slots > 1, threads);
         if (!in_group(product.symmetry)) group.push_back(std::move(product));
       }
   }
   if (group.empty()) return result;
   for (const auto& s : all)
     for (const auto& e : group)
-      if (same(e.symmetry, s)) result.names.push_back(s.name);
+      if (core::same_map(e.symmetry, s)) result.names.push_back(s.name);
   // The representative: the smallest image (the images under the group are the orbit).
   const std::size_t nodes = space.size();
   result.representative.resize(nodes);

@@ -14,6 +14,9 @@
 
 namespace swarmform::global {
 
+// A chain state keeps its eligible movers as a 16-bit mask: at most this many robots.
+inline constexpr int kMaxChainRobots = 16;
+
 // The image of every node of G_P under one symmetry of the grid.
 struct NodeImages {
   core::GridSymmetry symmetry;

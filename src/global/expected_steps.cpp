@@ -28,7 +28,6 @@ using rules::eligible_movers;
 namespace {
 
 constexpr std::size_t kNodeChunk = 4096;
-constexpr int kMaxRobots = 16;
 
 // The chain's transition structure on top of G_P: for chain state (x, m) the eligible movers
 // (a bit mask over robot numbers, from eligible_movers) and the successor states.
@@ -114,7 +113,7 @@ class Chain {
         eligible_count_[i * slots_ + m] = static_cast<std::uint8_t>(std::popcount(eligible_[x * slots_ + m]));
       }
       begin_[i] = edges_.size();
-      std::uint8_t count[kMaxRobots] = {};
+      std::uint8_t count[kMaxChainRobots] = {};
       for (auto e = g_.edge_begin(x); e < g_.edge_end(x); ++e) ++count[g_.edge(e).mover];
       // One pass over the node's edges: those to earlier positions go straight to edges_,
       // the others wait in upper_ and follow them (the order of two passes, one lookup of
@@ -177,9 +176,9 @@ class Chain {
   // order, divided by its action count; per slot the sum of its eligible movers' terms in
   // ascending mover order, divided by their number.
   void rows(std::size_t i, int part, const double* v, double* out) const {
-    double sum[kMaxRobots] = {};
-    double count[kMaxRobots];
-    std::fill(count, count + kMaxRobots, 1.0);
+    double sum[kMaxChainRobots] = {};
+    double count[kMaxChainRobots];
+    std::fill(count, count + kMaxChainRobots, 1.0);
     const std::uint64_t from = part == 1 ? middle_[i] : begin_[i];
     const std::uint64_t to = part == 0 ? middle_[i] : begin_[i + 1];
     if (weights_.empty()) {
@@ -187,7 +186,7 @@ class Chain {
         sum[edges_[e].mover] += v[edges_[e].successor];
         count[edges_[e].mover] = edges_[e].actions;
       }
-      for (int r = 0; r < kMaxRobots; ++r) sum[r] /= count[r];
+      for (int r = 0; r < kMaxChainRobots; ++r) sum[r] /= count[r];
     } else {
       // A policy: each edge weighs its action's probability (docs/optimise.md).
       for (auto e = from; e < to; ++e) sum[edges_[e].mover] += weights_[e] * v[edges_[e].successor];
@@ -204,7 +203,7 @@ class Chain {
     // summed in one pass over the movers, so their additions run side by side. A mover a slot
     // does not count adds +0.0, which leaves its sum as it is (it starts at +0.0, so it is
     // never -0.0): the same numbers as summing each slot's own movers.
-    double total[kMaxRobots] = {};
+    double total[kMaxChainRobots] = {};
     std::uint16_t any = 0;
     for (int m = 0; m < slots_; ++m) any |= mask[m];
     for (std::uint16_t k = any; k; k &= k - 1) {
@@ -231,8 +230,8 @@ class Chain {
   // part 1: w - U v).
   void apply(int part, const std::vector<double>& w, const std::vector<double>& v, std::vector<double>& out) const {
     for_each_chunk(order_.size(), kNodeChunk, threads_, [&](std::size_t, std::size_t begin, std::size_t end) {
-      double row[kMaxRobots];
-      double diag[kMaxRobots];
+      double row[kMaxChainRobots];
+      double diag[kMaxChainRobots];
       for (std::size_t i = begin; i < end; ++i) {
         const std::size_t base = i * slots_;
         rows(i, part, v.data(), row);
@@ -249,7 +248,7 @@ class Chain {
   // Solves (I - L) z = r: one Gauss-Seidel sweep from z = 0 in order, touching only the L
   // edges. Sequential, so it does not depend on the thread count.
   void forward_sweep(const std::vector<double>& r, std::vector<double>& z) const {
-    double row[kMaxRobots];
+    double row[kMaxChainRobots];
     for (std::size_t i = 0; i < order_.size(); ++i) {
       const std::size_t base = i * slots_;
       if (i + kPrefetchRows < order_.size()) prefetch_row(i + kPrefetchRows, 0, z.data());
@@ -262,7 +261,7 @@ class Chain {
   // Solves (I - U) z = r: one backward Gauss-Seidel sweep (last position first), touching
   // only the U edges.
   void backward_sweep(const std::vector<double>& r, std::vector<double>& z) const {
-    double row[kMaxRobots];
+    double row[kMaxChainRobots];
     for (std::size_t i = order_.size(); i-- > 0;) {
       const std::size_t base = i * slots_;
       if (i >= kPrefetchRows) prefetch_row(i - kPrefetchRows, 1, z.data());
@@ -276,8 +275,8 @@ class Chain {
   // With a diagonal block S (D = I - S): z = (D - L)^-1 (w - D t).
   void forward_sweep_of_difference(const std::vector<double>& w, const std::vector<double>& t,
                                    std::vector<double>& z) const {
-    double row[kMaxRobots];
-    double diag[kMaxRobots];
+    double row[kMaxChainRobots];
+    double diag[kMaxChainRobots];
     for (std::size_t i = 0; i < order_.size(); ++i) {
       const std::size_t base = i * slots_;
       if (i + kPrefetchRows < order_.size()) prefetch_row(i + kPrefetchRows, 0, z.data());
@@ -376,7 +375,7 @@ class Chain {
     if (diagonal_of_[i] == kNoPosition) return;
     const std::size_t cells = static_cast<std::size_t>(slots_) * slots_;
     const double* inv = diagonal_.data() + static_cast<std::size_t>(diagonal_of_[i]) * cells;
-    double in[kMaxRobots];
+    double in[kMaxChainRobots];
     std::copy(z, z + slots_, in);
     for (int m = 0; m < slots_; ++m) {
       double sum = 0;
@@ -476,7 +475,7 @@ double chain_residual(const PatternGraph& g, const Chain& chain, const std::vect
   for_each_chunk(nodes, kNodeChunk, threads, [&](std::size_t c, std::size_t begin, std::size_t end) {
     double squares = 0;
     for (std::size_t x = begin; x < end; ++x) {
-      double term[kMaxRobots] = {};
+      double term[kMaxChainRobots] = {};
       for (auto e = g.edge_begin(x); e < g.edge_end(x);) {
         const int r = g.edge(e).mover;
         double sum = 0;
@@ -634,7 +633,7 @@ double ExpectedSteps::from_start(const PatternGraph& g, std::uint32_t node) cons
   if (g.active_robots(node) == 0) return kInfinite;
   if (slots == 1) return h[node];
   // The first mover: eligible_movers with no last mover yet.
-  double mean[kMaxRobots];
+  double mean[kMaxChainRobots];
   std::vector<int> active;
   auto e = g.edge_begin(node);
   const auto end = g.edge_end(node);

@@ -29,11 +29,6 @@ constexpr bool kRecheckMoves = false;
 constexpr bool kRecheckMoves = true;
 #endif
 
-int popcount_below(ArrangementKey key, int bit) {
-  const ArrangementKey below = key & ((ArrangementKey{1} << bit) - 1);
-  return std::popcount(static_cast<std::uint64_t>(below)) + std::popcount(static_cast<std::uint64_t>(below >> 64));
-}
-
 // Builds the edges of a range of nodes; one per worker chunk.
 class EdgeBuilder {
  public:
@@ -148,7 +143,7 @@ class EdgeBuilder {
             }
           }
           keys_.push_back(*key);
-          out.edges.push_back({0, static_cast<std::uint8_t>(r), static_cast<std::uint8_t>(popcount_below(*key, bit)),
+          out.edges.push_back({0, static_cast<std::uint8_t>(r), static_cast<std::uint8_t>(ArrangementSpace::robot_at_bit(*key, bit)),
                                static_cast<std::uint8_t>(a)});
         }
       }
