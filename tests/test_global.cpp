@@ -1,4 +1,5 @@
 // swarmform global: G_P against slower, obviously correct constructions.
+#include <cmath>
 #include <map>
 #include <random>
 #include <set>
@@ -362,6 +363,55 @@ TEST(GlobalExpectedSteps, AgreesWithDenseSolve) {
         EXPECT_NEAR(steps.from_start(g, x), expect, 1e-8 * std::max(1.0, expect)) << preset << " node " << x;
       }
     }
+}
+
+// The preconditioner's relaxation factor (SOR sweeps) changes how the solve gets there, not
+// where: every factor gives the dense solve's answer, and a factor out of (0, 2) is refused.
+TEST(GlobalExpectedSteps, RelaxationChangesTheIterationsNotTheAnswer) {
+  const Pattern line3 = parse_rows({"###"});
+  for (const auto* pattern : {&triangle4(), &line3})
+    for (const std::string preset : {"baseline", "alt1"}) {
+      const auto rules = rules_for(*pattern, preset);
+      const auto space = ArrangementSpace::enumerate(rules.layout(), static_cast<int>(pattern->size()));
+      const PatternGraph g(space, rules, 1);
+      const auto reach = analyse_reachability(g, *space.find(*space.encode(pattern->cells())));
+      const auto dense = dense_expected_steps(rules, *pattern);
+      for (const double omega : {0.5, 1.0, 1.3, 1.9}) {
+        ExpectedStepsOptions options;
+        options.tolerance = 1e-12;
+        options.relaxation = omega;
+        const auto steps = solve_expected_steps(g, reach, rules.behaviour(), options);
+        ASSERT_TRUE(steps.converged) << preset << " omega " << omega;
+        EXPECT_EQ(steps.relaxation, omega);
+        for (std::uint32_t x = 0; x < space.size(); ++x) {
+          const double expect = dense.at(Pattern(space.cells(x)).cells());
+          EXPECT_NEAR(steps.from_start(g, x), expect, 1e-8 * std::max(1.0, expect)) << preset << " omega " << omega;
+        }
+      }
+    }
+  // On a larger chain the factor is seen in the iterations, and the answers agree.
+  const Pattern p = parse_rows({".#.", "###", "..#"});
+  const auto rules = rules_for(p, "alt1");
+  const auto space = ArrangementSpace::enumerate(rules.layout(), 5);
+  const PatternGraph g(space, rules, 1);
+  const auto reach = analyse_reachability(g, *space.find(*space.encode(p.cells())));
+  ExpectedStepsOptions gauss_seidel, over;
+  gauss_seidel.relaxation = 1.0;
+  over.relaxation = 1.9;
+  const auto a = solve_expected_steps(g, reach, rules.behaviour(), gauss_seidel);
+  const auto b = solve_expected_steps(g, reach, rules.behaviour(), over);
+  ASSERT_TRUE(a.converged && b.converged);
+  EXPECT_NE(a.iterations, b.iterations);
+  ASSERT_EQ(a.h.size(), b.h.size());
+  for (std::size_t s = 0; s < a.h.size(); ++s) {
+    if (!std::isfinite(a.h[s])) continue;
+    EXPECT_NEAR(a.h[s], b.h[s], 1e-6 * std::max(1.0, a.h[s])) << s;
+  }
+  for (const double bad : {0.0, 2.0, -1.0, std::nan("")}) {
+    ExpectedStepsOptions refused;
+    refused.relaxation = bad;
+    EXPECT_THROW(solve_expected_steps(g, reach, rules.behaviour(), refused), std::invalid_argument) << bad;
+  }
 }
 
 // Not converging is a limit of ours under the default bounds, a failed check under bounds the

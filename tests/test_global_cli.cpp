@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"
+#include "global/expected_steps.hpp"
 
 using swarmform::testing::run_cli;
 using swarmform::testing::temp_dir;
@@ -60,6 +61,28 @@ TEST(GlobalCli, SymmetryLumpingIsReportedAndCanBeTurnedOff) {
   for (const char* mean : {"uniform", "growth"})
     EXPECT_NEAR(ja[mean]["mean"].get<double>(), jb[mean]["mean"].get<double>(), 1e-7) << mean;
   EXPECT_NE(text.out.find("symmetry   the chain is unchanged mirrored East-West"), std::string::npos) << text.out;
+}
+
+// --relaxation reaches the solver (JSON and text say which), leaves the answer as it is, and
+// a factor outside (0, 2) is bad input.
+TEST(GlobalCli, RelaxationIsReportedAndChecked) {
+  const auto a = run_cli("global triangle4 --variant alt1 --format json -q");
+  const auto b = run_cli("global triangle4 --variant alt1 --format json -q --relaxation 1");
+  const auto text = run_cli("global triangle4 --variant alt1 -q --relaxation 1.5");
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  const auto ja = nlohmann::json::parse(a.out)["expected_steps"], jb = nlohmann::json::parse(b.out)["expected_steps"];
+  EXPECT_EQ(ja["relaxation"].get<double>(), swarmform::global::ExpectedStepsOptions::kDefaultRelaxation);
+  EXPECT_EQ(jb["relaxation"].get<double>(), 1.0);
+  for (const char* mean : {"uniform", "growth"})
+    EXPECT_NEAR(ja[mean]["mean"].get<double>(), jb[mean]["mean"].get<double>(), 1e-7) << mean;
+  EXPECT_NE(text.out.find("symmetric SOR (omega 1.5) split preconditioner"), std::string::npos) << text.out;
+  for (const char* bad : {"0", "2", "-0.5", "inf", "x"}) {
+    const auto r = run_cli(std::string("global triangle4 --relaxation ") + bad);
+    EXPECT_EQ(r.exit_code, 2) << bad;
+    EXPECT_NE(r.err.find("--relaxation"), std::string::npos) << r.err;
+  }
 }
 
 TEST(GlobalCli, HexagonUnderAlt3FailsReachabilityWithExit1) {

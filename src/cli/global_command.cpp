@@ -32,6 +32,7 @@ struct GlobalArgs {
   bool no_expected = false;
   bool no_symmetry = false;
   double tolerance = 1e-9;
+  double relaxation = global::ExpectedStepsOptions::kDefaultRelaxation;
   int max_iterations = 5000;
   std::size_t show = 5;
   std::string policy;
@@ -49,6 +50,7 @@ void run_global(const GlobalArgs& args, bool solver_bounds_from_user, CommandCon
   options.solver.tolerance = args.tolerance;
   options.solver.max_iterations = args.max_iterations;
   options.solver.use_symmetry = !args.no_symmetry;
+  options.solver.relaxation = args.relaxation;
   options.show = args.show;
   if (!args.policy.empty()) {
     options.policy = rules::read_policy_file(args.policy, rules);
@@ -112,6 +114,11 @@ void register_global_command(CLI::App& app, CommandContext& context) {
                 "Solve one unknown per chain state, not one per orbit of the pattern's symmetries (slower; for comparison)");
   cmd->add_option("--tolerance", args->tolerance, "Relative residual the solve must reach")
       ->check(finite_positive())
+      ->capture_default_str();
+  cmd->add_option("--relaxation", args->relaxation,
+                  "Relaxation factor of the preconditioner's sweeps, above 0 and below 2 (1: symmetric Gauss-Seidel; "
+                  "the answer is the same to the tolerance, only the iterations change)")
+      ->check(finite_between(0, 2))
       ->capture_default_str();
   cmd->add_option("--max-iterations", args->max_iterations, "Most solver iterations")
       ->check(whole_number(1, std::numeric_limits<int>::max()))

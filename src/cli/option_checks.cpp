@@ -68,4 +68,15 @@ CLI::Validator finite_positive() {
       "");
 }
 
+CLI::Validator finite_between(double low, double high) {
+  return CLI::Validator(
+      [low, high](std::string& value) -> std::string {
+        double x = 0;
+        if (auto error = parse_finite(value, x); !error.empty()) return error;
+        if (!(x > low && x < high)) return fmt::format("must be above {:g} and below {:g} (got {})", low, high, value);
+        return {};
+      },
+      "");
+}
+
 }  // namespace swarmform::cli

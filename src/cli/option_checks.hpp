@@ -16,5 +16,7 @@ CLI::Validator whole_number(std::uint64_t min, std::uint64_t max = std::numeric_
 CLI::Validator finite_at_least(double min);
 // A finite number above 0 (a tolerance, a duration that must pass).
 CLI::Validator finite_positive();
+// A finite number strictly between `low` and `high` (a relaxation factor).
+CLI::Validator finite_between(double low, double high);
 
 }  // namespace swarmform::cli

@@ -255,6 +255,7 @@ class Chain {
       rows(i, 0, z.data(), row);
       for (int m = 0; m < slots_; ++m) z[base + m] = unknown_[base + m] ? r[base + m] + row[m] : 0.0;
       if (!diagonal_of_.empty()) solve_diagonal(i, z.data() + base);
+      relax(z.data() + base);
     }
   }
 
@@ -268,6 +269,7 @@ class Chain {
       rows(i, 1, z.data(), row);
       for (int m = 0; m < slots_; ++m) z[base + m] = unknown_[base + m] ? r[base + m] + row[m] : 0.0;
       if (!diagonal_of_.empty()) solve_diagonal(i, z.data() + base);
+      relax(z.data() + base);
     }
   }
 
@@ -282,14 +284,24 @@ class Chain {
       if (i + kPrefetchRows < order_.size()) prefetch_row(i + kPrefetchRows, 0, z.data());
       rows(i, 0, z.data(), row);
       for (int m = 0; m < slots_; ++m)
-        z[base + m] = unknown_[base + m] ? w[base + m] - t[base + m] + row[m] : 0.0;
+        z[base + m] = unknown_[base + m] ? w[base + m] - difference_weight_ * t[base + m] + row[m] : 0.0;
       if (!diagonal_of_.empty() && diagonal_of_[i] != kNoPosition) {
         multiply_diagonal(i, t.data() + base, diag);
         for (int m = 0; m < slots_; ++m)
-          if (unknown_[base + m]) z[base + m] += diag[m];
+          if (unknown_[base + m]) z[base + m] += difference_weight_ * diag[m];
         solve_diagonal(i, z.data() + base);
       }
+      relax(z.data() + base);
     }
+  }
+
+  // The sweeps of symmetric SOR with relaxation factor omega (docs/global.md, "Solving
+  // (I - P) h = 1"): (D/omega - L) and (D/omega - U) in place of (D - L) and (D - U), so each
+  // row's new value is omega times the Gauss-Seidel one, and the Eisenstat product takes
+  // (2/omega - 1) D t. omega = 1 is symmetric Gauss-Seidel, bit for bit.
+  void set_relaxation(double omega) {
+    omega_ = omega;
+    difference_weight_ = 2.0 / omega - 1.0;
   }
 
   // The operator interface of solve_sgs_bicgstab.
@@ -370,6 +382,12 @@ class Chain {
     }
   }
 
+  // A row's new values times the relaxation factor (nothing when it is 1).
+  void relax(double* z) const {
+    if (omega_ == 1.0) return;
+    for (int m = 0; m < slots_; ++m) z[m] *= omega_;
+  }
+
   // z_i <- (I - S_i)^-1 z_i at a position with a diagonal block.
   void solve_diagonal(std::size_t i, double* z) const {
     if (diagonal_of_[i] == kNoPosition) return;
@@ -398,6 +416,8 @@ class Chain {
   const PatternGraph& g_;
   int slots_;
   int threads_;
+  double omega_ = 1.0;              // relaxation factor of the sweeps
+  double difference_weight_ = 1.0;  // 2 / omega - 1
   std::vector<std::uint16_t> eligible_;
   std::vector<std::uint32_t> order_, position_;
   std::vector<std::uint8_t> unknown_;
@@ -512,6 +532,8 @@ ExpectedSteps solve_expected_steps(const PatternGraph& g, const Reachability& re
   const int threads = std::max(1, options.threads);
   if (options.edge_probability && options.edge_probability->size() != g.edge_count())
     throw std::invalid_argument("solve_expected_steps: edge_probability does not match the graph");
+  if (!(options.relaxation > 0 && options.relaxation < 2))
+    throw std::invalid_argument("solve_expected_steps: the relaxation factor must be in (0, 2)");
   Chain chain(g, behaviour, threads, options.edge_probability.get());
   ExpectedSteps result;
   result.no_repeat = behaviour.no_repeat;
@@ -578,7 +600,7 @@ ExpectedSteps solve_expected_steps(const PatternGraph& g, const Reachability& re
         "expected-steps solver does not handle such self-loops (use --no-expected)");
 
   // The solver of docs/global.md (global/sgs_solver.hpp), on the chain's operator.
-  result.memory_bytes = 11 * size * sizeof(double) + chain.memory_bytes();
+  result.memory_bytes = 11 * size * sizeof(double) + chain.memory_bytes();  // b and the solver's 10 vectors
   result.solved_states = static_cast<std::uint64_t>(std::count(known.begin(), known.end(), std::uint8_t{1}));
   // With a symmetry the lumped system's residual is that of the chain's equations on the
   // representatives; the chain's residual weighs each by its orbit (at most the group's
@@ -591,9 +613,11 @@ ExpectedSteps solve_expected_steps(const PatternGraph& g, const Reachability& re
   stage(fmt::format("{} unknowns in Gauss-Seidel order{}; iterating to a relative residual below {:g}", size,
                     lumped ? fmt::format(" (one per orbit of a symmetry group of order {})", symmetry.order()) : "",
                     options.tolerance));
+  chain.set_relaxation(options.relaxation);
   SgsSolve solved = solve_sgs_bicgstab(chain, b, tolerance, options.max_iterations, threads, options.on_iteration);
   const std::vector<double>& x = solved.x;
   result.iterations = solved.iterations;
+  result.relaxation = options.relaxation;
   result.residual = solved.residual;
   result.converged = solved.converged;
 

@@ -4,7 +4,7 @@
 // random action of it. Without no-repeat the chain state is the arrangement; with no-repeat
 // it is (arrangement, the last mover's robot number), and eligible_movers decides who may
 // move. The hitting times solve (I - P) h = 1 on the states that form the pattern with
-// probability 1 (BiCGSTAB with a symmetric Gauss-Seidel split preconditioner, states in
+// probability 1 (BiCGSTAB with a symmetric SOR split preconditioner, states in
 // node order, one per orbit of the pattern's symmetries that map the chain onto itself);
 // every other state has infinite expected time.
 #include <cstdint>
@@ -24,6 +24,11 @@ namespace swarmform::global {
 struct ExpectedStepsOptions {
   double tolerance = 1e-9;  // relative residual ||1 - (I-P)h|| / ||1|| on the transient states
   int max_iterations = 5000;
+  // Relaxation factor omega of the preconditioner's sweeps, in (0, 2): 1 is symmetric
+  // Gauss-Seidel, above 1 symmetric over-relaxation (docs/global.md, "Solving (I - P) h = 1":
+  // the default was chosen by measured iterations and seconds on the bundled chains).
+  double relaxation = kDefaultRelaxation;
+  static constexpr double kDefaultRelaxation = 1.3;
   // One unknown per orbit of the pattern's symmetries that map the chain onto itself
   // (docs/global.md, "Lumping by the pattern's symmetry"); false: one per state.
   bool use_symmetry = true;
@@ -56,6 +61,7 @@ struct ExpectedSteps {
   std::vector<std::string> symmetries{"identity"};
   std::uint64_t solved_states = 0;
   int iterations = 0;
+  double relaxation = 1;  // the options' relaxation factor
   double residual = 0;  // relative, recomputed from scratch at the end
   bool converged = false;
   double seconds = 0;

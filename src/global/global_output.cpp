@@ -143,8 +143,9 @@ std::string global_report_text(const GlobalResult& r, const RuleSet& rules, cons
       out += fmt::format("symmetry   the chain is unchanged {}: {} unknowns, one per orbit (group of order {})\n", names,
                          s.solved_states, s.symmetries.size());
     }
-    out += fmt::format("solve      BiCGSTAB, symmetric Gauss-Seidel split preconditioner: {} iterations, relative residual {:.2e}{}, {:.2f} s, "
-                       "{}\n",
+    out += fmt::format("solve      BiCGSTAB, symmetric {} split preconditioner: {} iterations, relative residual {:.2e}{}, "
+                       "{:.2f} s, {}\n",
+                       s.relaxation == 1 ? std::string("Gauss-Seidel") : fmt::format("SOR (omega {:g})", s.relaxation),
                        s.iterations, s.residual, s.converged ? "" : " (NOT CONVERGED)", s.seconds,
                        mib(s.memory_bytes));
     if (r.start_node)
@@ -249,6 +250,7 @@ nlohmann::json global_report_json(const GlobalResult& r, const RuleSet& rules, c
                            {"symmetries", s.symmetries},
                            {"solved_states", s.solved_states},
                            {"iterations", s.iterations},
+                           {"relaxation", s.relaxation},
                            {"relative_residual", s.residual},
                            {"converged", s.converged},
                            {"seconds", s.seconds},

@@ -1,11 +1,12 @@
 #pragma once
 // The solver of the expected steps (docs/global.md, "Solving (I - P) h = 1"), for any
-// operator that provides its Gauss-Seidel sweeps: BiCGSTAB with a symmetric Gauss-Seidel
-// split preconditioner and Eisenstat's trick, restarted until the true relative residual
-// ||b - (I-P) x|| / ||b|| is below the tolerance. Used for the chain of global (b = 1) and,
+// operator that provides its Gauss-Seidel (or SOR) sweeps: BiCGSTAB with a symmetric
+// Gauss-Seidel (or SOR) split preconditioner and Eisenstat's trick, restarted until the true
+// relative residual ||b - (I-P) x|| / ||b|| is below the tolerance. Used for the chain of global (b = 1) and,
 // in docs/optimise.md, for a policy's chain and its transpose (the adjoint solve).
 //
-// The operator `Op` (P = L + U in its Gauss-Seidel order) provides:
+// The operator `Op` (P = L + U in its Gauss-Seidel order; with SOR, I stands for D / omega
+// below) provides:
 //   std::size_t size() const
 //   void backward_sweep(const vector& r, vector& z) const        // z = (I - U)^-1 r
 //   void forward_sweep(const vector& r, vector& z) const         // z = (I - L)^-1 r
@@ -66,11 +67,12 @@ SgsSolve solve_sgs_bicgstab(const Op& chain, const std::vector<double>& b, doubl
   std::vector<double> x = large_vector(size, 0.0), u = large_vector(size, 0.0), bhat = large_vector(size, 0.0),
                       r = large_vector(size, 0.0), rhat = large_vector(size, 0.0), p = large_vector(size, 0.0),
                       v = large_vector(size, 0.0), s_vec = large_vector(size, 0.0), t = large_vector(size, 0.0),
-                      back = large_vector(size, 0.0), fwd = large_vector(size, 0.0);
+                      back = large_vector(size, 0.0);
+  // out (never w) holds the forward sweep, then the sum.
   auto product = [&](const std::vector<double>& w, std::vector<double>& out) {
     chain.backward_sweep(w, back);
-    chain.forward_sweep_of_difference(w, back, fwd);
-    for (std::size_t i = 0; i < size; ++i) out[i] = back[i] + fwd[i];
+    chain.forward_sweep_of_difference(w, back, out);
+    for (std::size_t i = 0; i < size; ++i) out[i] += back[i];
   };
   auto true_residual = [&] {
     chain.backward_sweep(u, x);
