@@ -600,7 +600,7 @@ ExpectedSteps solve_expected_steps(const PatternGraph& g, const Reachability& re
         "expected-steps solver does not handle such self-loops (use --no-expected)");
 
   // The solver of docs/global.md (global/sgs_solver.hpp), on the chain's operator.
-  result.memory_bytes = 11 * size * sizeof(double) + chain.memory_bytes();  // b and the solver's 10 vectors
+  result.memory_bytes = 9 * size * sizeof(double) + chain.memory_bytes();  // b and the solver's 8 vectors
   result.solved_states = static_cast<std::uint64_t>(std::count(known.begin(), known.end(), std::uint8_t{1}));
   // With a symmetry the lumped system's residual is that of the chain's equations on the
   // representatives; the chain's residual weighs each by its orbit (at most the group's
@@ -621,16 +621,26 @@ ExpectedSteps solve_expected_steps(const PatternGraph& g, const Reachability& re
   result.residual = solved.residual;
   result.converged = solved.converged;
 
+  // Every chain state takes its solved value (node by node: one lookup of the representative's
+  // position per node, its slots next to each other).
   const int robots = g.space().robots();
-  auto solved_index = [&](std::size_t s) {
-    if (!lumped) return chain.compact_index(s);
-    const std::size_t node = s / slots;
-    const int last = slots == 1 ? 0 : symmetry.robot[node * robots + s % slots];
-    return chain.compact_index(static_cast<std::size_t>(symmetry.representative[node]) * slots + last);
-  };
   result.h = support::large_vector(states, 0.0);
-  for (std::size_t s = 0; s < states; ++s)
-    result.h[s] = infinite[s] ? ExpectedSteps::kInfinite : (unknown[s] ? x[solved_index(s)] : 0.0);
+  for_each_chunk(g.node_count(), kNodeChunk, threads, [&](std::size_t, std::size_t begin, std::size_t end) {
+    for (std::size_t node = begin; node < end; ++node) {
+      const std::size_t first = node * slots;
+      const std::size_t solved_node = lumped ? symmetry.representative[node] : node;
+      const std::size_t base = chain.compact_index(solved_node * slots);
+      for (int m = 0; m < slots; ++m) {
+        const std::size_t s = first + m;
+        if (infinite[s]) {
+          result.h[s] = ExpectedSteps::kInfinite;
+        } else if (unknown[s]) {
+          const int last = lumped && slots > 1 ? symmetry.robot[node * robots + m] : m;
+          result.h[s] = x[base + last];
+        }
+      }
+    }
+  });
   if (lumped) {
     result.residual = chain_residual(g, chain, unknown, result.h, options.edge_probability.get(), threads);
     result.converged = result.residual < options.tolerance;

@@ -2,8 +2,9 @@
 // The solver of the expected steps (docs/global.md, "Solving (I - P) h = 1"), for any
 // operator that provides its Gauss-Seidel (or SOR) sweeps: BiCGSTAB with a symmetric
 // Gauss-Seidel (or SOR) split preconditioner and Eisenstat's trick, restarted until the true
-// relative residual ||b - (I-P) x|| / ||b|| is below the tolerance. Used for the chain of global (b = 1) and,
-// in docs/optimise.md, for a policy's chain and its transpose (the adjoint solve).
+// relative residual ||b - (I-P) x|| / ||b|| is below the tolerance. Used for the chain of
+// global (b = 1) and, in docs/optimise.md, for a policy's chain and its transpose (the
+// adjoint solve).
 //
 // The operator `Op` (P = L + U in its Gauss-Seidel order; with SOR, I stands for D / omega
 // below) provides:
@@ -64,10 +65,12 @@ SgsSolve solve_sgs_bicgstab(const Op& chain, const std::vector<double>& b, doubl
   // one backward and one forward sweep: one pass over the edges per product. BiCGSTAB solves
   // that system for u; x = (I-U)^-1 u; the residual reported is that of (I - P) x = b.
   using support::large_vector;
-  std::vector<double> x = large_vector(size, 0.0), u = large_vector(size, 0.0), bhat = large_vector(size, 0.0),
-                      r = large_vector(size, 0.0), rhat = large_vector(size, 0.0), p = large_vector(size, 0.0),
-                      v = large_vector(size, 0.0), s_vec = large_vector(size, 0.0), t = large_vector(size, 0.0),
-                      back = large_vector(size, 0.0);
+  // Eight vectors: BiCGSTAB's s lives in r (r is not read again before it is replaced by
+  // s - omega t), and x = (I-U)^-1 u in `back` (the true residual, the last use of `back`
+  // before the solve returns, leaves it there).
+  std::vector<double> u = large_vector(size, 0.0), bhat = large_vector(size, 0.0), r = large_vector(size, 0.0),
+                      rhat = large_vector(size, 0.0), p = large_vector(size, 0.0), v = large_vector(size, 0.0),
+                      t = large_vector(size, 0.0), back = large_vector(size, 0.0);
   // out (never w) holds the forward sweep, then the sum.
   auto product = [&](const std::vector<double>& w, std::vector<double>& out) {
     chain.backward_sweep(w, back);
@@ -75,20 +78,20 @@ SgsSolve solve_sgs_bicgstab(const Op& chain, const std::vector<double>& b, doubl
     for (std::size_t i = 0; i < size; ++i) out[i] += back[i];
   };
   auto true_residual = [&] {
-    chain.backward_sweep(u, x);
-    chain.residual_product(x, t);
+    chain.backward_sweep(u, back);
+    chain.residual_product(back, t);
     double rr = 0;
     for (std::size_t i = 0; i < size; ++i) rr += (b[i] - t[i]) * (b[i] - t[i]);
     return std::sqrt(rr) / b_norm;
   };
   if (b_norm == 0) {
-    result.x = std::move(x);
+    result.x = std::move(back);
     result.converged = true;
     return result;
   }
   chain.forward_sweep(b, bhat);
   const double bhat_norm = std::sqrt(chunked_dot(bhat, bhat, threads));
-  u = bhat;  // x = one symmetric Gauss-Seidel sweep of b
+  u = bhat;  // x = one symmetric sweep of b
   double rel = true_residual();
   double inner_tolerance = tolerance * 0.5;
   int it = 0;
@@ -114,23 +117,23 @@ SgsSolve solve_sgs_bicgstab(const Op& chain, const std::vector<double>& b, doubl
       alpha = rho / rv;
       double ss = 0;
       for (std::size_t i = 0; i < size; ++i) {
-        s_vec[i] = r[i] - alpha * v[i];
+        r[i] -= alpha * v[i];  // s
         u[i] += alpha * p[i];
-        ss += s_vec[i] * s_vec[i];
+        ss += r[i] * r[i];
       }
       if (std::sqrt(ss) / bhat_norm < inner_tolerance) break;
-      product(s_vec, t);
+      product(r, t);
       double tt = 0, ts = 0;
       for (std::size_t i = 0; i < size; ++i) {
         tt += t[i] * t[i];
-        ts += t[i] * s_vec[i];
+        ts += t[i] * r[i];
       }
       if (tt == 0) break;
       omega = ts / tt;
       double rr = 0, rhat_r = 0;
       for (std::size_t i = 0; i < size; ++i) {
-        u[i] += omega * s_vec[i];
-        r[i] = s_vec[i] - omega * t[i];
+        u[i] += omega * r[i];
+        r[i] -= omega * t[i];
         rr += r[i] * r[i];
         rhat_r += rhat[i] * r[i];
       }
@@ -145,7 +148,7 @@ SgsSolve solve_sgs_bicgstab(const Op& chain, const std::vector<double>& b, doubl
     if (rel >= tolerance) inner_tolerance *= std::max(0.01, std::min(0.5, tolerance / rel));
     if (rel >= previous && it >= max_iterations) break;
   }
-  result.x = std::move(x);
+  result.x = std::move(back);
   result.iterations = it;
   result.residual = rel;
   result.converged = rel < tolerance;
