@@ -174,7 +174,8 @@ class Chain {
   // part = 0: L v, 1: U v, 2: P v, for the slots of position i (compact vectors).
   // The arithmetic is fixed (docs/global.md): per mover the sum of its edges' values in edge
   // order, divided by its action count; per slot the sum of its eligible movers' terms in
-  // ascending mover order, divided by their number.
+  // ascending mover order (with no-repeat: the sum over all the slots' movers, less the movers
+  // the slot does not count, in ascending order), divided by their number.
   void rows(std::size_t i, int part, const double* v, double* out) const {
     double sum[kMaxChainRobots] = {};
     double count[kMaxChainRobots];
@@ -199,19 +200,18 @@ class Chain {
       out[0] = mask[0] ? total / eligible_count_[base] : 0.0;
       return;
     }
-    // With no-repeat every slot (last mover) sums nearly the same movers: all slots are
-    // summed in one pass over the movers, so their additions run side by side. A mover a slot
-    // does not count adds +0.0, which leaves its sum as it is (it starts at +0.0, so it is
-    // never -0.0): the same numbers as summing each slot's own movers.
-    double total[kMaxChainRobots] = {};
+    // With no-repeat every slot (last mover) counts nearly the same movers, all of `any` but
+    // the last mover, or all: each slot's sum is the sum over `any` less the movers it does
+    // not count (usually none or one), not a sum of its own (9 movers x 9 slots).
     std::uint16_t any = 0;
     for (int m = 0; m < slots_; ++m) any |= mask[m];
-    for (std::uint16_t k = any; k; k &= k - 1) {
-      const int r = std::countr_zero(k);
-      const double term = sum[r];
-      for (int m = 0; m < slots_; ++m) total[m] += (mask[m] >> r & 1) ? term : 0.0;
+    double all = 0;
+    for (std::uint16_t k = any; k; k &= k - 1) all += sum[std::countr_zero(k)];
+    for (int m = 0; m < slots_; ++m) {
+      double total = all;
+      for (auto k = static_cast<std::uint16_t>(any & ~mask[m]); k; k &= k - 1) total -= sum[std::countr_zero(k)];
+      out[m] = mask[m] ? total / eligible_count_[base + m] : 0.0;
     }
-    for (int m = 0; m < slots_; ++m) out[m] = mask[m] ? total[m] / eligible_count_[base + m] : 0.0;
   }
 
   // Asks the memory for the values row `i`'s `part` will read, a few rows before it is
