@@ -1,4 +1,5 @@
 // swarmform global: G_P against slower, obviously correct constructions.
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <random>
@@ -363,6 +364,71 @@ TEST(GlobalExpectedSteps, AgreesWithDenseSolve) {
         EXPECT_NEAR(steps.from_start(g, x), expect, 1e-8 * std::max(1.0, expect)) << preset << " node " << x;
       }
     }
+}
+
+// The chain states with infinite expected time, against the chain built state by state from
+// G_P's edges and eligible_movers, and both searches done by plain passes to a fixed point:
+// a state reaches the pattern if some eligible mover has a move onto one that does; it is
+// infinite if it can reach one that does not. Cases with and without such states.
+TEST(GlobalExpectedSteps, InfiniteStatesEqualAPlainSearchOfTheChain) {
+  const Pattern hexagon = parse_rows({".#.", "#.#", "#.#", ".#."});
+  const Pattern diagonal3 = parse_rows({"..#", ".#.", "#.."});
+  for (const auto& [pattern, preset] : std::vector<std::pair<Pattern, std::string>>{{hexagon, "alt3"},
+                                                                                     {hexagon, "alt4"},
+                                                                                     {hexagon, "alt1"},
+                                                                                     {diagonal3, "alt3"},
+                                                                                     {diagonal3, "baseline"},
+                                                                                     {triangle4(), "alt4"}}) {
+    const auto rules = rules_for(pattern, preset);
+    const int n = static_cast<int>(pattern.size());
+    const auto space = ArrangementSpace::enumerate(rules.layout(), n);
+    const PatternGraph g(space, rules, 1);
+    const auto pattern_node = *space.find(*space.encode(pattern.cells()));
+    const auto reach = analyse_reachability(g, pattern_node);
+    const auto steps = solve_expected_steps(g, reach, rules.behaviour(), ExpectedStepsOptions{});
+    const int slots = rules.behaviour().no_repeat ? n : 1;
+    // Successor states of every chain state.
+    std::vector<std::vector<std::size_t>> next(g.node_count() * slots);
+    for (std::uint32_t x = 0; x < g.node_count(); ++x) {
+      std::vector<int> active;
+      for (auto e = g.edge_begin(x); e < g.edge_end(x); ++e)
+        if (std::find(active.begin(), active.end(), g.edge(e).mover) == active.end()) active.push_back(g.edge(e).mover);
+      for (int m = 0; m < slots; ++m) {
+        const auto movers = eligible_movers(active, slots == 1 ? -1 : m, rules.behaviour());
+        for (auto e = g.edge_begin(x); e < g.edge_end(x); ++e) {
+          const GraphEdge& ge = g.edge(e);
+          if (std::find(movers.begin(), movers.end(), ge.mover) == movers.end()) continue;
+          next[static_cast<std::size_t>(x) * slots + m].push_back(static_cast<std::size_t>(ge.target) * slots +
+                                                                    (slots == 1 ? 0 : ge.moved_to));
+        }
+      }
+    }
+    auto closure = [&](std::vector<bool> marked) {
+      for (bool changed = true; changed;) {
+        changed = false;
+        for (std::size_t s = 0; s < marked.size(); ++s)
+          for (const std::size_t t : next[s])
+            if (!marked[s] && marked[t]) marked[s] = true, changed = true;
+      }
+      return marked;
+    };
+    std::vector<bool> at_pattern(next.size(), false);
+    for (int m = 0; m < slots; ++m) at_pattern[static_cast<std::size_t>(pattern_node) * slots + m] = true;
+    const auto reaching = closure(at_pattern);
+    std::vector<bool> cut_off(next.size());
+    std::uint64_t unreaching = 0, infinite_count = 0;
+    for (std::size_t s = 0; s < next.size(); ++s) unreaching += cut_off[s] = !reaching[s];
+    const auto infinite = closure(cut_off);
+    for (std::size_t s = 0; s < next.size(); ++s) {
+      infinite_count += infinite[s];
+      EXPECT_EQ(std::isinf(steps.h[s]), infinite[s]) << preset << " state " << s;
+    }
+    EXPECT_EQ(steps.unreaching_states, unreaching) << preset;
+    EXPECT_EQ(steps.infinite_states, infinite_count) << preset;
+    if (n == 6 && preset == "alt3") {  // hexagon: states that may form it or not
+      EXPECT_GT(infinite_count, unreaching);
+    }
+  }
 }
 
 // The preconditioner's relaxation factor (SOR sweeps) changes how the solve gets there, not

@@ -439,45 +439,49 @@ class Chain {
   std::vector<double> multiplier_;          // S per block
 };
 
-// Per node and robot: the slots (last movers) of the node's chain states in which that robot
-// is an eligible mover (bit m for slot m), for the reverse searches.
-std::vector<std::uint16_t> slots_by_mover(const PatternGraph& g, const Chain& chain) {
-  const int slots = chain.slots(), robots = g.space().robots();
-  std::vector<std::uint16_t> out(g.node_count() * robots, 0);
-  for (std::size_t x = 0; x < g.node_count(); ++x)
-    for (int m = 0; m < slots; ++m)
-      for (std::uint16_t k = chain.eligible(x * slots + m); k; k &= k - 1)
-        out[x * robots + std::countr_zero(k)] |= static_cast<std::uint16_t>(1u << m);
-  return out;
-}
-
-// Chain states that can reach `targets` (reverse search over the chain's transitions). The
-// search goes by node: a node waits in the queue with the set of its slots marked since it
-// was last visited, so its incoming edges are read once for all of them, and each incoming
-// edge marks all the source's slots in which its mover is eligible at once (a bit mask).
-std::vector<std::uint8_t> can_reach(const PatternGraph& g, const Chain& chain, const std::vector<std::uint16_t>& by_mover,
+// Chain states that can reach a `marked` state: the least fixed point of "marked, or some
+// eligible mover has a move onto a state that can", found by sweeps over the nodes in `order`
+// until a sweep marks nothing new. A sweep reads each open node's out-edges once, in a run,
+// and the marks of their targets (a 16-bit mask per node, small enough to stay in cache): in
+// order of G_P distance to the pattern nearly every state is marked in the first sweep, so
+// this beats a reverse search, which jumps to a scattered incoming edge, its source's
+// eligible movers and its marks for every edge.
+std::vector<std::uint8_t> can_reach(const PatternGraph& g, const Chain& chain, const std::vector<std::uint32_t>& order,
                                     std::vector<std::uint8_t> marked) {
-  const auto& in = g.incoming();
-  const int slots = chain.slots(), robots = g.space().robots();
-  std::vector<std::uint16_t> done(g.node_count(), 0), pending(g.node_count(), 0);
-  std::vector<std::uint32_t> queue;
-  auto mark = [&](std::size_t node, std::uint16_t fresh) {
-    done[node] = static_cast<std::uint16_t>(done[node] | fresh);
-    if (!pending[node]) queue.push_back(static_cast<std::uint32_t>(node));
-    pending[node] = static_cast<std::uint16_t>(pending[node] | fresh);
-  };
-  for (std::size_t s = 0; s < marked.size(); ++s)
-    if (marked[s]) mark(s / slots, static_cast<std::uint16_t>(1u << (s % slots)));
-  for (std::size_t head = 0; head < queue.size(); ++head) {
-    const std::size_t y = queue[head];
-    const std::uint16_t slots_of_y = pending[y];
-    pending[y] = 0;
-    for (auto k = in.offsets[y]; k < in.offsets[y + 1]; ++k) {
-      const GraphEdge& e = g.edge(in.edge[k]);
-      if (slots > 1 && !(slots_of_y >> e.moved_to & 1)) continue;
-      const std::size_t source = in.source[k];
-      const std::uint16_t fresh = static_cast<std::uint16_t>(by_mover[source * robots + e.mover] & ~done[source]);
-      if (fresh) mark(source, fresh);
+  const int slots = chain.slots();
+  const std::size_t n = g.node_count();
+  std::vector<std::uint16_t> done(n, 0), open(n, 0);
+  bool any = false;
+  for (std::size_t s = 0; s < marked.size(); ++s) {
+    if (marked[s]) done[s / slots] = static_cast<std::uint16_t>(done[s / slots] | 1u << (s % slots)), any = true;
+  }
+  if (!any) return marked;
+  // The slots that a move can mark: those with an eligible mover.
+  for (std::size_t x = 0; x < n; ++x) {
+    std::uint16_t mask = 0;
+    for (int m = 0; m < slots; ++m)
+      if (chain.eligible(x * slots + m)) mask = static_cast<std::uint16_t>(mask | 1u << m);
+    open[x] = static_cast<std::uint16_t>(mask & ~done[x]);
+  }
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (const std::uint32_t x : order) {
+      if (!open[x]) continue;
+      std::uint16_t movers = 0;  // robots with a move onto a marked state
+      for (auto e = g.edge_begin(x); e < g.edge_end(x); ++e) {
+        const GraphEdge& ge = g.edge(e);
+        if (done[ge.target] >> (slots == 1 ? 0 : ge.moved_to) & 1) movers = static_cast<std::uint16_t>(movers | 1u << ge.mover);
+      }
+      if (!movers) continue;
+      std::uint16_t fresh = 0;
+      for (std::uint16_t k = open[x]; k; k &= k - 1) {
+        const int m = std::countr_zero(k);
+        if (chain.eligible(x * slots + m) & movers) fresh = static_cast<std::uint16_t>(fresh | 1u << m);
+      }
+      if (!fresh) continue;
+      done[x] = static_cast<std::uint16_t>(done[x] | fresh);
+      open[x] = static_cast<std::uint16_t>(open[x] & ~fresh);
+      changed = true;
     }
   }
   for (std::size_t s = 0; s < marked.size(); ++s) marked[s] = done[s / slots] >> (s % slots) & 1;
@@ -552,14 +556,25 @@ ExpectedSteps solve_expected_steps(const PatternGraph& g, const Reachability& re
   // Finite expected time <=> no reachable chain state is cut off from the pattern.
   std::vector<std::uint8_t> target(states, 0);
   for (int m = 0; m < slots; ++m) target[static_cast<std::size_t>(reach.pattern_node) * slots + m] = 1;
-  const auto by_mover = slots_by_mover(g, chain);
-  const auto reaching = can_reach(g, chain, by_mover, target);
+  // The sweeps' order: nearest to the pattern in G_P first (a counting sort by distance).
+  std::vector<std::uint32_t> by_distance(g.node_count());
+  {
+    std::vector<std::uint32_t> start(static_cast<std::size_t>(reach.max_distance) + 3, 0);
+    auto bucket = [&](std::size_t x) {
+      const std::uint32_t d = reach.distance[x];
+      return d == Reachability::kUnreachable ? static_cast<std::size_t>(reach.max_distance) + 1 : d;
+    };
+    for (std::size_t x = 0; x < g.node_count(); ++x) ++start[bucket(x) + 1];
+    for (std::size_t d = 1; d < start.size(); ++d) start[d] += start[d - 1];
+    for (std::size_t x = 0; x < g.node_count(); ++x) by_distance[start[bucket(x)]++] = static_cast<std::uint32_t>(x);
+  }
+  const auto reaching = can_reach(g, chain, by_distance, target);
   std::vector<std::uint8_t> cut_off(states, 0);
   for (std::size_t s = 0; s < states; ++s) {
     cut_off[s] = !reaching[s];
     result.unreaching_states += cut_off[s];
   }
-  const auto infinite = can_reach(g, chain, by_mover, std::move(cut_off));
+  const auto infinite = can_reach(g, chain, by_distance, std::move(cut_off));
   std::vector<std::uint8_t> unknown(states, 0);
   for (std::size_t s = 0; s < states; ++s) {
     result.infinite_states += infinite[s];
