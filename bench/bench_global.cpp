@@ -3,7 +3,10 @@
 // < 4 GiB each (alt1 < 10 s, the next goal); the whole analysis of 10 robots (block2x5
 // baseline: enumerate, build, reachability, expected steps) < 60 s and < 8 GiB on one
 // thread. Peak memory: run under /usr/bin/time -v.
+#include <algorithm>
 #include <memory>
+#include <random>
+#include <vector>
 
 #include <benchmark/benchmark.h>
 
@@ -97,8 +100,38 @@ void BM_WholeAnalysis(benchmark::State& state, const std::string& name, const st
   }
 }
 
+// The node index (docs/global.md, "Memory"): a key's node through the open-addressing hash
+// table (ArrangementSpace::find_many, batched with prefetch) against a binary search of the
+// sorted keys (no memory beyond the keys), for every node's key in a shuffled order (the
+// lookups of G_P's build, which look up scattered targets). Items: lookups.
+void BM_NodeIndex(benchmark::State& state, bool hashed) {
+  const auto space = ArrangementSpace::enumerate(Layout::moore(), 9);
+  std::vector<ArrangementKey> keys = space.keys();
+  std::mt19937_64 shuffle(7);
+  std::shuffle(keys.begin(), keys.end(), shuffle);
+  std::vector<std::uint32_t> nodes(keys.size());
+  const auto& sorted = space.keys();
+  for (auto _ : state) {
+    if (hashed) {
+      space.find_many(keys.data(), keys.size(), nodes.data());
+    } else {
+      for (std::size_t i = 0; i < keys.size(); ++i)
+        nodes[i] = static_cast<std::uint32_t>(std::lower_bound(sorted.begin(), sorted.end(), keys[i]) - sorted.begin());
+    }
+    benchmark::DoNotOptimize(nodes.data());
+    benchmark::ClobberMemory();
+  }
+  // Both find every key (a check, not timed).
+  for (std::size_t i = 0; i < keys.size(); ++i)
+    if (sorted[nodes[i]] != keys[i]) state.SkipWithError("a key was not found");
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * keys.size()));
+  state.counters["index_MiB"] = hashed ? static_cast<double>(space.memory_bytes() - keys.size() * sizeof(ArrangementKey)) / 1048576.0 : 0.0;
+}
+
 }  // namespace
 
+BENCHMARK_CAPTURE(BM_NodeIndex, hash_table, true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_NodeIndex, binary_search, false)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_WholeAnalysis, block2x5_baseline, std::string("block2x5"), std::string("baseline"))
     ->Arg(1)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_BuildAndReachability, triangle9_baseline, std::string("triangle9"), std::string("baseline"))

@@ -64,7 +64,7 @@ TEST(GlobalCli, SymmetryLumpingIsReportedAndCanBeTurnedOff) {
 }
 
 // --relaxation reaches the solver (JSON and text say which), leaves the answer as it is, and
-// a factor outside (0, 2) is bad input.
+// a factor outside (0, 2) is bad input. (And the memory per arrangement is reported.)
 TEST(GlobalCli, RelaxationIsReportedAndChecked) {
   const auto a = run_cli("global triangle4 --variant alt1 --format json -q");
   const auto b = run_cli("global triangle4 --variant alt1 --format json -q --relaxation 1");
@@ -72,7 +72,14 @@ TEST(GlobalCli, RelaxationIsReportedAndChecked) {
   ASSERT_EQ(a.exit_code, 0) << a.err;
   ASSERT_EQ(b.exit_code, 0) << b.err;
   ASSERT_EQ(text.exit_code, 0) << text.err;
-  const auto ja = nlohmann::json::parse(a.out)["expected_steps"], jb = nlohmann::json::parse(b.out)["expected_steps"];
+  const auto whole = nlohmann::json::parse(a.out);
+  // The memory per arrangement (node) is the index's and the graph's bytes over the nodes.
+  const auto& memory = whole["memory_bytes"];
+  EXPECT_GT(memory["per_arrangement"].get<double>(), 0);
+  EXPECT_DOUBLE_EQ(memory["per_arrangement"].get<double>(),
+                   (memory["index"].get<double>() + memory["graph"].get<double>()) / whole["nodes"].get<double>());
+  EXPECT_NE(text.out.find("bytes per arrangement"), std::string::npos) << text.out;
+  const auto ja = whole["expected_steps"], jb = nlohmann::json::parse(b.out)["expected_steps"];
   EXPECT_EQ(ja["relaxation"].get<double>(), swarmform::global::ExpectedStepsOptions::kDefaultRelaxation);
   EXPECT_EQ(jb["relaxation"].get<double>(), 1.0);
   for (const char* mean : {"uniform", "growth"})

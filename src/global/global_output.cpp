@@ -1,5 +1,6 @@
 #include "global/global_output.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -67,8 +68,10 @@ std::string global_report_text(const GlobalResult& r, const RuleSet& rules, cons
     out += fmt::format("G_P        {} nodes (connected arrangements up to translation), {} edges\n", g.node_count(),
                        g.edge_count());
   }
-  out += fmt::format("memory     node keys + hash index {}, edges (out + in) {}\n", mib(space.memory_bytes()),
-                     mib(g.memory_bytes()));
+  out += fmt::format("memory     node keys + hash index {}, edges (out + in) {}: {:.0f} bytes per arrangement\n",
+                     mib(space.memory_bytes()), mib(g.memory_bytes()),
+                     static_cast<double>(space.memory_bytes() + g.memory_bytes()) /
+                         static_cast<double>(std::max<std::size_t>(1, space.size())));
   out += fmt::format("time       enumerate {:.2f} s, build G_P {:.2f} s, reachability {:.2f} s{}\n", r.timings.enumerate,
                      r.timings.build, r.timings.reachability,
                      r.steps ? fmt::format(", growth-process start distribution {:.2f} s", r.timings.growth) : "");
@@ -188,7 +191,10 @@ nlohmann::json global_report_json(const GlobalResult& r, const RuleSet& rules, c
     j["arrangements_up_to_translation"] = fixed;
   }
   j["edges"] = g.edge_count();
-  j["memory_bytes"] = {{"index", space.memory_bytes()}, {"graph", g.memory_bytes()}};
+  j["memory_bytes"] = {{"index", space.memory_bytes()},
+                       {"graph", g.memory_bytes()},
+                       {"per_arrangement", static_cast<double>(space.memory_bytes() + g.memory_bytes()) /
+                                               static_cast<double>(std::max<std::size_t>(1, space.size()))}};
   j["seconds"] = {{"enumerate", r.timings.enumerate}, {"build", r.timings.build},
                   {"reachability", r.timings.reachability}};
   if (r.steps) j["seconds"]["growth"] = r.timings.growth;
