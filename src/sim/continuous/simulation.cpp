@@ -1,10 +1,12 @@
 #include "sim/continuous/simulation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numeric>
 
 #include "core/rotation.hpp"
+#include "support/huge_pages.hpp"
 #include "sim/continuous/formed_check.hpp"
 #include "sim/continuous/pattern_controller.hpp"
 
@@ -75,8 +77,12 @@ Simulation::Simulation(const SimConfig& config, std::shared_ptr<const RuleSet> r
   if (noise_.any())
     for (std::size_t i = 0; i < n; ++i) noise_rng_.emplace_back(noise_seed(seed, i));
   stats_.min_distance = std::numeric_limits<double>::infinity();
-  if (config_.forensics_window > 0)
-    history_.resize(static_cast<std::size_t>(std::ceil(config_.forensics_window / config_.dt - 1e-9)) + 1);
+  if (config_.forensics_window > 0) {
+    const std::size_t slots = static_cast<std::size_t>(std::ceil(config_.forensics_window / config_.dt - 1e-9)) + 1;
+    history_time_.assign(slots, 0.0);
+    history_positions_ = support::large_vector<Vec2>(slots * n);
+    history_acting_ = support::large_vector<unsigned char>(slots * n);
+  }
   // Sensing queries and the world steps' pair pass use neighbour lists; ticks come at most
   // dt after a world step. 0.3 m of skin lasts at least 5 steps at v_max = 1 m/s, dt = 0.02 s.
   world_.track_pairs(config_.rho_sensor, 0.3, config_.dt * (1 + 1e-9));
@@ -173,10 +179,10 @@ void Simulation::world_step(double t) {
   stats_.min_distance = std::min(stats_.min_distance, nearest);
   if (nearest < config_.collision_radius) end(SimOutcome::collision, t);
   if (!decided && components_.count > 1 && stats_.outcome == SimOutcome::running) {
-    if (!history_.empty()) stats_.separation = separation_record(t);
+    if (!history_time_.empty()) stats_.separation = separation_record(t);
     end(SimOutcome::separated, t);
   }
-  if (!history_.empty() && !decided) record_step(t);
+  if (!history_time_.empty() && !decided) record_step(t);
   if (stats_.outcome == SimOutcome::running) {
     // Two criteria (docs/sim.md, "Formed means formed"): the sensed states (every robot in a
     // desired state, none acting) and, on top, the positions (the pattern within
@@ -209,12 +215,14 @@ void Simulation::world_step(double t) {
 }
 
 void Simulation::record_step(double t) {
-  Snapshot& s = history_[history_next_];
-  s.time = t;
-  s.positions = world_.indexed_positions();
-  s.acting = world_.acting_flags();
-  history_next_ = (history_next_ + 1) % history_.size();
-  history_size_ = std::min(history_size_ + 1, history_.size());
+  const std::size_t n = world_.size();
+  history_time_[history_next_] = t;
+  std::copy(world_.indexed_positions().begin(), world_.indexed_positions().end(),
+            history_positions_.begin() + static_cast<std::ptrdiff_t>(history_next_ * n));
+  std::copy(world_.acting_flags().begin(), world_.acting_flags().end(),
+            history_acting_.begin() + static_cast<std::ptrdiff_t>(history_next_ * n));
+  history_next_ = (history_next_ + 1) % history_time_.size();
+  history_size_ = std::min(history_size_ + 1, history_time_.size());
 }
 
 SeparationRecord Simulation::separation_record(double t) {
@@ -222,14 +230,15 @@ SeparationRecord Simulation::separation_record(double t) {
   r.time = t;
   const std::vector<Vec2>& p = world_.indexed_positions();
   // The previous step's positions (the break happened since).
-  const Snapshot* before = history_size_ > 0 ? &history_[(history_next_ + history_.size() - 1) % history_.size()] : nullptr;
+  const std::size_t n = world_.size();
+  const Vec2* before = history_size_ > 0 ? history_positions_.data() + history_slot_back(1) * n : nullptr;
   const double range2 = config_.rho_sensor * config_.rho_sensor;
   double best = std::numeric_limits<double>::infinity();
   bool found = false;
   for (const auto& [i, j] : world_.listed_pairs()) {
     if (components_.find(i) == components_.find(j)) continue;
     const double now2 = norm2(p[j] - p[i]);
-    if (before && norm2(before->positions[j] - before->positions[i]) > range2) continue;
+    if (before && norm2(before[j] - before[i]) > range2) continue;
     if (now2 < best) {
       best = now2;
       r.robot_a = i;
@@ -247,11 +256,13 @@ SeparationRecord Simulation::separation_record(double t) {
         }
   }
   std::vector<unsigned char> acted(world_.size(), 0);
-  for (std::size_t k = 0; k < history_size_; ++k) {
-    const Snapshot& s = history_[(history_next_ + history_.size() - history_size_ + k) % history_.size()];
-    r.history_time.push_back(s.time);
-    r.history_length.push_back(norm(s.positions[r.robot_b] - s.positions[r.robot_a]));
-    for (std::size_t i = 0; i < s.acting.size(); ++i) acted[i] |= s.acting[i];
+  for (std::size_t k = history_size_; k > 0; --k) {  // oldest first
+    const std::size_t slot = history_slot_back(k);
+    const Vec2* positions = history_positions_.data() + slot * n;
+    const unsigned char* acting = history_acting_.data() + slot * n;
+    r.history_time.push_back(history_time_[slot]);
+    r.history_length.push_back(norm(positions[r.robot_b] - positions[r.robot_a]));
+    for (std::size_t i = 0; i < n; ++i) acted[i] |= acting[i];
   }
   r.history_time.push_back(t);
   r.history_length.push_back(norm(p[r.robot_b] - p[r.robot_a]));

@@ -200,14 +200,17 @@ class Simulation {
   std::uint64_t within_version_ = 0;    // the world's pairs_version() that within_ refers to
   std::function<void(const SimFrame&)> frame_sink_;
   // The last world steps (positions and acting flags), for the separation forensics: a ring
-  // of forensics_window / dt + 1 snapshots, storage reused.
-  struct Snapshot {
-    double time = 0;
-    std::vector<Vec2> positions;
-    std::vector<unsigned char> acting;
-  };
-  std::vector<Snapshot> history_;
+  // of forensics_window / dt + 1 snapshots, slot k of the flat arrays at k * robots. One
+  // allocation on huge pages where the system allows, not one per snapshot: for 1,000 robots
+  // the snapshots' first-touch page faults were 20 % of a 5 s span (docs/sim.md, "Speed").
+  std::vector<double> history_time_;
+  std::vector<Vec2> history_positions_;
+  std::vector<unsigned char> history_acting_;
   std::size_t history_next_ = 0, history_size_ = 0;
+  // The ring slot k snapshots back (k = 1: the last one recorded).
+  std::size_t history_slot_back(std::size_t k) const {
+    return (history_next_ + history_time_.size() - k) % history_time_.size();
+  }
 };
 
 }  // namespace swarmform::sim::continuous
