@@ -6,9 +6,9 @@
 #include <numeric>
 
 #include "core/rotation.hpp"
-#include "support/huge_pages.hpp"
 #include "sim/continuous/formed_check.hpp"
 #include "sim/continuous/pattern_controller.hpp"
+#include "support/huge_pages.hpp"
 
 namespace swarmform::sim::continuous {
 
