@@ -142,13 +142,15 @@ class Simulation {
       heap_[k] = t;
     }
     const Tick& top() const { return heap_[0]; }
+    // The smaller child is picked without a branch (which of two children is smaller is a
+    // coin toss the processor cannot predict); the same heap as with one.
     void replace_top(Tick t) {
       const std::size_t n = heap_.size();
       std::size_t k = 0;
       while (true) {
         std::size_t c = 2 * k + 1;
         if (c >= n) break;
-        if (c + 1 < n && heap_[c] > heap_[c + 1]) ++c;
+        if (c + 1 < n) c += static_cast<std::size_t>(heap_[c] > heap_[c + 1]);
         if (!(t > heap_[c])) break;
         heap_[k] = heap_[c];
         k = c;
