@@ -125,7 +125,8 @@ void BM_NodeIndex(benchmark::State& state, bool hashed) {
   for (std::size_t i = 0; i < keys.size(); ++i)
     if (sorted[nodes[i]] != keys[i]) state.SkipWithError("a key was not found");
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * keys.size()));
-  state.counters["index_MiB"] = hashed ? static_cast<double>(space.memory_bytes() - keys.size() * sizeof(ArrangementKey)) / 1048576.0 : 0.0;
+  const std::size_t table_bytes = space.memory_bytes() - keys.size() * sizeof(ArrangementKey);
+  state.counters["index_MiB"] = hashed ? static_cast<double>(table_bytes) / 1048576.0 : 0.0;
 }
 
 }  // namespace

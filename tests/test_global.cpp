@@ -34,6 +34,16 @@ RuleSet rules_for(const Pattern& p, const std::string& preset, const Layout& lay
   return RuleSet(layout, ActionSpace::for_layout(layout), p.desired_states(layout), Behaviour::from_preset(preset));
 }
 
+// The 5-robot alt1 chain of the solver tests: its arrangements, G_P and reachability (the
+// graph refers to the space: construct in place, never copy).
+struct SolverCase {
+  Pattern pattern = parse_rows({".#.", "###", "..#"});
+  RuleSet rules = rules_for(pattern, "alt1");
+  ArrangementSpace space = ArrangementSpace::enumerate(rules.layout(), 5);
+  PatternGraph g{space, rules, 1};
+  Reachability reach = analyse_reachability(g, *space.find(*space.encode(pattern.cells())));
+};
+
 // Brute force: grow every arrangement of n-1 robots by every free linked cell, normalise
 // with Pattern, deduplicate with a std::set.
 std::set<std::vector<Cell>> brute_force_arrangements(const Layout& layout, int n) {
@@ -456,11 +466,8 @@ TEST(GlobalExpectedSteps, RelaxationChangesTheIterationsNotTheAnswer) {
       }
     }
   // On a larger chain the factor is seen in the iterations, and the answers agree.
-  const Pattern p = parse_rows({".#.", "###", "..#"});
-  const auto rules = rules_for(p, "alt1");
-  const auto space = ArrangementSpace::enumerate(rules.layout(), 5);
-  const PatternGraph g(space, rules, 1);
-  const auto reach = analyse_reachability(g, *space.find(*space.encode(p.cells())));
+  const SolverCase c;
+  const auto& [p, rules, space, g, reach] = c;
   ExpectedStepsOptions gauss_seidel, over;
   gauss_seidel.relaxation = 1.0;
   over.relaxation = 1.9;
@@ -498,11 +505,8 @@ TEST(GlobalExpectedSteps, OutcomeSeparatesSolverLimitsFromFailedChecks) {
 // The progress hooks see every iteration in order and end on the residual the result reports,
 // and watching does not change the answer.
 TEST(GlobalExpectedSteps, ProgressHooksSeeEveryIterationAndChangeNothing) {
-  const Pattern p = parse_rows({".#.", "###", "..#"});
-  const auto rules = rules_for(p, "alt1");
-  const auto space = ArrangementSpace::enumerate(rules.layout(), 5);
-  const PatternGraph g(space, rules, 1);
-  const auto reach = analyse_reachability(g, *space.find(*space.encode(p.cells())));
+  const SolverCase c;
+  const auto& [p, rules, space, g, reach] = c;
   ExpectedStepsOptions quiet, watched;
   std::vector<std::string> stages;
   std::vector<std::pair<int, double>> seen;

@@ -45,45 +45,50 @@ TEST(GlobalCli, ThreadsDoNotChangeTheAnswer) {
   EXPECT_EQ(without_timings(nlohmann::json::parse(a.out)), without_timings(nlohmann::json::parse(b.out)));
 }
 
+// Runs `args` (which ask for --format json), expects exit 0 and returns the JSON.
+nlohmann::json json_of(const std::string& args) {
+  const auto r = run_cli(args);
+  EXPECT_EQ(r.exit_code, 0) << args << "\n" << r.err;
+  return nlohmann::json::parse(r.out);
+}
+
+// Two solves of the same chain give the same means to the solver's tolerance.
+void expect_same_means(const nlohmann::json& a, const nlohmann::json& b) {
+  for (const char* mean : {"uniform", "growth"})
+    EXPECT_NEAR(a[mean]["mean"].get<double>(), b[mean]["mean"].get<double>(), 1e-7) << mean;
+}
+
 // The solve lumps triangle4's chain by its mirror image and says so; --no-symmetry solves one
 // unknown per state, with the same expected steps to the solver's tolerance.
 TEST(GlobalCli, SymmetryLumpingIsReportedAndCanBeTurnedOff) {
-  const auto a = run_cli("global triangle4 --variant alt1 --format json -q");
-  const auto b = run_cli("global triangle4 --variant alt1 --format json -q --no-symmetry");
+  const auto ja = json_of("global triangle4 --variant alt1 --format json -q")["expected_steps"];
+  const auto jb = json_of("global triangle4 --variant alt1 --format json -q --no-symmetry")["expected_steps"];
   const auto text = run_cli("global triangle4 --variant alt1 -q");
-  ASSERT_EQ(a.exit_code, 0) << a.err;
-  ASSERT_EQ(b.exit_code, 0) << b.err;
-  const auto ja = nlohmann::json::parse(a.out)["expected_steps"], jb = nlohmann::json::parse(b.out)["expected_steps"];
   EXPECT_EQ(ja["symmetries"], (nlohmann::json{"identity", "mirrored East-West (about a North-South axis)"}));
   EXPECT_EQ(jb["symmetries"], (nlohmann::json{"identity"}));
   EXPECT_EQ(jb["solved_states"], jb["transient_states"]);
   EXPECT_LT(ja["solved_states"].get<int>(), jb["solved_states"].get<int>());
-  for (const char* mean : {"uniform", "growth"})
-    EXPECT_NEAR(ja[mean]["mean"].get<double>(), jb[mean]["mean"].get<double>(), 1e-7) << mean;
+  expect_same_means(ja, jb);
   EXPECT_NE(text.out.find("symmetry   the chain is unchanged mirrored East-West"), std::string::npos) << text.out;
 }
 
 // --relaxation reaches the solver (JSON and text say which), leaves the answer as it is, and
 // a factor outside (0, 2) is bad input. (And the memory per arrangement is reported.)
 TEST(GlobalCli, RelaxationIsReportedAndChecked) {
-  const auto a = run_cli("global triangle4 --variant alt1 --format json -q");
-  const auto b = run_cli("global triangle4 --variant alt1 --format json -q --relaxation 1");
+  const auto whole = json_of("global triangle4 --variant alt1 --format json -q");
+  const auto jb = json_of("global triangle4 --variant alt1 --format json -q --relaxation 1")["expected_steps"];
   const auto text = run_cli("global triangle4 --variant alt1 -q --relaxation 1.5");
-  ASSERT_EQ(a.exit_code, 0) << a.err;
-  ASSERT_EQ(b.exit_code, 0) << b.err;
   ASSERT_EQ(text.exit_code, 0) << text.err;
-  const auto whole = nlohmann::json::parse(a.out);
   // The memory per arrangement (node) is the index's and the graph's bytes over the nodes.
   const auto& memory = whole["memory_bytes"];
   EXPECT_GT(memory["per_arrangement"].get<double>(), 0);
   EXPECT_DOUBLE_EQ(memory["per_arrangement"].get<double>(),
                    (memory["index"].get<double>() + memory["graph"].get<double>()) / whole["nodes"].get<double>());
   EXPECT_NE(text.out.find("bytes per arrangement"), std::string::npos) << text.out;
-  const auto ja = whole["expected_steps"], jb = nlohmann::json::parse(b.out)["expected_steps"];
+  const auto& ja = whole["expected_steps"];
   EXPECT_EQ(ja["relaxation"].get<double>(), swarmform::global::ExpectedStepsOptions::kDefaultRelaxation);
   EXPECT_EQ(jb["relaxation"].get<double>(), 1.0);
-  for (const char* mean : {"uniform", "growth"})
-    EXPECT_NEAR(ja[mean]["mean"].get<double>(), jb[mean]["mean"].get<double>(), 1e-7) << mean;
+  expect_same_means(ja, jb);
   EXPECT_NE(text.out.find("symmetric SOR (omega 1.5) split preconditioner"), std::string::npos) << text.out;
   for (const char* bad : {"0", "2", "-0.5", "inf", "x"}) {
     const auto r = run_cli(std::string("global triangle4 --relaxation ") + bad);

@@ -441,7 +441,7 @@ class Chain {
 
 // Chain states that can reach a `marked` state: the least fixed point of "marked, or some
 // eligible mover has a move onto a state that can", found by sweeps over the nodes in `order`
-// until a sweep marks nothing new. A sweep reads each open node's out-edges once, in a run,
+// (every node with a state that may be marked) until a sweep marks nothing new. A sweep reads each open node's out-edges once, in a run,
 // and the marks of their targets (a 16-bit mask per node, small enough to stay in cache): in
 // order of G_P distance to the pattern nearly every state is marked in the first sweep, so
 // this beats a reverse search, which jumps to a scattered incoming edge, its source's
@@ -453,7 +453,9 @@ std::vector<std::uint8_t> can_reach(const PatternGraph& g, const Chain& chain, c
   std::vector<std::uint16_t> done(n, 0), open(n, 0);
   bool any = false;
   for (std::size_t s = 0; s < marked.size(); ++s) {
-    if (marked[s]) done[s / slots] = static_cast<std::uint16_t>(done[s / slots] | 1u << (s % slots)), any = true;
+    if (!marked[s]) continue;
+    done[s / slots] = static_cast<std::uint16_t>(done[s / slots] | 1u << (s % slots));
+    any = true;
   }
   if (!any) return marked;
   // The slots that a move can mark: those with an eligible mover.
@@ -470,7 +472,8 @@ std::vector<std::uint8_t> can_reach(const PatternGraph& g, const Chain& chain, c
       std::uint16_t movers = 0;  // robots with a move onto a marked state
       for (auto e = g.edge_begin(x); e < g.edge_end(x); ++e) {
         const GraphEdge& ge = g.edge(e);
-        if (done[ge.target] >> (slots == 1 ? 0 : ge.moved_to) & 1) movers = static_cast<std::uint16_t>(movers | 1u << ge.mover);
+        if (done[ge.target] >> (slots == 1 ? 0 : ge.moved_to) & 1)
+          movers = static_cast<std::uint16_t>(movers | 1u << ge.mover);
       }
       if (!movers) continue;
       std::uint16_t fresh = 0;
@@ -556,18 +559,10 @@ ExpectedSteps solve_expected_steps(const PatternGraph& g, const Reachability& re
   // Finite expected time <=> no reachable chain state is cut off from the pattern.
   std::vector<std::uint8_t> target(states, 0);
   for (int m = 0; m < slots; ++m) target[static_cast<std::size_t>(reach.pattern_node) * slots + m] = 1;
-  // The sweeps' order: nearest to the pattern in G_P first (a counting sort by distance).
-  std::vector<std::uint32_t> by_distance(g.node_count());
-  {
-    std::vector<std::uint32_t> start(static_cast<std::size_t>(reach.max_distance) + 3, 0);
-    auto bucket = [&](std::size_t x) {
-      const std::uint32_t d = reach.distance[x];
-      return d == Reachability::kUnreachable ? static_cast<std::size_t>(reach.max_distance) + 1 : d;
-    };
-    for (std::size_t x = 0; x < g.node_count(); ++x) ++start[bucket(x) + 1];
-    for (std::size_t d = 1; d < start.size(); ++d) start[d] += start[d - 1];
-    for (std::size_t x = 0; x < g.node_count(); ++x) by_distance[start[bucket(x)]++] = static_cast<std::uint32_t>(x);
-  }
+  // The sweeps' order: reachability's breadth-first order from the pattern (nearest in G_P
+  // first). A node that cannot reach the pattern in G_P has every chain state cut off, so
+  // neither search has anything to mark there and it is left out.
+  const std::vector<std::uint32_t>& by_distance = reach.bfs_order;
   const auto reaching = can_reach(g, chain, by_distance, target);
   std::vector<std::uint8_t> cut_off(states, 0);
   for (std::size_t s = 0; s < states; ++s) {

@@ -48,6 +48,12 @@ nlohmann::json number_json(double v) { return std::isinf(v) ? nlohmann::json("in
 
 std::string mib(std::size_t bytes) { return fmt::format("{:.1f} MiB", bytes / 1048576.0); }
 
+// The node index's and G_P's bytes per node (arrangement or class).
+double bytes_per_arrangement(const ArrangementSpace& space, const PatternGraph& g) {
+  return static_cast<double>(space.memory_bytes() + g.memory_bytes()) /
+         static_cast<double>(std::max<std::size_t>(1, space.size()));
+}
+
 }  // namespace
 
 std::string global_report_text(const GlobalResult& r, const RuleSet& rules, const Pattern& pattern,
@@ -69,9 +75,7 @@ std::string global_report_text(const GlobalResult& r, const RuleSet& rules, cons
                        g.edge_count());
   }
   out += fmt::format("memory     node keys + hash index {}, edges (out + in) {}: {:.0f} bytes per arrangement\n",
-                     mib(space.memory_bytes()), mib(g.memory_bytes()),
-                     static_cast<double>(space.memory_bytes() + g.memory_bytes()) /
-                         static_cast<double>(std::max<std::size_t>(1, space.size())));
+                     mib(space.memory_bytes()), mib(g.memory_bytes()), bytes_per_arrangement(space, g));
   out += fmt::format("time       enumerate {:.2f} s, build G_P {:.2f} s, reachability {:.2f} s{}\n", r.timings.enumerate,
                      r.timings.build, r.timings.reachability,
                      r.steps ? fmt::format(", growth-process start distribution {:.2f} s", r.timings.growth) : "");
@@ -193,8 +197,7 @@ nlohmann::json global_report_json(const GlobalResult& r, const RuleSet& rules, c
   j["edges"] = g.edge_count();
   j["memory_bytes"] = {{"index", space.memory_bytes()},
                        {"graph", g.memory_bytes()},
-                       {"per_arrangement", static_cast<double>(space.memory_bytes() + g.memory_bytes()) /
-                                               static_cast<double>(std::max<std::size_t>(1, space.size()))}};
+                       {"per_arrangement", bytes_per_arrangement(space, g)}};
   j["seconds"] = {{"enumerate", r.timings.enumerate}, {"build", r.timings.build},
                   {"reachability", r.timings.reachability}};
   if (r.steps) j["seconds"]["growth"] = r.timings.growth;
