@@ -31,7 +31,7 @@ using core::State;
 using core::state_at;
 using rules::Behaviour;
 using rules::RuleSet;
-using rules::eligible_mover_at;
+using rules::eligible_mover_slot;
 using rules::eligible_mover_count;
 
 namespace {
@@ -93,7 +93,6 @@ GridWorld::GridWorld(const RuleSet& rules, const std::vector<Cell>& start, bool 
   const int margin = std::max(16 * reach_, span / 2);
   width_ = height_ = span + 2 * margin;
   grid_.assign(static_cast<std::size_t>(width_) * height_, -1);
-  seen_by_.assign(grid_.size(), 0);
   edge_.assign(grid_.size(), 0);
   for (int y = 0; y < height_; ++y)
     for (int x = 0; x < width_; ++x) edge_[static_cast<std::size_t>(x + y * width_)] = near_window_edge(x, y);
@@ -107,8 +106,20 @@ GridWorld::GridWorld(const RuleSet& rules, const std::vector<Cell>& start, bool 
     link_bit_.push_back(layout.bit(static_cast<int>(link_bit_.size())));
   }
   symmetric_layout_ = layout.symmetric();
-  if (symmetric_layout_)
-    for (auto o : layout.offsets()) back_bit_.push_back(layout.bit(layout.link_of(Cell{-o.x, -o.y})));
+  if (symmetric_layout_) {
+    // State bit i (link size-1-i) holds a robot that sees the cell by the link of -offset.
+    for (int i = 0; i < layout.size(); ++i) {
+      const Cell o = layout.offsets()[static_cast<std::size_t>(layout.link_of_bit(i))];
+      watch_bit_.push_back(std::uint64_t{1} << layout.link_of(Cell{-o.x, -o.y}));
+    }
+    if (layout.size() <= kCopiedLinks) {
+      watch_.resize(static_cast<std::size_t>(layout.full_mask()) + 1);
+      for (State s = 0; s < watch_.size(); ++s)
+        for (State rest = s; rest; rest &= rest - 1) watch_[s] |= watch_bit_[static_cast<std::size_t>(std::countr_zero(rest))];
+    }
+  } else {
+    seen_by_.assign(grid_.size(), 0);
+  }
   for (auto m : actions.moves()) {
     move_delta_.push_back(m.x + m.y * width_);
     const int back = layout.link_of(Cell{-m.x, -m.y});
@@ -119,6 +130,7 @@ GridWorld::GridWorld(const RuleSet& rules, const std::vector<Cell>& start, bool 
   state_.assign(n, 0);
   mask_.assign(n, 0);
   slot_.assign(n, -1);
+  active_.assign(n, -1);
   recentres_ = 0;
   recentre();
   recentres_ = 0;
@@ -147,12 +159,12 @@ void GridWorld::recentre() {
   }
   for (int i : idx_)
     if (i >= 0) grid_[i] = -1;
-  std::fill(seen_by_.begin(), seen_by_.end(), 0);
+  std::fill(seen_by_.begin(), seen_by_.end(), 0);  // empty under a symmetric layout
   origin_ = {min_x - (width_ - (max_x - min_x + 1)) / 2, min_y - (height_ - (max_y - min_y + 1)) / 2};
   for (std::size_t r = 0; r < pos_.size(); ++r) {
     idx_[r] = index_of(pos_[r]);
     grid_[idx_[r]] = static_cast<int>(r);
-    mark_seen(idx_[r]);
+    if (!symmetric_layout_) mark_seen(idx_[r]);
   }
   ++recentres_;
 }
@@ -185,17 +197,19 @@ inline void GridWorld::set_actions(int robot, ActionMask mask) {
 }
 
 inline void GridWorld::flip_activity(int robot) {
-  if (slot_[robot] < 0) {
-    slot_[robot] = static_cast<int>(active_.size());
-    active_.push_back(robot);
-  } else {
-    const int slot = slot_[robot];
-    const int moved = active_.back();
-    active_[slot] = moved;
-    slot_[moved] = slot;
-    active_.pop_back();
-    slot_[robot] = -1;
-  }
+  // Without a branch (whether a robot joins or leaves is not predictable): joining writes the
+  // robot at the end, leaving moves the last one into its slot.
+  int* active = active_.data();
+  int* slot = slot_.data();
+  const int count = active_count_;
+  const int at = slot[robot];
+  const bool joins = at < 0;
+  const int place = joins ? count : at;
+  const int moved = joins ? robot : active[count > 0 ? count - 1 : 0];
+  active[place] = moved;
+  slot[moved] = place;
+  slot[robot] = joins ? count : -1;
+  active_count_ = joins ? count + 1 : count - 1;
 }
 
 inline bool GridWorld::locally_connected(State s, int action) {
@@ -252,11 +266,18 @@ inline int kth_set_bit(ActionMask m, std::uint64_t k) {
 }  // namespace
 
 bool GridWorld::step(GridRng& rng, GridMove* move) {
-  if (active_.empty() || separated_) return false;
+  if (!symmetric_layout_) return step_with<0, false>(rng, move);
+  return link_delta_.size() == 8 ? step_with<8, true>(rng, move) : step_with<0, true>(rng, move);
+}
+
+template <int Links, bool Symmetric>
+bool GridWorld::step_with(GridRng& rng, GridMove* move) {
+  if (active_count_ == 0 || separated_) return false;
   const Behaviour& behaviour = rules_->behaviour();
   const int last_slot = last_mover_ >= 0 ? slot_[last_mover_] : -1;
-  const std::size_t count = eligible_mover_count(active_.size(), last_slot, behaviour);
-  const int robot = eligible_mover_at(active_, last_slot, behaviour, rng.below(count));
+  const auto active = static_cast<std::size_t>(active_count_);
+  const std::size_t count = eligible_mover_count(active, last_slot, behaviour);
+  const int robot = active_[eligible_mover_slot(active, last_slot, behaviour, rng.below(count))];
   ActionMask mask = mask_[robot];
   int own = -1;
   if (policy_ && !policy_->uniform_at(state_[robot])) {
@@ -277,12 +298,18 @@ bool GridWorld::step(GridRng& rng, GridMove* move) {
     own = kth_set_bit(mask, rng.below(static_cast<std::uint64_t>(choices)));
   }
   // The robot picks an action in its own frame; it moves by that action turned into the world's.
-  const GridMove m = apply(robot, heading_.empty() ? own : rotation_->turn_action(own, heading_[robot]));
+  const GridMove m = apply_with<Links, Symmetric>(robot, heading_.empty() ? own : rotation_->turn_action(own, heading_[robot]));
   if (move) *move = m;
   return true;
 }
 
 GridMove GridWorld::apply(int robot, int action) {
+  if (!symmetric_layout_) return apply_with<0, false>(robot, action);
+  return link_delta_.size() == 8 ? apply_with<8, true>(robot, action) : apply_with<0, true>(robot, action);
+}
+
+template <int Links, bool Symmetric>
+inline GridMove GridWorld::apply_with(int robot, int action) {
   const GridMove move{robot, pos_[robot], pos_[robot] + move_cell_[static_cast<std::size_t>(action)], action};
   const State old_state = state_[robot];
   if (!(world_actions(robot) >> action & 1)) bug("the action is not allowed in the mover's state", move);
@@ -291,16 +318,15 @@ GridMove GridWorld::apply(int robot, int action) {
   if (grid_[b] >= 0) bug(fmt::format("collision: the target cell holds robot {}", grid_[b]), move);
   if (!locally_connected(old_state, action))
     bug("separation: the mover's prior neighbours and the mover are not connected after the move", move);
-  commit(robot, action, move);
+  commit_with<Links, Symmetric>(robot, action, move);
   return move;
 }
 
-template <int Links>
-void GridWorld::move_and_update(int robot, int action, const GridMove& move) {
+template <int Links, bool Symmetric>
+inline void GridWorld::move_and_update(int robot, int action, const GridMove& move) {
   const int links = Links > 0 ? Links : static_cast<int>(link_delta_.size());
   const std::ptrdiff_t* delta = link_delta_.data();
   const State* bit = link_bit_.data();
-  std::uint64_t* seen_by = seen_by_.data();
   int* grid = grid_.data();
   State* state = state_.data();
   // actions_now's lookup with the table's address held for the whole move (7 % fewer
@@ -321,50 +347,62 @@ void GridWorld::move_and_update(int robot, int action, const GridMove& move) {
   };
   int a = idx_[robot];
   int b = a + move_delta_[action];
+  const State old_state = state[robot];
+  const bool at_edge = edge_[static_cast<std::size_t>(b)];
   grid[a] = -1;
   grid[b] = robot;
   pos_[robot] = move.to;
   idx_[robot] = b;
-  std::uint64_t* around_a = seen_by + a;
-  for (int k = 0; k < links; ++k) around_a[delta[k]] &= ~(std::uint64_t{1} << k);
-  if (!edge_[static_cast<std::size_t>(b)]) {
-    std::uint64_t* around_b = seen_by + b;
-    for (int k = 0; k < links; ++k) around_b[delta[k]] |= std::uint64_t{1} << k;
-  } else {  // the cells around b may leave the window: recentre() marks them all again
+  std::uint64_t* seen_by = seen_by_.data();
+  if constexpr (!Symmetric)
+    for (int k = 0; k < links; ++k) seen_by[a + delta[k]] &= ~(std::uint64_t{1} << k);
+  if (!at_edge) {
+    if constexpr (!Symmetric)
+      for (int k = 0; k < links; ++k) seen_by[b + delta[k]] |= std::uint64_t{1} << k;
+  } else {  // the cells around b may leave the window: recentre() places them all again
     recentre();
     a = index_of(move.from);
     b = idx_[robot];
   }
+  // The robots that see a cell, bit k for the one at cell - offset k. Under a symmetric
+  // layout they are the robots the cell's robot senses (the mover's old and new state;
+  // the mover itself is in neither, b was empty before and the mover is not at a now);
+  // otherwise the kept words.
+  const State mine = Symmetric ? scan_with<Links>(b) : scan(b);
+  const std::uint64_t watch_a = Symmetric ? watchers_of(old_state) : seen_by[a] & ~sees_back_[static_cast<std::size_t>(action)];
+  const std::uint64_t watch_b = Symmetric ? watchers_of(mine) : seen_by[b];
   // Robots whose layout holds the old cell lose it, those whose layout holds the new one
   // gain it; each in increasing link order (the order of the updates fixes the active
   // list's order, and so every later draw).
-  // (Not the mover, which may see its old cell from the new one.)
-  for (std::uint64_t seen = seen_by[a] & ~sees_back_[static_cast<std::size_t>(action)]; seen; seen &= seen - 1) {
+  for (std::uint64_t seen = watch_a; seen; seen &= seen - 1) {
     const int k = std::countr_zero(seen);
     const int q = grid[a - delta[k]];
     state[q] &= ~bit[k];
     update(q);
   }
-  // The robots that see b are the mover's new neighbours: the one at b - offset k is at the
-  // mover's link of -offset k.
-  State mine = 0;
-  for (std::uint64_t seen = seen_by[b]; seen; seen &= seen - 1) {
+  for (std::uint64_t seen = watch_b; seen; seen &= seen - 1) {
     const int k = std::countr_zero(seen);
     const int q = grid[b - delta[k]];
     state[q] |= bit[k];
-    if (symmetric_layout_) mine |= back_bit_[k];
     update(q);
   }
-  state[robot] = symmetric_layout_ ? mine : scan(b);
+  state[robot] = mine;
   update(robot);
   for (int i = 0; i < flips; ++i) flip_activity(flipped[i]);
 }
 
 void GridWorld::commit(int robot, int action, const GridMove& move) {
-  switch (link_delta_.size()) {
-    case 8: move_and_update<8>(robot, action, move); break;  // moore, the default
-    default: move_and_update<0>(robot, action, move); break;
-  }
+  if (!symmetric_layout_)
+    commit_with<0, false>(robot, action, move);
+  else if (link_delta_.size() == 8)
+    commit_with<8, true>(robot, action, move);
+  else
+    commit_with<0, true>(robot, action, move);
+}
+
+template <int Links, bool Symmetric>
+inline void GridWorld::commit_with(int robot, int action, const GridMove& move) {
+  move_and_update<Links, Symmetric>(robot, action, move);
   last_mover_ = robot;
   ++steps_;
   ++checked_moves_;
@@ -494,8 +532,8 @@ void GridWorld::verify() const {
     std::uint64_t seen = 0;
     for (std::size_t k = 0; k < link_delta_.size(); ++k)
       if (grid_[idx_[r] - link_delta_[k]] >= 0) seen |= std::uint64_t{1} << k;
-    if (seen != seen_by_[idx_[r]])
-      throw SimulationBug(fmt::format("robot {}: the cell's kept watchers disagree with the grid", r));
+    if (seen != (symmetric_layout_ ? watchers_of(state_[r]) : seen_by_[idx_[r]]))
+      throw SimulationBug(fmt::format("robot {}: the cell's watchers disagree with the grid", r));
     const State fresh = state_at(rules_->layout(), cells, pos_[r]);
     if (fresh != state_[r])
       throw SimulationBug(fmt::format("robot {}: kept state {} but the arrangement gives {}", r, state_[r], fresh));
@@ -506,7 +544,8 @@ void GridWorld::verify() const {
       throw SimulationBug(fmt::format("robot {}: kept actions or active flag disagree with state {}", r, fresh));
     active_count += act;
   }
-  if (active_count != active_.size()) throw SimulationBug("the active list holds robots that are not active");
+  if (active_count != static_cast<std::size_t>(active_count_))
+    throw SimulationBug("the active list holds robots that are not active");
   if (!separated_ && !connected()) throw SimulationBug("the swarm is not connected");
 }
 

@@ -15,7 +15,9 @@
 // every step also recomputes every state from scratch and checks global connectivity by
 // BFS; so does every step of a debug build (NDEBUG unset). A failed check throws
 // SimulationBug with the arrangement. The checks are counted (docs/reliability.md).
+#include <bit>
 #include <cstdint>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -85,7 +87,7 @@ class GridWorld {
   core::State state(int robot) const { return state_[robot]; }
   const std::vector<core::State>& states() const { return state_; }
   // The active robots (any order); empty when nobody can move.
-  const std::vector<int>& active() const { return active_; }
+  std::span<const int> active() const { return {active_.data(), static_cast<std::size_t>(active_count_)}; }
   bool is_active(int robot) const { return slot_[robot] >= 0; }
   int last_mover() const { return last_mover_; }
   // Each robot's heading in quarter turns (empty: all North).
@@ -135,7 +137,7 @@ class GridWorld {
   bool connected() const;
 
  private:
-  [[noreturn]] void bug(const std::string& what, const GridMove& move) const;
+  [[noreturn, gnu::cold]] void bug(const std::string& what, const GridMove& move) const;
   int index_of(core::Cell c) const { return (c.x - origin_.x) + (c.y - origin_.y) * width_; }
   bool near_edge(core::Cell c) const;
   bool near_window_edge(int x, int y) const;  // window coordinates
@@ -155,10 +157,40 @@ class GridWorld {
   bool check_locally(core::State s, int action);  // the memo's miss
   // Moves `robot` by world action `action` (the checks are the caller's) and updates the states.
   void commit(int robot, int action, const GridMove& move);
-  // commit's work for a layout of `Links` links (0: any number), so that the loops over the
-  // links of the default layout unroll with constant bits.
+  // step, apply and commit for a layout of `Links` links (0: any number), so that the loops
+  // over the links of the default layout unroll with constant bits. step_with inlines the
+  // rest: one function per step, without the calls' register saves.
+  // `Symmetric`: the layout is symmetric (symmetric_layout_), so the robots that see a cell are
+  // read off the state of the robot there (watchers_of) and no seen_by_ words are kept.
+  template <int Links, bool Symmetric>
+  bool step_with(GridRng& rng, GridMove* move);
+  template <int Links, bool Symmetric>
+  [[gnu::always_inline]] GridMove apply_with(int robot, int action);
+  template <int Links, bool Symmetric>
+  [[gnu::always_inline]] void commit_with(int robot, int action, const GridMove& move);
+  // commit's work: the move and the states it changes.
+  template <int Links, bool Symmetric>
+  [[gnu::always_inline]] void move_and_update(int robot, int action, const GridMove& move);
+  // scan() with the bits of a layout of `Links` links as constants (0: scan()).
   template <int Links>
-  void move_and_update(int robot, int action, const GridMove& move);
+  core::State scan_with(int index) const {
+    if constexpr (Links == 0) {
+      return scan(index);
+    } else {
+      const int* around = grid_.data() + index;
+      core::State s = 0;
+      for (int k = 0; k < Links; ++k) s |= static_cast<core::State>(around[link_delta_[k]] >= 0) << (Links - 1 - k);
+      return s;
+    }
+  }
+  // Symmetric layouts: the robots that see the cell of a robot in state `s`, as a seen_by_
+  // word (bit k: the robot at cell - offset k).
+  std::uint64_t watchers_of(core::State s) const {
+    if (!watch_.empty()) return watch_[s];
+    std::uint64_t w = 0;
+    for (; s; s &= s - 1) w |= watch_bit_[static_cast<std::size_t>(std::countr_zero(s))];
+    return w;
+  }
 
   const rules::RuleSet* rules_;
   bool full_checks_;
@@ -166,7 +198,8 @@ class GridWorld {
   int width_ = 0, height_ = 0;
   core::Cell origin_;                   // the absolute cell of grid index 0
   std::vector<int> grid_;         // robot index or -1
-  // Per cell, bit k: a robot at cell - link_delta_[k] (it sees the cell by link k).
+  // Per cell, bit k: a robot at cell - link_delta_[k] (it sees the cell by link k). Kept
+  // only under a layout that is not symmetric (empty otherwise: watchers_of).
   std::vector<std::uint64_t> seen_by_;
   std::vector<char> edge_;        // per cell: within reach_ of the window's edge
   // actions_of by state id, copied for layouts up to kCopiedLinks links without headings (else empty).
@@ -177,10 +210,10 @@ class GridWorld {
   void mark_seen(int index);  // a robot at `index`: set its bit in the cells it sees
   std::vector<std::ptrdiff_t> link_delta_;  // grid index offset of each link
   std::vector<core::State> link_bit_;
-  // Symmetric layouts (symmetric_layout_): per link k, the bit by which a robot senses the
-  // robot that sees it by link k (the link of -offset k), so a mover's new state is read off
-  // its cell's word. Empty otherwise.
-  std::vector<core::State> back_bit_;
+  // Symmetric layouts: per state bit i, the seen_by_ bit of the robot it senses (the link of
+  // minus the bit's offset); watch_: watchers_of by state for layouts up to kCopiedLinks links.
+  std::vector<std::uint64_t> watch_bit_;
+  std::vector<std::uint64_t> watch_;
   std::vector<int> move_delta_;   // grid index offset of each action
   // Per action: the bit of seen_by_ by which the mover sees its old cell from the new one (0: it does not).
   std::vector<std::uint64_t> sees_back_;
@@ -191,7 +224,8 @@ class GridWorld {
   std::vector<int> heading_;      // quarter turns per robot (empty: all North)
   const core::StateRotation* rotation_ = nullptr;
   const rules::Policy* policy_ = nullptr;
-  std::vector<int> active_;
+  std::vector<int> active_;       // the active robots in its first active_count_ entries (one per robot)
+  int active_count_ = 0;
   std::vector<int> slot_;         // index in active_, or -1
   int last_mover_ = -1;
   bool symmetric_layout_ = true;
