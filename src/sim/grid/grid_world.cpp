@@ -106,6 +106,9 @@ GridWorld::GridWorld(const RuleSet& rules, const std::vector<Cell>& start, bool 
     link_bit_.push_back(layout.bit(static_cast<int>(link_bit_.size())));
   }
   symmetric_layout_ = layout.symmetric();
+  default_path_ = symmetric_layout_ && layout.size() == 8 && !table_.empty();
+  if (default_path_)
+    for (ActionMask m : table_) active_of_.push_back(m != 0);
   if (symmetric_layout_) {
     // State bit i (link size-1-i) holds a robot that sees the cell by the link of -offset.
     for (int i = 0; i < layout.size(); ++i) {
@@ -187,7 +190,7 @@ ActionMask GridWorld::own_actions(int robot, State world_state) const {
 }
 
 ActionMask GridWorld::world_actions(int robot) const {
-  if (heading_.empty()) return mask_[robot];
+  if (heading_.empty()) return kept_actions(robot);
   return rotation_->turn_actions(mask_[robot], heading_[robot]);
 }
 
@@ -267,7 +270,7 @@ inline int kth_set_bit(ActionMask m, std::uint64_t k) {
 
 bool GridWorld::step(GridRng& rng, GridMove* move) {
   if (!symmetric_layout_) return step_with<0, false>(rng, move);
-  return link_delta_.size() == 8 ? step_with<8, true>(rng, move) : step_with<0, true>(rng, move);
+  return default_path_ ? step_with<8, true>(rng, move) : step_with<0, true>(rng, move);
 }
 
 template <int Links, bool Symmetric>
@@ -278,7 +281,7 @@ bool GridWorld::step_with(GridRng& rng, GridMove* move) {
   const auto active = static_cast<std::size_t>(active_count_);
   const std::size_t count = eligible_mover_count(active, last_slot, behaviour);
   const int robot = active_[eligible_mover_slot(active, last_slot, behaviour, rng.below(count))];
-  ActionMask mask = mask_[robot];
+  ActionMask mask = Links > 0 ? table_[state_[robot]] : mask_[robot];
   int own = -1;
   if (policy_ && !policy_->uniform_at(state_[robot])) {
     // Inverse-CDF draw of the policy's probabilities (53 random bits).
@@ -298,21 +301,22 @@ bool GridWorld::step_with(GridRng& rng, GridMove* move) {
     own = kth_set_bit(mask, rng.below(static_cast<std::uint64_t>(choices)));
   }
   // The robot picks an action in its own frame; it moves by that action turned into the world's.
-  const GridMove m = apply_with<Links, Symmetric>(robot, heading_.empty() ? own : rotation_->turn_action(own, heading_[robot]));
+  const bool turned = Links == 0 && !heading_.empty();  // (the default path has no headings)
+  const GridMove m = apply_with<Links, Symmetric>(robot, turned ? rotation_->turn_action(own, heading_[robot]) : own);
   if (move) *move = m;
   return true;
 }
 
 GridMove GridWorld::apply(int robot, int action) {
   if (!symmetric_layout_) return apply_with<0, false>(robot, action);
-  return link_delta_.size() == 8 ? apply_with<8, true>(robot, action) : apply_with<0, true>(robot, action);
+  return default_path_ ? apply_with<8, true>(robot, action) : apply_with<0, true>(robot, action);
 }
 
 template <int Links, bool Symmetric>
 inline GridMove GridWorld::apply_with(int robot, int action) {
   const GridMove move{robot, pos_[robot], pos_[robot] + move_cell_[static_cast<std::size_t>(action)], action};
   const State old_state = state_[robot];
-  if (!(world_actions(robot) >> action & 1)) bug("the action is not allowed in the mover's state", move);
+  if (!((Links > 0 ? table_[state_[robot]] : world_actions(robot)) >> action & 1)) bug("the action is not allowed in the mover's state", move);
   int a = idx_[robot];
   int b = a + move_delta_[action];
   if (grid_[b] >= 0) bug(fmt::format("collision: the target cell holds robot {}", grid_[b]), move);
@@ -339,11 +343,18 @@ inline void GridWorld::move_and_update(int robot, int action, const GridMove& mo
   // branch on that outcome, which the processor cannot predict.
   int flipped[2 * core::Layout::kMaxLinks + 1];
   int flips = 0;
-  auto update = [&](int q) {
-    const ActionMask now = table ? table[state[q]] : own_actions(q, state[q]);
+  // The default path keeps no masks (kept_actions): whether a robot is active is a byte of
+  // its state (active_of_), so an update is two byte loads.
+  const unsigned char* active_of = active_of_.data();
+  auto update = [&](int q, State before) {
     flipped[flips] = q;
-    flips += (now != 0) != (mask[q] != 0);
-    mask[q] = now;
+    if constexpr (Links > 0) {
+      flips += active_of[before] ^ active_of[state[q]];
+    } else {
+      const ActionMask now = table ? table[state[q]] : own_actions(q, state[q]);
+      flips += (now != 0) != (mask[q] != 0);
+      mask[q] = now;
+    }
   };
   int a = idx_[robot];
   int b = a + move_delta_[action];
@@ -377,24 +388,26 @@ inline void GridWorld::move_and_update(int robot, int action, const GridMove& mo
   for (std::uint64_t seen = watch_a; seen; seen &= seen - 1) {
     const int k = std::countr_zero(seen);
     const int q = grid[a - delta[k]];
-    state[q] &= ~bit[k];
-    update(q);
+    const State before = state[q];
+    state[q] = before & ~bit[k];
+    update(q, before);
   }
   for (std::uint64_t seen = watch_b; seen; seen &= seen - 1) {
     const int k = std::countr_zero(seen);
     const int q = grid[b - delta[k]];
-    state[q] |= bit[k];
-    update(q);
+    const State before = state[q];
+    state[q] = before | bit[k];
+    update(q, before);
   }
   state[robot] = mine;
-  update(robot);
+  update(robot, old_state);
   for (int i = 0; i < flips; ++i) flip_activity(flipped[i]);
 }
 
 void GridWorld::commit(int robot, int action, const GridMove& move) {
   if (!symmetric_layout_)
     commit_with<0, false>(robot, action, move);
-  else if (link_delta_.size() == 8)
+  else if (default_path_)
     commit_with<8, true>(robot, action, move);
   else
     commit_with<0, true>(robot, action, move);
@@ -539,7 +552,7 @@ void GridWorld::verify() const {
       throw SimulationBug(fmt::format("robot {}: kept state {} but the arrangement gives {}", r, state_[r], fresh));
     const ActionMask own = own_actions(static_cast<int>(r), fresh);
     const bool act = own != 0;
-    if (mask_[r] != own || act != (slot_[r] >= 0) ||
+    if (kept_actions(static_cast<int>(r)) != own || act != (slot_[r] >= 0) ||
         (act && active_[slot_[r]] != static_cast<int>(r)))
       throw SimulationBug(fmt::format("robot {}: kept actions or active flag disagree with state {}", r, fresh));
     active_count += act;

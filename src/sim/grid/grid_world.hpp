@@ -159,7 +159,8 @@ class GridWorld {
   void commit(int robot, int action, const GridMove& move);
   // step, apply and commit for a layout of `Links` links (0: any number), so that the loops
   // over the links of the default layout unroll with constant bits. step_with inlines the
-  // rest: one function per step, without the calls' register saves.
+  // rest: one function per step, without the calls' register saves. Links = 8 is the default
+  // path (default_path_): a symmetric layout of 8 links, the actions' table, no headings.
   // `Symmetric`: the layout is symmetric (symmetric_layout_), so the robots that see a cell are
   // read off the state of the robot there (watchers_of) and no seen_by_ words are kept.
   template <int Links, bool Symmetric>
@@ -220,7 +221,13 @@ class GridWorld {
   std::vector<core::Cell> pos_;
   std::vector<int> idx_;          // grid index of each robot
   std::vector<core::State> state_;
-  std::vector<core::ActionMask> mask_;  // allowed actions of each robot's state, in its own frame
+  // Allowed actions of each robot's state, in its own frame; not kept on the default path
+  // (kept_actions).
+  std::vector<core::ActionMask> mask_;
+  std::vector<unsigned char> active_of_;  // default path: per state, 1 when it allows an action
+  core::ActionMask kept_actions(int robot) const {
+    return default_path_ ? table_[state_[robot]] : mask_[robot];
+  }
   std::vector<int> heading_;      // quarter turns per robot (empty: all North)
   const core::StateRotation* rotation_ = nullptr;
   const rules::Policy* policy_ = nullptr;
@@ -229,6 +236,7 @@ class GridWorld {
   std::vector<int> slot_;         // index in active_, or -1
   int last_mover_ = -1;
   bool symmetric_layout_ = true;
+  bool default_path_ = false;     // step_with<8, true> applies
   bool separated_ = false;
   std::uint64_t steps_ = 0;
   std::uint64_t recentres_ = 0;
