@@ -178,10 +178,12 @@ class GridWorld {
     if constexpr (Links == 0) {
       return scan(index);
     } else {
+      // The empty cells from the sign bits (an empty cell holds -1), complemented once.
       const int* around = grid_.data() + index;
-      core::State s = 0;
-      for (int k = 0; k < Links; ++k) s |= static_cast<core::State>(around[link_delta_[k]] >= 0) << (Links - 1 - k);
-      return s;
+      core::State empty = 0;
+      for (int k = 0; k < Links; ++k)
+        empty |= static_cast<core::State>(static_cast<std::uint32_t>(around[link_delta_[k]]) >> 31) << (Links - 1 - k);
+      return ~empty & ((core::State{1} << Links) - 1);
     }
   }
   // Symmetric layouts: the robots that see the cell of a robot in state `s`, as a seen_by_
