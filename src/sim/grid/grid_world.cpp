@@ -423,7 +423,7 @@ inline void GridWorld::commit_with(int robot, int action, const GridMove& move) 
   // not symmetric a move the rules allow may split the swarm (docs/method.md §3.2): that is an
   // outcome of the rules (the world stops, separated()), not a bug. Symmetric layouts: the
   // local check above guarantees connectivity, which the checks below test.
-  if (!symmetric_layout_ && !connected()) {
+  if (!Symmetric && !connected()) {
     separated_ = true;
     return;
   }

@@ -4,10 +4,12 @@
 // Kept incrementally: a dense occupancy grid (a window that is recentred when a robot nears
 // its edge), each robot's local state and allowed actions, and the active robots as an array
 // with swap-remove (O(1) uniform choice). A move changes only the states of robots whose
-// layout holds the old or the new cell; only those are updated. To find them without a
-// branch per link, every cell keeps the links by which robots see it (bit k: a robot at
-// cell - offset k); a move updates that word in the layout's cells around the old and the
-// new cell. Actions come from the rules' table, drawn with precomputed bit selection.
+// layout holds the old or the new cell; only those are updated. Under a symmetric layout
+// they are the robots the mover senses at its old cell (its old state) and at its new one
+// (its new state), so no bookkeeping is needed to find them; under a layout that is not
+// symmetric every cell keeps the links by which robots see it (bit k: a robot at cell -
+// offset k), updated in the layout's cells around the old and the new cell. Actions come
+// from the rules' table, drawn with precomputed bit selection.
 //
 // Every move is checked: the target is empty (collision) and the mover's prior neighbours
 // plus the mover at its new cell are connected (the local separation check, done by an
