@@ -177,6 +177,18 @@ TEST(GridWorld, IncrementalStatesEqualScratchReach2Layout) {
   check_incremental("t12", "alt2", wide, 20000, 5);
 }
 
+TEST(GridWorld, IncrementalStatesEqualScratchOtherSymmetricLayouts) {
+  // The robots that see a cell are read off the state of the robot there: by a table up to
+  // 12 links (above), by the state's bits for moore:2's 24 links, and on the 8-link path
+  // that is not the moore block (reach 2).
+  check_incremental("triangle4", "baseline", Layout::parse("moore:2"), 20000, 7);
+  const Layout eight = Layout::parse("offsets:1,0;-1,0;0,1;0,-1;1,1;-1,-1;2,0;-2,0");
+  ASSERT_TRUE(eight.symmetric());
+  ASSERT_EQ(eight.size(), 8);
+  check_incremental("square4", "baseline", eight, 20000, 8);
+  check_incremental("triangle9", "alt1", eight, 20000, 9);
+}
+
 TEST(GridWorld, IncrementalStatesEqualScratchAsymmetricLayout) {
   // Moore without West: not closed under negation, so a mover's new state is scanned, not
   // read off the robots that see its cell.
