@@ -24,11 +24,15 @@ void run(benchmark::State& bench, const std::string& pattern_name, const std::st
   auto start = [&] { return random_connected_start(layout, file.pattern.size(), &file.pattern, rng); };
   GridWorld world(rules, start());
   std::uint64_t steps = 0, restarts = 0;
+  // Trials step by GridWorld::run; a call that ends with the world done counts as a step
+  // here (as a call of step() that returns false would).
   for (auto _ : bench) {
-    for (int i = 0; i < 1000; ++i) {
-      if (!world.step(rng)) {
+    for (std::uint64_t left = 1000; left > 0;) {
+      left -= world.run(rng, world.steps() + left);
+      if (left > 0) {
         world = GridWorld(rules, start());
         ++restarts;
+        --left;
       }
     }
     steps += 1000;

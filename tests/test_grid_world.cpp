@@ -189,6 +189,43 @@ TEST(GridWorld, IncrementalStatesEqualScratchOtherSymmetricLayouts) {
   check_incremental("triangle9", "alt1", eight, 20000, 9);
 }
 
+// run() makes the steps, and takes the draws, of calling step() that often: on each path
+// (the default one, another symmetric layout, one that is not symmetric and may separate),
+// stopped by the step budget mid-trial and by the world being done.
+TEST(GridWorld, RunEqualsStepByStep) {
+  struct Case {
+    const char* pattern;
+    const char* variant;
+    const char* layout;
+  };
+  int budget_stops = 0, done_stops = 0;
+  for (const Case& c : {Case{"triangle9", "baseline", "moore"}, Case{"triangle9", "alt4", "moore"},
+                        Case{"triangle4", "baseline", "moore:2"},
+                        Case{"triangle9", "baseline", "offsets:0,1;1,1;1,0;1,-1;0,-1;-1,-1;-1,1"}}) {
+    const Layout layout = Layout::parse(c.layout);
+    const Pattern p = bundled(c.pattern, layout);
+    const RuleSet rules = rules_for(p, Behaviour::from_preset(c.variant), layout);
+    for (std::uint64_t seed = 0; seed < 10; ++seed) {
+      GridRng start_rng(seed);
+      const auto start = random_connected_start(layout, p.size(), &p, start_rng);
+      GridWorld by_step(rules, start), by_run(rules, start);
+      GridRng rng_step(seed + 100), rng_run(seed + 100);
+      for (std::uint64_t budget : {37u, 500u, 20000u}) {
+        std::uint64_t made = 0;
+        while (by_step.steps() < budget && by_step.step(rng_step)) ++made;
+        ASSERT_EQ(by_run.run(rng_run, budget), made) << c.layout << " seed " << seed;
+        ASSERT_EQ(by_run.positions(), by_step.positions());
+        ASSERT_EQ(by_run.steps(), by_step.steps());
+        ASSERT_EQ(by_run.separated(), by_step.separated());
+        ASSERT_EQ(rng_run.next(), rng_step.next());  // the same draws so far (one more each)
+        (by_step.steps() == budget ? budget_stops : done_stops) += 1;
+      }
+    }
+  }
+  EXPECT_GT(budget_stops, 0);
+  EXPECT_GT(done_stops, 0);
+}
+
 TEST(GridWorld, IncrementalStatesEqualScratchAsymmetricLayout) {
   // Moore without West: not closed under negation, so a mover's new state is scanned, not
   // read off the robots that see its cell.

@@ -62,8 +62,7 @@ GridTrialResult run_grid_trial(const RuleSet& rules, const Pattern& desired, con
       }
     }
   } else if (!options.trace) {
-    while (world.steps() < options.max_steps && world.step(rng)) {
-    }
+    world.run(rng, options.max_steps);
   } else {
     GridMove m;
     while (world.steps() < options.max_steps && world.step(rng, &m))

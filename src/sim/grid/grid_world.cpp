@@ -268,13 +268,8 @@ inline int kth_set_bit(ActionMask m, std::uint64_t k) {
 
 }  // namespace
 
-bool GridWorld::step(GridRng& rng, GridMove* move) {
-  if (!symmetric_layout_) return step_with<0, false>(rng, move);
-  return default_path_ ? step_with<8, true>(rng, move) : step_with<0, true>(rng, move);
-}
-
 template <int Links, bool Symmetric>
-bool GridWorld::step_with(GridRng& rng, GridMove* move) {
+inline bool GridWorld::step_with(GridRng& rng, GridMove* move) {
   if (active_count_ == 0 || separated_) return false;
   const Behaviour& behaviour = rules_->behaviour();
   const int last_slot = last_mover_ >= 0 ? slot_[last_mover_] : -1;
@@ -305,11 +300,6 @@ bool GridWorld::step_with(GridRng& rng, GridMove* move) {
   const GridMove m = apply_with<Links, Symmetric>(robot, turned ? rotation_->turn_action(own, heading_[robot]) : own);
   if (move) *move = m;
   return true;
-}
-
-GridMove GridWorld::apply(int robot, int action) {
-  if (!symmetric_layout_) return apply_with<0, false>(robot, action);
-  return default_path_ ? apply_with<8, true>(robot, action) : apply_with<0, true>(robot, action);
 }
 
 template <int Links, bool Symmetric>
@@ -438,6 +428,29 @@ inline void GridWorld::commit_with(int robot, int action, const GridMove& move) 
     if (!connected()) bug("separation: the swarm is not connected after the move (global BFS)", move);
     ++globally_checked_moves_;
   }
+}
+
+bool GridWorld::step(GridRng& rng, GridMove* move) {
+  if (!symmetric_layout_) return step_with<0, false>(rng, move);
+  return default_path_ ? step_with<8, true>(rng, move) : step_with<0, true>(rng, move);
+}
+
+GridMove GridWorld::apply(int robot, int action) {
+  if (!symmetric_layout_) return apply_with<0, false>(robot, action);
+  return default_path_ ? apply_with<8, true>(robot, action) : apply_with<0, true>(robot, action);
+}
+
+template <int Links, bool Symmetric>
+std::uint64_t GridWorld::run_with(GridRng& rng, std::uint64_t max_steps) {
+  const std::uint64_t first = steps_;
+  while (steps_ < max_steps && step_with<Links, Symmetric>(rng, nullptr)) {
+  }
+  return steps_ - first;
+}
+
+std::uint64_t GridWorld::run(GridRng& rng, std::uint64_t max_steps) {
+  if (!symmetric_layout_) return run_with<0, false>(rng, max_steps);
+  return default_path_ ? run_with<8, true>(rng, max_steps) : run_with<0, true>(rng, max_steps);
 }
 
 void GridSensingNoise::validate(const std::string& where) const {

@@ -111,6 +111,10 @@ class GridWorld {
   // (docs/optimise.md); in a state where the policy is uniform the draw is the uniform one,
   // so a uniform policy gives the same trials bit for bit.
   bool step(GridRng& rng, GridMove* move = nullptr);
+  // Steps until no robot is active, the swarm has separated or steps() reaches `max_steps`
+  // (the same steps and draws as calling step() that often, without a call per step).
+  // Returns the number of steps made.
+  std::uint64_t run(GridRng& rng, std::uint64_t max_steps);
   // A step with sensing errors (docs/noise.md): every robot takes a reading (its true state
   // with each link misread as `noise` says, draws from `noise_rng`); the robots whose reading
   // allows an action are the candidates; a uniformly random eligible candidate (no-repeat
@@ -166,7 +170,9 @@ class GridWorld {
   // `Symmetric`: the layout is symmetric (symmetric_layout_), so the robots that see a cell are
   // read off the state of the robot there (watchers_of) and no seen_by_ words are kept.
   template <int Links, bool Symmetric>
-  bool step_with(GridRng& rng, GridMove* move);
+  [[gnu::always_inline]] bool step_with(GridRng& rng, GridMove* move);
+  template <int Links, bool Symmetric>
+  std::uint64_t run_with(GridRng& rng, std::uint64_t max_steps);
   template <int Links, bool Symmetric>
   [[gnu::always_inline]] GridMove apply_with(int robot, int action);
   template <int Links, bool Symmetric>
