@@ -484,6 +484,19 @@ TEST(SimCli, TriangleOfFourFormsInMostOfASmallBatch) {
   std::filesystem::remove_all(dir);
 }
 
+// A shard's rows start at its first trial, not at 0: the trajectories figure shows one of
+// them (it used to index the rows by trial number, read past their end and crash).
+TEST(SimCli, TracedShardDrawsItsOwnTrial) {
+  const auto dir = temp_dir("sim-shard-trace");
+  const auto r = run_cli("sim triangle4 --trials 3 --seed 3 --time-limit 300 --shard 3/3 --quiet --trace --out " +
+                         dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_TRUE(std::filesystem::exists(dir / "traces" / "trial-2.jsonl"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "traces" / "trial-0.jsonl"));
+  EXPECT_NE(slurp(dir / "trajectories.svg").find("trial 2 trajectories"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(SimCli, ResumeFinishesABatchAndBadInputIsExitTwo) {
   const auto dir = temp_dir("sim-resume");
   ASSERT_EQ(run_cli("sim triangle4 --trials 4 --time-limit 200 --quiet --out " + dir.string()).exit_code, 0);

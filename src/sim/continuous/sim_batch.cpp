@@ -169,7 +169,9 @@ std::size_t shown_trial(const SimBatchTotals& t, const BatchSummary& summary) {
 std::string sim_trajectories(const std::string& name, const SimBatchTotals& t, const BatchSummary& summary,
                              const fs::path& trace_dir) {
   const std::size_t shown = shown_trial(t, summary);
-  const auto& row = summary.rows[shown];
+  // Rows are in trial order but need not start at trial 0 (a shard, docs/cluster.md).
+  const auto& row = *std::find_if(summary.rows.begin(), summary.rows.end(),
+                                  [&](const BatchRow& r) { return r.index == shown; });
   TrajectoryOptions o;
   o.title = fmt::format("swarmform sim {}: trial {} trajectories", name, shown);
   o.note = fmt::format("{} at {:.1f} s simulated; seed {}", row.result.outcome, row.result.measure, row.seed);
