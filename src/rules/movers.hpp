@@ -20,19 +20,14 @@ inline std::vector<int> eligible_movers(const std::vector<int>& active, int last
 
 // The same rule without building the list, for simulators that keep `active` as an array:
 // `last_slot` is the last mover's index in `active` (-1 when it is not active or there is
-// none). The count of eligible movers, and the k-th of them in eligible_movers' order (its
-// index in `active`, or the robot).
+// none). The count of eligible movers, and the k-th of them in eligible_movers' order.
 inline std::size_t eligible_mover_count(std::size_t active_count, int last_slot, const Behaviour& behaviour) {
   return behaviour.no_repeat && last_slot >= 0 && active_count > 1 ? active_count - 1 : active_count;
 }
-inline std::size_t eligible_mover_slot(std::size_t active_count, int last_slot, const Behaviour& behaviour,
-                                       std::size_t k) {
-  if (behaviour.no_repeat && last_slot >= 0 && active_count > 1 && k >= static_cast<std::size_t>(last_slot)) ++k;
-  return k;
-}
 inline int eligible_mover_at(const std::vector<int>& active, int last_slot, const Behaviour& behaviour,
                              std::size_t k) {
-  return active[eligible_mover_slot(active.size(), last_slot, behaviour, k)];
+  if (behaviour.no_repeat && last_slot >= 0 && active.size() > 1 && k >= static_cast<std::size_t>(last_slot)) ++k;
+  return active[k];
 }
 
 }  // namespace swarmform::rules

@@ -31,7 +31,7 @@ using core::State;
 using core::state_at;
 using rules::Behaviour;
 using rules::RuleSet;
-using rules::eligible_mover_slot;
+using rules::eligible_mover_at;
 using rules::eligible_mover_count;
 
 namespace {
@@ -133,7 +133,6 @@ GridWorld::GridWorld(const RuleSet& rules, const std::vector<Cell>& start, bool 
   state_.assign(n, 0);
   mask_.assign(n, 0);
   slot_.assign(n, -1);
-  active_.assign(n, -1);
   recentres_ = 0;
   recentre();
   recentres_ = 0;
@@ -200,19 +199,17 @@ inline void GridWorld::set_actions(int robot, ActionMask mask) {
 }
 
 inline void GridWorld::flip_activity(int robot) {
-  // Without a branch (whether a robot joins or leaves is not predictable): joining writes the
-  // robot at the end, leaving moves the last one into its slot.
-  int* active = active_.data();
-  int* slot = slot_.data();
-  const int count = active_count_;
-  const int at = slot[robot];
-  const bool joins = at < 0;
-  const int place = joins ? count : at;
-  const int moved = joins ? robot : active[count > 0 ? count - 1 : 0];
-  active[place] = moved;
-  slot[moved] = place;
-  slot[robot] = joins ? count : -1;
-  active_count_ = joins ? count + 1 : count - 1;
+  if (slot_[robot] < 0) {
+    slot_[robot] = static_cast<int>(active_.size());
+    active_.push_back(robot);
+  } else {
+    const int slot = slot_[robot];
+    const int moved = active_.back();
+    active_[slot] = moved;
+    slot_[moved] = slot;
+    active_.pop_back();
+    slot_[robot] = -1;
+  }
 }
 
 inline bool GridWorld::locally_connected(State s, int action) {
@@ -270,12 +267,11 @@ inline int kth_set_bit(ActionMask m, std::uint64_t k) {
 
 template <int Links, bool Symmetric>
 inline bool GridWorld::step_with(GridRng& rng, GridMove* move) {
-  if (active_count_ == 0 || separated_) return false;
+  if (active_.empty() || separated_) return false;
   const Behaviour& behaviour = rules_->behaviour();
   const int last_slot = last_mover_ >= 0 ? slot_[last_mover_] : -1;
-  const auto active = static_cast<std::size_t>(active_count_);
-  const std::size_t count = eligible_mover_count(active, last_slot, behaviour);
-  const int robot = active_[eligible_mover_slot(active, last_slot, behaviour, rng.below(count))];
+  const std::size_t count = eligible_mover_count(active_.size(), last_slot, behaviour);
+  const int robot = eligible_mover_at(active_, last_slot, behaviour, rng.below(count));
   ActionMask mask = Links > 0 ? table_[state_[robot]] : mask_[robot];
   int own = -1;
   if (policy_ && !policy_->uniform_at(state_[robot])) {
@@ -395,12 +391,7 @@ inline void GridWorld::move_and_update(int robot, int action, const GridMove& mo
 }
 
 void GridWorld::commit(int robot, int action, const GridMove& move) {
-  if (!symmetric_layout_)
-    commit_with<0, false>(robot, action, move);
-  else if (default_path_)
-    commit_with<8, true>(robot, action, move);
-  else
-    commit_with<0, true>(robot, action, move);
+  on_path([&]<int Links, bool Symmetric>() { commit_with<Links, Symmetric>(robot, action, move); });
 }
 
 template <int Links, bool Symmetric>
@@ -431,13 +422,11 @@ inline void GridWorld::commit_with(int robot, int action, const GridMove& move) 
 }
 
 bool GridWorld::step(GridRng& rng, GridMove* move) {
-  if (!symmetric_layout_) return step_with<0, false>(rng, move);
-  return default_path_ ? step_with<8, true>(rng, move) : step_with<0, true>(rng, move);
+  return on_path([&]<int Links, bool Symmetric>() { return step_with<Links, Symmetric>(rng, move); });
 }
 
 GridMove GridWorld::apply(int robot, int action) {
-  if (!symmetric_layout_) return apply_with<0, false>(robot, action);
-  return default_path_ ? apply_with<8, true>(robot, action) : apply_with<0, true>(robot, action);
+  return on_path([&]<int Links, bool Symmetric>() { return apply_with<Links, Symmetric>(robot, action); });
 }
 
 template <int Links, bool Symmetric>
@@ -449,8 +438,7 @@ std::uint64_t GridWorld::run_with(GridRng& rng, std::uint64_t max_steps) {
 }
 
 std::uint64_t GridWorld::run(GridRng& rng, std::uint64_t max_steps) {
-  if (!symmetric_layout_) return run_with<0, false>(rng, max_steps);
-  return default_path_ ? run_with<8, true>(rng, max_steps) : run_with<0, true>(rng, max_steps);
+  return on_path([&]<int Links, bool Symmetric>() { return run_with<Links, Symmetric>(rng, max_steps); });
 }
 
 void GridSensingNoise::validate(const std::string& where) const {
@@ -570,8 +558,7 @@ void GridWorld::verify() const {
       throw SimulationBug(fmt::format("robot {}: kept actions or active flag disagree with state {}", r, fresh));
     active_count += act;
   }
-  if (active_count != static_cast<std::size_t>(active_count_))
-    throw SimulationBug("the active list holds robots that are not active");
+  if (active_count != active_.size()) throw SimulationBug("the active list holds robots that are not active");
   if (!separated_ && !connected()) throw SimulationBug("the swarm is not connected");
 }
 

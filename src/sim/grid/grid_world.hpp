@@ -19,7 +19,6 @@
 // SimulationBug with the arrangement. The checks are counted (docs/reliability.md).
 #include <bit>
 #include <cstdint>
-#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -89,7 +88,7 @@ class GridWorld {
   core::State state(int robot) const { return state_[robot]; }
   const std::vector<core::State>& states() const { return state_; }
   // The active robots (any order); empty when nobody can move.
-  std::span<const int> active() const { return {active_.data(), static_cast<std::size_t>(active_count_)}; }
+  const std::vector<int>& active() const { return active_; }
   bool is_active(int robot) const { return slot_[robot] >= 0; }
   int last_mover() const { return last_mover_; }
   // Each robot's heading in quarter turns (empty: all North).
@@ -156,6 +155,10 @@ class GridWorld {
     return !table_.empty() ? table_[state_[robot]] : own_actions(robot, state_[robot]);
   }
   void refresh(int robot) { set_actions(robot, actions_now(robot)); }
+  // The robot's allowed actions (own frame) as kept: the table's row on the default path.
+  core::ActionMask kept_actions(int robot) const {
+    return default_path_ ? table_[state_[robot]] : mask_[robot];
+  }
   // Keeps `mask` as the robot's allowed actions and its place in the active list.
   void set_actions(int robot, core::ActionMask mask);
   void flip_activity(int robot);  // joins or leaves the active list (swap-remove)
@@ -169,6 +172,14 @@ class GridWorld {
   // path (default_path_): a symmetric layout of 8 links, the actions' table, no headings.
   // `Symmetric`: the layout is symmetric (symmetric_layout_), so the robots that see a cell are
   // read off the state of the robot there (watchers_of) and no seen_by_ words are kept.
+  // Calls body.template operator()<Links, Symmetric>() for this world's path: the one place
+  // that picks it.
+  template <class Body>
+  decltype(auto) on_path(Body&& body) {
+    if (!symmetric_layout_) return body.template operator()<0, false>();
+    if (default_path_) return body.template operator()<8, true>();
+    return body.template operator()<0, true>();
+  }
   template <int Links, bool Symmetric>
   [[gnu::always_inline]] bool step_with(GridRng& rng, GridMove* move);
   template <int Links, bool Symmetric>
@@ -235,14 +246,10 @@ class GridWorld {
   // (kept_actions).
   std::vector<core::ActionMask> mask_;
   std::vector<unsigned char> active_of_;  // default path: per state, 1 when it allows an action
-  core::ActionMask kept_actions(int robot) const {
-    return default_path_ ? table_[state_[robot]] : mask_[robot];
-  }
   std::vector<int> heading_;      // quarter turns per robot (empty: all North)
   const core::StateRotation* rotation_ = nullptr;
   const rules::Policy* policy_ = nullptr;
-  std::vector<int> active_;       // the active robots in its first active_count_ entries (one per robot)
-  int active_count_ = 0;
+  std::vector<int> active_;
   std::vector<int> slot_;         // index in active_, or -1
   int last_mover_ = -1;
   bool symmetric_layout_ = true;
