@@ -494,6 +494,13 @@ TEST(SimCli, TracedShardDrawsItsOwnTrial) {
   ASSERT_TRUE(std::filesystem::exists(dir / "traces" / "trial-2.jsonl"));
   EXPECT_FALSE(std::filesystem::exists(dir / "traces" / "trial-0.jsonl"));
   EXPECT_NE(slurp(dir / "trajectories.svg").find("trial 2 trajectories"), std::string::npos);
+  // A shard that holds no trial (3 of 3 for 2 trials): no figure, and no made-up distance.
+  const auto empty = run_cli("sim triangle4 --trials 2 --seed 3 --time-limit 300 --shard 3/3 --trace --out " +
+                             (dir / "empty").string());
+  ASSERT_EQ(empty.exit_code, 0) << empty.err;
+  EXPECT_NE(empty.out.find("0 trials"), std::string::npos) << empty.out;
+  EXPECT_NE(empty.out.find("smallest distance -;"), std::string::npos) << empty.out;
+  EXPECT_FALSE(std::filesystem::exists(dir / "empty" / "trajectories.svg"));
   std::filesystem::remove_all(dir);
 }
 

@@ -26,10 +26,12 @@ std::string sim_batch_text(const std::string& pattern_source, std::uint64_t mast
   }
   if (t.states_only > 0)
     out += fmt::format("  sensed states formed but positions not the pattern: {} trials\n", t.states_only);
+  // (No trial, as in a shard that holds none: no smallest distance.)
+  const std::string smallest = summary.rows.empty() ? "-" : fmt::format("{:.3f} m", t.min_distance);
   out += fmt::format(
-      "  actions started {}, interrupted {}, started while another robot acted {}; smallest distance {:.3f} m;\n"
+      "  actions started {}, interrupted {}, started while another robot acted {}; smallest distance {};\n"
       "  end positions are the pattern in {} of {}\n",
-      t.started, t.interrupted, t.concurrent, t.min_distance, t.pattern_ok, summary.trials);
+      t.started, t.interrupted, t.concurrent, smallest, t.pattern_ok, summary.trials);
   return out;
 }
 
