@@ -31,6 +31,7 @@
 #include "support/work_pool.hpp"
 #include "unique/arrangement_search.hpp"
 #include "unique/match_matrices.hpp"
+#include "unique/search_progress.hpp"
 #include "unique/unique_output.hpp"
 #include "unique/uniqueness.hpp"
 
@@ -368,14 +369,32 @@ void run_unique(const UniqueArgs& args, CommandContext& context, const CLI::App*
       appender.emplace(out_dir / "subtrees.jsonl");
     }
     support::Progress progress("unique: subtrees", share, args.quiet);
+    // Progress in nodes against Knuth's estimate (unique/search_progress.hpp): this run's
+    // share of it (a shard's subtrees are about share / tasks of the tree), made once the
+    // run has taken a second. Counts of a resumed run include the subtrees done before it.
+    progress.hide_count_eta();
+    std::uint64_t arrangements_done = 0, nodes_done = search.split_nodes(), nodes_here = 0;
+    for (const auto& [t, r] : done) {
+      arrangements_done += r.count;
+      nodes_done += r.nodes;
+    }
+    double estimate = -1;  // not made yet
+    const auto progress_start = std::chrono::steady_clock::now();
     progress.advance(done.size());
     pool.done = [&](std::size_t t, std::string&& text) {
       std::size_t index = 0;
       auto r = unique::subtree_result_from_json(json::parse(text), index);
       if (!r || index != t) throw std::runtime_error("unique: a subtree's result did not travel intact");
       if (appender) appender->append(text);
+      arrangements_done += r->count;
+      nodes_done += r->nodes;
+      nodes_here += r->nodes;
       done.emplace(t, std::move(*r));
-      progress.advance(1);
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - progress_start).count();
+      if (estimate < 0 && !args.quiet && elapsed >= 1.0)
+        estimate = search.estimated_nodes(unique::kProgressEstimateProbes) * static_cast<double>(share) /
+                   static_cast<double>(std::max<std::size_t>(1, tasks));
+      progress.advance(1, unique::SearchProgressNote(estimate).note(arrangements_done, nodes_done, nodes_here, elapsed));
     };
     const support::TaskLoad load = support::run_tasks(pending, pool);
     progress.finish();

@@ -44,7 +44,7 @@ void Progress::print_locked(bool final) {
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   std::string counts = total_ ? fmt::format("{}/{}", done_, total_) : fmt::format("{}", done_);
   std::string eta;
-  if (total_ && done_ && done_ < total_) eta = fmt::format(", eta {:.0f}s", elapsed * (total_ - done_) / done_);
+  if (count_eta_ && total_ && done_ && done_ < total_) eta = fmt::format(", eta {:.0f}s", elapsed * (total_ - done_) / done_);
   const std::string note = note_.empty() ? "" : "  " + note_;
   if (tty_) {
     std::string bar;

@@ -16,6 +16,9 @@ class Progress {
            double line_interval_seconds = 5.0);
   ~Progress();
   void set_total(std::uint64_t total);
+  // No eta from the share of units done (when the units are uneven and the note gives a
+  // better one).
+  void hide_count_eta() { count_eta_ = false; }
   // Adds `n` finished units; `note` (optional) is shown after the counts.
   void advance(std::uint64_t n = 1, const std::string& note = "");
   void finish();
@@ -30,6 +33,7 @@ class Progress {
   bool tty_;
   double interval_;
   bool finished_ = false;
+  bool count_eta_ = true;
   std::string note_;
   std::chrono::steady_clock::time_point start_, last_print_;
   std::mutex mutex_;

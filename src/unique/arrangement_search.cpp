@@ -16,6 +16,7 @@
 #include "core/rotation.hpp"
 #include "support/input_error.hpp"
 #include "support/progress.hpp"
+#include "unique/search_progress.hpp"
 
 namespace swarmform::unique {
 
@@ -270,13 +271,32 @@ class KeptBudget {
   std::atomic<std::size_t> cutoff_{kNone};
 };
 
-// Shared by the workers: the arrangements found so far (for progress) and the stop flag.
+ArrangementEstimate estimate_plan(const SearchPlan& plan, std::size_t probes, std::uint64_t seed);
+
+// Shared by the workers: the arrangements found and the nodes searched so far (for
+// progress) and the stop flag.
 struct RunControl {
   std::atomic<std::uint64_t> found{0};
+  std::atomic<std::uint64_t> nodes{0};  // the split's, every 65,536 of a worker's, each subtree's rest
   std::atomic<bool> stop{false};
   bool stop_at_counter_example = false;
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
   Progress* progress = nullptr;
+  // Progress in nodes against Knuth's estimate of the tree (search_progress.hpp), made once
+  // the search has run for a second, so that short searches do not pay for it. The estimate
+  // has its own searcher and generator: the search is the same with or without it.
+  const SearchPlan* plan = nullptr;
+  bool estimate_wanted = false;
+  std::chrono::steady_clock::time_point start;
+  std::once_flag estimate_once;
+  std::atomic<double> estimate{0};
+  std::string note() {
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (estimate_wanted && plan && elapsed >= 1.0)
+      std::call_once(estimate_once, [&] { estimate = estimate_plan(*plan, kProgressEstimateProbes, 1).nodes; });
+    const std::uint64_t n = nodes.load(std::memory_order_relaxed);
+    return SearchProgressNote(estimate.load()).note(found.load(std::memory_order_relaxed), n, n, elapsed);
+  }
 };
 
 class Searcher {
@@ -316,6 +336,7 @@ class Searcher {
     nodes_ = 0;
     dfs();
     out.nodes += nodes_;
+    if (control_) control_->nodes.fetch_add(nodes_ & 0xffff, std::memory_order_relaxed);  // the rest of tick()'s
     out_ = nullptr;
   }
 
@@ -710,8 +731,8 @@ class Searcher {
       stopped_ = true;
       return;
     }
-    if (control_->progress)
-      control_->progress->advance(0, fmt::format("{} arrangements", control_->found.load(std::memory_order_relaxed)));
+    control_->nodes.fetch_add(0x10000, std::memory_order_relaxed);
+    if (control_->progress) control_->progress->advance(0, control_->note());
   }
 
  public:
@@ -914,13 +935,18 @@ ArrangementSearchResult search_arrangements(const Layout& layout, const StaticSe
                                    std::chrono::duration<double>(options.max_seconds));
   std::atomic<std::size_t> next{0};
   KeptBudget budget(results, options.max_kept);
+  progress.hide_count_eta();  // the note's eta, in nodes, is the fairer one (RunControl::note)
+  control.plan = &plan;
+  control.start = start;
+  control.estimate_wanted = options.progress;
+  control.nodes = split_nodes;
   auto worker = [&] {
     Searcher searcher(plan, &control);
     for (std::size_t t; (t = next.fetch_add(1)) < tasks.size();) {
       searcher.run(tasks[t], budget.keep_for(t), results[t]);
       budget.finished(t);
       if (searcher.stopped()) break;
-      progress.advance(1, fmt::format("{} arrangements", control.found.load()));
+      progress.advance(1, control.note());
     }
   };
   const int threads = std::max(1, std::min<int>(options.threads, static_cast<int>(std::max<std::size_t>(1, tasks.size()))));
@@ -970,6 +996,12 @@ SubtreeSearch::SubtreeSearch(const Layout& layout, const StaticSet& statics, std
 SubtreeSearch::~SubtreeSearch() = default;
 
 std::size_t SubtreeSearch::subtrees() const { return impl_->tasks.size(); }
+
+std::uint64_t SubtreeSearch::split_nodes() const { return impl_->split_nodes; }
+
+double SubtreeSearch::estimated_nodes(std::size_t probes) const {
+  return estimate_plan(impl_->plan, probes, 1).nodes;
+}
 
 SubtreeResult SubtreeSearch::run(std::size_t index, std::size_t max_kept) const {
   Searcher searcher(impl_->plan);

@@ -76,6 +76,11 @@ class SubtreeSearch {
   SubtreeResult run(std::size_t index, std::size_t max_kept) const;
   // Every subtree's result, in subtree order: the whole search (complete; seconds left 0).
   ArrangementSearchResult join(std::vector<SubtreeResult> results, std::size_t max_kept) const;
+  // Nodes of the split itself (the search's node count is these plus every subtree's).
+  std::uint64_t split_nodes() const;
+  // Knuth's estimate of the whole search's nodes (estimate_arrangements on this search's plan),
+  // for progress.
+  double estimated_nodes(std::size_t probes) const;
 
  private:
   struct Impl;
@@ -92,5 +97,7 @@ struct ArrangementEstimate {
 };
 ArrangementEstimate estimate_arrangements(const core::Layout& layout, const StaticSet& statics, std::size_t robots,
                                           std::size_t probes, std::uint64_t seed = 1);
+// Probes of the estimate that progress reports use (about 0.3 s on triangle25 under alt4).
+inline constexpr std::size_t kProgressEstimateProbes = 100000;
 
 }  // namespace swarmform::unique

@@ -1,0 +1,62 @@
+// The uniqueness search's progress in nodes (unique/search_progress.hpp) and the plain
+// progress line without its count-based eta (support/progress.hpp).
+#include <cstdio>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "support/progress.hpp"
+#include "unique/search_progress.hpp"
+
+using namespace swarmform;
+
+TEST(SearchProgress, ShortCountsAndDurations) {
+  EXPECT_EQ(unique::short_count(0), "0");
+  EXPECT_EQ(unique::short_count(999), "999");
+  EXPECT_EQ(unique::short_count(1234), "1.2 k");
+  EXPECT_EQ(unique::short_count(72891686), "72.9 M");
+  EXPECT_EQ(unique::short_count(3.9e10), "39.0 G");
+  EXPECT_EQ(unique::short_count(2.5e15), "2500.0 T");  // no unit beyond T
+  EXPECT_EQ(unique::short_duration(42), "42 s");
+  EXPECT_EQ(unique::short_duration(600), "10 min");
+  EXPECT_EQ(unique::short_duration(7200), "2.0 h");
+}
+
+TEST(SearchProgress, EtaFromNodesAgainstTheEstimate) {
+  const unique::SearchProgressNote note(1000);
+  // A quarter of the estimate in 10 s: three quarters left at the same rate.
+  EXPECT_EQ(note.note(5, 250, 250, 10), "5 arrangements; 250 of ~1.0 k nodes (estimate), eta ~30 s");
+  // After a resume: 500 done, 250 of them in this run's 10 s: 500 left at 25 nodes/s.
+  EXPECT_EQ(note.note(5, 500, 250, 10), "5 arrangements; 500 of ~1.0 k nodes (estimate), eta ~20 s");
+  // Past the estimate there is no eta.
+  EXPECT_EQ(note.note(7, 1000, 1000, 10), "7 arrangements; 1.0 k of ~1.0 k nodes (estimate), beyond the estimate");
+  // Nothing searched here yet: no rate, no eta.
+  EXPECT_EQ(note.note(0, 100, 0, 3), "0 arrangements; 100 of ~1.0 k nodes (estimate)");
+  // No estimate: counts only.
+  EXPECT_EQ(unique::SearchProgressNote(0).note(12, 500, 500, 10), "12 arrangements");
+}
+
+namespace {
+std::string progress_line(bool hide_eta) {
+  std::FILE* f = std::tmpfile();
+  {
+    support::Progress p("work", 4, false, f, 0.0);
+    if (hide_eta) p.hide_count_eta();
+    p.advance(1, "note");
+  }
+  std::rewind(f);
+  char buffer[512] = {};
+  const std::size_t n = std::fread(buffer, 1, sizeof buffer - 1, f);
+  std::fclose(f);
+  return std::string(buffer, n);
+}
+}  // namespace
+
+TEST(SearchProgress, ProgressLineWithoutTheCountEta) {
+  const std::string with = progress_line(false), without = progress_line(true);
+  EXPECT_NE(with.find("1/4"), std::string::npos) << with;
+  EXPECT_NE(with.find("eta"), std::string::npos) << with;
+  EXPECT_NE(without.find("1/4"), std::string::npos) << without;
+  EXPECT_EQ(without.find("eta"), std::string::npos) << without;
+  EXPECT_NE(without.find("note"), std::string::npos) << without;
+}
