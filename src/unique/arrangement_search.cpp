@@ -16,6 +16,7 @@
 #include "core/rotation.hpp"
 #include "support/input_error.hpp"
 #include "support/progress.hpp"
+#include "unique/cap_bound.hpp"
 #include "unique/search_progress.hpp"
 
 namespace swarmform::unique {
@@ -40,6 +41,10 @@ constexpr int kMaxTableLinks = 10;
 constexpr std::size_t kTargetTasks = 4096;
 // A static set this small is also kept as a sorted list for the generic candidate scan.
 constexpr std::uint64_t kMaxListedStates = std::uint64_t{1} << 20;
+// The largest cap smallest_cap looks for: a frontier robot's share of the closing bound is at
+// most kCapSearchSize + 1. Under the presets the smallest cap has 3 robots (0.1 ms to find);
+// for a static set with no cap of 5 the look takes 17 ms (6: 140 ms).
+constexpr int kCapSearchSize = 5;
 
 // One decision of the search: the robot on `cell` takes local state `state`, and the
 // reverse-only cells (cells that see it but that it does not see) are occupied as `reverse`.
@@ -55,6 +60,10 @@ struct Decision {
 struct CandidateTable {
   std::vector<std::uint32_t> start;  // size 3^L + 1
   std::vector<State> states;
+  // Per index: the fewest new robots a candidate adds (the first one's links beyond O), so
+  // that the search does not count bits per frontier robot (the default x86-64 target has no
+  // popcount instruction); 0 for an empty range, which the search tests first.
+  std::vector<std::uint8_t> fewest_new;
 };
 
 // Everything the searchers share, read-only.
@@ -89,6 +98,9 @@ struct SearchPlan {
   std::vector<std::uint64_t> key_of;           // by root class: class_key of every state
   std::shared_ptr<const core::StateRotation> rotation;
 
+  // The closing bound (docs/unique.md): smallest_cap of the static set, 0 when the bound is
+  // off (layouts that are not symmetric or reach beyond one cell, or without the table).
+  int cap_min = 0;
   Cell cell_of(int index) const { return {index % width + x_min, index / width + y_min}; }
   // The order of the classes for the root: most links first, then the representative's id.
   std::uint64_t class_key(State s) const {
@@ -132,6 +144,13 @@ CandidateTable make_table(int links, State full, const std::vector<std::uint32_t
   t.start = count;
   t.states.resize(count[index_count]);
   for (State s : states) for_each_index(s, [&](std::size_t i) { t.states[count[i]++] = s; });
+  t.fewest_new.assign(index_count, 0);
+  for (std::size_t i = 0; i < index_count; ++i) {
+    if (t.start[i] == t.start[i + 1]) continue;
+    int occupied = 0;  // base-3 digits of i equal to 1: the known-occupied links
+    for (std::size_t rest = i; rest > 0; rest /= 3) occupied += rest % 3 == 1;
+    t.fewest_new[i] = static_cast<std::uint8_t>(std::popcount(t.states[t.start[i]]) - occupied);
+  }
   return t;
 }
 
@@ -209,6 +228,12 @@ SearchPlan make_plan(const Layout& layout, const StaticSet& statics, std::size_t
   } else if (statics.size() <= kMaxListedStates) {
     p.list = std::move(by_size);
     p.has_list = true;
+  }
+  // With caps of one robot the shares are at most 1 (every partial arrangement of an
+  // all-static set can be finished, say): the bound would cost more than it cuts.
+  if (p.table && layout.symmetric() && reach == 1) {
+    const int cap = smallest_cap(layout, statics, kCapSearchSize);
+    p.cap_min = cap >= 2 ? cap : 0;
   }
 
   if (desired && desired->size() == robots) {
@@ -303,6 +328,7 @@ class Searcher {
  public:
   Searcher(const SearchPlan& plan, RunControl* control = nullptr)
       : p_(plan), buffers_(plan.robots + 2), control_(control) {
+    open_.resize(plan.robots + 1);  // the frontier never holds more than every robot
     reset();
   }
 
@@ -626,8 +652,12 @@ class Searcher {
 
   // Decide the most constrained robot first; a robot with no consistent static state
   // ends this branch at once (false).
-  bool select(std::size_t remaining, std::size_t& best, State& best_o, State& best_e) const {
+  bool select(std::size_t remaining, std::size_t& best, State& best_o, State& best_e) {
     std::uint64_t best_score = ~std::uint64_t{0};
+    // The closing bound needs every frontier robot's "needs a new neighbour" (closable()):
+    // collected here, without the early stop, when the bound can cut at all.
+    const bool bound = p_.cap_min > 0 && frontier_.size() * static_cast<std::size_t>(p_.cap_min) > remaining;
+    open_count_ = 0;
     for (std::size_t i = 0; i < frontier_.size(); ++i) {
       State o, e;
       masks(frontier_[i], o, e);
@@ -635,9 +665,9 @@ class Searcher {
       if (p_.table) {
         const std::size_t idx = p_.index(o, e);
         const std::uint32_t b = t_->start[idx], en = t_->start[idx + 1];
-        if (b == en || static_cast<std::size_t>(std::popcount(t_->states[b]) - std::popcount(o)) > remaining)
-          return false;
+        if (b == en || t_->fewest_new[idx] > remaining) return false;
         score = en - b;
+        if (bound && t_->fewest_new[idx] > 0) open_[open_count_++] = frontier_[i];
       } else {
         score = static_cast<std::uint64_t>(std::popcount(p_.full & ~(o | e)));
         if (score <= 6 && !exists_candidate(o, e, remaining)) return false;
@@ -647,8 +677,35 @@ class Searcher {
         best = i;
         best_o = o;
         best_e = e;
-        if (score <= 1) break;
+        if (score <= 1 && !bound) break;
       }
+    }
+    return !bound || closable(remaining);
+  }
+
+  // The closing bound (docs/unique.md, "The closing bound"): every frontier robot that needs
+  // a new neighbour (no candidate state without one) is next to a component of new robots.
+  // A component next to that robot alone holds at least cap_min robots; one that also reaches
+  // another frontier robot at distance d holds at least floor((d - 1) / 2) robots within
+  // that distance of it, and those balls of different frontier robots do not meet. So the
+  // remaining robots must be at least the sum over such robots of min(cap_min,
+  // floor((delta - 1) / 2)), delta the distance to the nearest other frontier robot (in
+  // cells, Chebyshev). False when they are not. Called by select() with the open robots listed.
+  bool closable(std::size_t remaining) const {
+    const std::size_t cap = static_cast<std::size_t>(p_.cap_min);
+    const std::size_t open = open_count_;
+    if (open * cap <= remaining) return true;  // the sum cannot exceed cap per open robot
+    std::size_t needed = 0;
+    for (std::size_t i = 0; i < open; ++i) {
+      const int xi = open_[i] % p_.width, yi = open_[i] / p_.width;
+      std::size_t share = cap;
+      for (std::size_t j = 0; j < frontier_.size() && share > 0; ++j) {
+        if (frontier_[j] == open_[i]) continue;
+        const int d = std::max(std::abs(frontier_[j] % p_.width - xi), std::abs(frontier_[j] / p_.width - yi));
+        share = std::min(share, static_cast<std::size_t>((d - 1) / 2));
+      }
+      needed += share;
+      if (needed > remaining) return false;
     }
     return true;
   }
@@ -807,6 +864,9 @@ class Searcher {
   std::array<std::vector<Cell>, 4> turns_;
   std::vector<std::uint8_t> grid_;
   std::vector<int> trail_, frontier_, placed_;
+  // select()'s list for closable(): the frontier robots that need a new neighbour.
+  std::vector<int> open_;
+  std::size_t open_count_ = 0;
   std::vector<Decision> path_;
   std::vector<std::vector<State>> buffers_;
   std::vector<std::vector<Decision>>* tasks_ = nullptr;
@@ -919,8 +979,8 @@ ArrangementSearchResult search_arrangements(const Layout& layout, const StaticSe
                                             const Pattern* desired, const ArrangementSearchOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   check_search_inputs(layout, statics, robots, options.up_to_turns);
-  const SearchPlan plan =
-      make_search_plan(layout, statics, robots, desired, options.up_to_turns, options.turn_method);
+  SearchPlan plan = make_search_plan(layout, statics, robots, desired, options.up_to_turns, options.turn_method);
+  if (!options.closing_bound) plan.cap_min = 0;
 
   std::uint64_t split_nodes = 0;
   const std::vector<std::vector<Decision>> tasks = split_tasks(plan, split_nodes);

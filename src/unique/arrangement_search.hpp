@@ -33,6 +33,10 @@ struct ArrangementSearchOptions {
   // and translation once (the static set must be closed under turns).
   bool up_to_turns = false;
   TurnMethod turn_method = TurnMethod::automatic;
+  // The closing bound (docs/unique.md): cuts branches whose open frontier robots are too far
+  // apart to be served by the robots left. It cuts only branches without an arrangement, so
+  // counts and the order of the arrangements are the same without it (for tests, benchmarks).
+  bool closing_bound = true;
 };
 
 struct ArrangementSearchResult {
