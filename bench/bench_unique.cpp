@@ -18,7 +18,7 @@ Pattern bundled(const std::string& name, const Layout& layout) {
 }
 
 void BM_Unique(benchmark::State& state, const char* pattern_name, const char* preset, bool no_north = false,
-               TurnMethod method = TurnMethod::automatic) {
+               TurnMethod method = TurnMethod::automatic, bool closing_bound = true) {
   const Layout moore = Layout::moore();
   const Pattern pattern = bundled(pattern_name, moore);
   Behaviour behaviour = Behaviour::from_preset(preset);
@@ -27,6 +27,7 @@ void BM_Unique(benchmark::State& state, const char* pattern_name, const char* pr
   UniqueSearchOptions options;
   options.max_kept = 10;
   options.turn_method = method;
+  options.closing_bound = closing_bound;
   UniqueSearchResult r;
   for (auto _ : state) {
     r = check_uniqueness(rules, pattern, options);
@@ -62,6 +63,13 @@ BENCHMARK_CAPTURE(BM_Unique, triangle16_alt1, "triangle16", "alt1")->Unit(benchm
 BENCHMARK_CAPTURE(BM_Unique, triangle16_alt2, "triangle16", "alt2")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Unique, triangle16_alt3, "triangle16", "alt3")->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(BM_Unique, triangle16_alt4, "triangle16", "alt4")->Unit(benchmark::kMillisecond)->Iterations(3);
+// The same without the closing bound (docs/unique.md), to measure it in the same run.
+BENCHMARK_CAPTURE(BM_Unique, triangle16_alt3_without_closing_bound, "triangle16", "alt3", false, TurnMethod::automatic, false)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
+BENCHMARK_CAPTURE(BM_Unique, triangle16_alt4_without_closing_bound, "triangle16", "alt4", false, TurnMethod::automatic, false)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 BENCHMARK_CAPTURE(BM_Unique, triangle25_baseline, "triangle25", "baseline")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Unique, triangle25_alt2, "triangle25", "alt2")->Unit(benchmark::kMillisecond);
 // Without North (docs/no-north.md): at least as fast as with North on the same pattern.

@@ -51,6 +51,7 @@ UniqueSearchResult check_uniqueness(const Layout& layout, const StaticSet& stati
   search.stop_at_counter_example = options.stop_at_counter_example;
   search.up_to_turns = options.up_to_turns;
   search.turn_method = options.turn_method;
+  search.closing_bound = options.closing_bound;
   return unique_result_of(search_arrangements(layout, statics, robots, desired, search), options.up_to_turns);
 }
 

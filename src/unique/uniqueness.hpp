@@ -32,6 +32,7 @@ struct UniqueSearchOptions {
   // check_uniqueness(rules, ...) from the rule set.
   bool up_to_turns = false;
   TurnMethod turn_method = TurnMethod::automatic;  // up to turns (arrangement_search.hpp)
+  bool closing_bound = true;  // arrangement_search.hpp; off only to measure it (bench_unique)
 };
 
 struct UniqueSearchResult {
