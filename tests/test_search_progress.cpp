@@ -23,17 +23,22 @@ TEST(SearchProgress, ShortCountsAndDurations) {
 }
 
 TEST(SearchProgress, EtaFromNodesAgainstTheEstimate) {
-  const unique::SearchProgressNote note(1000);
+  auto note = [](std::uint64_t a, std::uint64_t done, std::uint64_t here, double elapsed) {
+    return unique::SearchProgressNote::format(1000, a, done, here, elapsed);
+  };
   // A quarter of the estimate in 10 s: three quarters left at the same rate.
-  EXPECT_EQ(note.note(5, 250, 250, 10), "5 arrangements; 250 of ~1.0 k nodes (estimate), eta ~30 s");
+  EXPECT_EQ(note(5, 250, 250, 10), "5 arrangements; 250 of ~1.0 k nodes (estimate), eta ~30 s");
   // After a resume: 500 done, 250 of them in this run's 10 s: 500 left at 25 nodes/s.
-  EXPECT_EQ(note.note(5, 500, 250, 10), "5 arrangements; 500 of ~1.0 k nodes (estimate), eta ~20 s");
+  EXPECT_EQ(note(5, 500, 250, 10), "5 arrangements; 500 of ~1.0 k nodes (estimate), eta ~20 s");
   // Past the estimate there is no eta.
-  EXPECT_EQ(note.note(7, 1000, 1000, 10), "7 arrangements; 1.0 k of ~1.0 k nodes (estimate), beyond the estimate");
+  EXPECT_EQ(note(7, 1000, 1000, 10), "7 arrangements; 1.0 k of ~1.0 k nodes (estimate), beyond the estimate");
   // Nothing searched here yet: no rate, no eta.
-  EXPECT_EQ(note.note(0, 100, 0, 3), "0 arrangements; 100 of ~1.0 k nodes (estimate)");
+  EXPECT_EQ(note(0, 100, 0, 3), "0 arrangements; 100 of ~1.0 k nodes (estimate)");
   // No estimate: counts only.
-  EXPECT_EQ(unique::SearchProgressNote(0).note(12, 500, 500, 10), "12 arrangements");
+  EXPECT_EQ(unique::SearchProgressNote::format(0, 12, 500, 500, 10), "12 arrangements");
+  // Without an estimate the note gives counts only, and none is asked for.
+  unique::SearchProgressNote none(nullptr);
+  EXPECT_EQ(none.note(3, 40, 40), "3 arrangements");
 }
 
 namespace {

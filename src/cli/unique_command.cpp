@@ -378,8 +378,12 @@ void run_unique(const UniqueArgs& args, CommandContext& context, const CLI::App*
       arrangements_done += r.count;
       nodes_done += r.nodes;
     }
-    double estimate = -1;  // not made yet
-    const auto progress_start = std::chrono::steady_clock::now();
+    unique::SearchProgressNote progress_note(
+        args.quiet ? std::function<double()>()
+                   : std::function<double()>([&] {
+                       return search.estimated_nodes(unique::kProgressEstimateProbes) * static_cast<double>(share) /
+                              static_cast<double>(std::max<std::size_t>(1, tasks));
+                     }));
     progress.advance(done.size());
     pool.done = [&](std::size_t t, std::string&& text) {
       std::size_t index = 0;
@@ -390,11 +394,7 @@ void run_unique(const UniqueArgs& args, CommandContext& context, const CLI::App*
       nodes_done += r->nodes;
       nodes_here += r->nodes;
       done.emplace(t, std::move(*r));
-      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - progress_start).count();
-      if (estimate < 0 && !args.quiet && elapsed >= 1.0)
-        estimate = search.estimated_nodes(unique::kProgressEstimateProbes) * static_cast<double>(share) /
-                   static_cast<double>(std::max<std::size_t>(1, tasks));
-      progress.advance(1, unique::SearchProgressNote(estimate).note(arrangements_done, nodes_done, nodes_here, elapsed));
+      progress.advance(1, progress_note.note(arrangements_done, nodes_done, nodes_here));
     };
     const support::TaskLoad load = support::run_tasks(pending, pool);
     progress.finish();

@@ -296,8 +296,6 @@ class KeptBudget {
   std::atomic<std::size_t> cutoff_{kNone};
 };
 
-ArrangementEstimate estimate_plan(const SearchPlan& plan, std::size_t probes, std::uint64_t seed);
-
 // Shared by the workers: the arrangements found and the nodes searched so far (for
 // progress) and the stop flag.
 struct RunControl {
@@ -307,20 +305,10 @@ struct RunControl {
   bool stop_at_counter_example = false;
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
   Progress* progress = nullptr;
-  // Progress in nodes against Knuth's estimate of the tree (search_progress.hpp), made once
-  // the search has run for a second, so that short searches do not pay for it. The estimate
-  // has its own searcher and generator: the search is the same with or without it.
-  const SearchPlan* plan = nullptr;
-  bool estimate_wanted = false;
-  std::chrono::steady_clock::time_point start;
-  std::once_flag estimate_once;
-  std::atomic<double> estimate{0};
+  SearchProgressNote* progress_note = nullptr;  // progress's note, in nodes (search_progress.hpp)
   std::string note() {
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (estimate_wanted && plan && elapsed >= 1.0)
-      std::call_once(estimate_once, [&] { estimate = estimate_plan(*plan, kProgressEstimateProbes, 1).nodes; });
     const std::uint64_t n = nodes.load(std::memory_order_relaxed);
-    return SearchProgressNote(estimate.load()).note(found.load(std::memory_order_relaxed), n, n, elapsed);
+    return progress_note ? progress_note->note(found.load(std::memory_order_relaxed), n, n) : std::string();
   }
 };
 
@@ -995,10 +983,13 @@ ArrangementSearchResult search_arrangements(const Layout& layout, const StaticSe
                                    std::chrono::duration<double>(options.max_seconds));
   std::atomic<std::size_t> next{0};
   KeptBudget budget(results, options.max_kept);
-  progress.hide_count_eta();  // the note's eta, in nodes, is the fairer one (RunControl::note)
-  control.plan = &plan;
-  control.start = start;
-  control.estimate_wanted = options.progress;
+  // The note's eta, in nodes against Knuth's estimate, is the fairer one. The estimate has its
+  // own searcher and generator: the search is the same with or without it.
+  progress.hide_count_eta();
+  SearchProgressNote progress_note(
+      options.progress ? std::function<double()>([&] { return estimate_plan(plan, kProgressEstimateProbes, 1).nodes; })
+                       : nullptr);
+  control.progress_note = &progress_note;
   control.nodes = split_nodes;
   auto worker = [&] {
     Searcher searcher(plan, &control);
