@@ -99,6 +99,53 @@ TEST(SimSwitches, MotionCheckStateIgnoresAnActingRobotHiddenBehindANearerOne) {
   EXPECT_TRUE(near(b.control_step(r, &e).velocity, law.command(quiet), 1e-15));
 }
 
+// --- the North-sector overflow of the authors' template fill ---
+
+TEST(SimSwitches, NorthOverflowAddsTheNorthSectorsRobotsWestOfNorthOnly) {
+  SimConfig plain, quirk;
+  plain.alignment_set = quirk.alignment_set = "state";
+  plain.alignment_mean = quirk.alignment_mean = true;
+  quirk.state_north_overflow = true;
+  const AlignmentLaw a(plain), b(quirk);
+  // N sector: the nearest just east of North, a farther one west of it (bearing 351.9 deg) and
+  // a farther one east of it (8 deg); one robot East.
+  const Vec2 n_near{0.05, 1.0}, n_west{-0.2, 1.4}, n_east{0.2, 1.45}, east{1.0, 0.0};
+  const auto r = make_reading({neighbour(n_near), neighbour(n_west), neighbour(n_east), neighbour(east)});
+  ASSERT_EQ(r.nearest[0], 0);
+  EXPECT_TRUE(near(a.command(r), 0.5 * (a.term(n_near) + a.term(east)), 1e-12));
+  EXPECT_TRUE(near(b.command(r), (1.0 / 3) * (a.term(n_near) + a.term(east) + a.term(n_west)), 1e-12));
+  // The nearest of the sector west of North: it counts once; a farther one east of North not.
+  const auto w = make_reading({neighbour({-0.1, 1.0}), neighbour({0.1, 1.3}), neighbour({-0.3, 1.5})});
+  EXPECT_TRUE(near(b.command(w), 0.5 * (a.term({-0.1, 1.0}) + a.term({-0.3, 1.5})), 1e-12));
+  // Other sectors are untouched: two robots West, the farther one ignored either way.
+  const auto west = make_reading({neighbour({-1.0, 0.1}), neighbour({-1.4, 0.2})});
+  EXPECT_TRUE(near(a.command(west), b.command(west), 1e-15));
+  // Still only the closest when it is nearer than rho_align_nearest.
+  const auto close = make_reading({neighbour({0.05, 0.25}), neighbour({-0.2, 1.4})});
+  EXPECT_TRUE(near(a.command(close), b.command(close), 1e-15));
+}
+
+TEST(SimSwitches, NorthOverflowRobotsHoldARobotStillUnderTheStateMotionCheck) {
+  SimConfig plain, quirk;
+  plain.motion_check = quirk.motion_check = "state";
+  quirk.state_north_overflow = true;
+  auto rules = sim_rules(bundled("triangle4"), plain);
+  PatternController a(rules, plain), b(rules, quirk);
+  a.init(1, 0);
+  b.init(1, 0);
+  ControlEvent e;
+  // Behind the quiet nearest robot of the N sector: an acting one west of North.
+  const auto west_acts = make_reading({neighbour({0.05, 1.0}), neighbour({-0.2, 1.4}, true)}, 0);
+  ASSERT_FALSE(west_acts.state_acting);
+  EXPECT_GT(norm(a.control_step(west_acts, &e).velocity), 0.0);
+  EXPECT_EQ(norm(b.control_step(west_acts, &e).velocity), 0.0);
+  // East of North it is hidden either way.
+  PatternController c(rules, quirk);
+  c.init(1, 0);
+  const auto east_acts = make_reading({neighbour({0.05, 1.0}), neighbour({0.2, 1.4}, true)}, 0);
+  EXPECT_GT(norm(c.control_step(east_acts, &e).velocity), 0.0);
+}
+
 // --- saturation and the stepped dynamics ---
 
 TEST(SimSwitches, PerAxisSaturationClampsEachAxisAndLengthKeepsTheDirection) {
@@ -260,6 +307,8 @@ TEST(SimSwitches, ThePaperProfileIsTheDefaultAndTheAuthorsProfileSetsEverySwitch
   EXPECT_TRUE(s.alignment_mean);
   EXPECT_EQ(s.rho_align_nearest, 0.9);
   EXPECT_EQ(s.motion_check, "state");
+  EXPECT_TRUE(s.state_north_overflow);
+  EXPECT_FALSE(sim_profile("robust").state_north_overflow);
   EXPECT_EQ(s.action_timing, "slots");
   EXPECT_EQ(s.action_kind, "push");
   EXPECT_FALSE(s.action_clearance);

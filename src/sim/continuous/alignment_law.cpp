@@ -30,6 +30,7 @@ AlignmentLaw::AlignmentLaw(const SimConfig& c)
       rho_nearest_(c.rho_align_nearest),
       state_set_(c.alignment_set == "state"),
       mean_(c.alignment_mean),
+      overflow_(c.state_north_overflow),
       rho_far_(c.rho_align_far),
       rho_sensor_(c.rho_sensor),
       barrier_gain_(c.range_barrier_gain),
@@ -150,6 +151,9 @@ Vec2 AlignmentLaw::command(const SensorReading& r) const {
   if (state_set_) {
     for (int k : r.nearest)
       if (k >= 0) add(r.neighbours[static_cast<std::size_t>(k)]);
+    if (overflow_)
+      for (std::size_t i = 0; i < r.neighbours.size(); ++i)
+        if (north_overflow(r, i)) add(r.neighbours[i]);
   } else {
     for (auto& n : r.neighbours) add(n);
   }

@@ -10,7 +10,8 @@
 // on the diagonals. The sum runs over all sensed neighbours unless the closest is nearer
 // than rho_align_nearest (the paper's rho_safe): then only that one counts. Two switches
 // give the authors' simulator's reading instead: alignment_set "state" uses only the nearest
-// robot of each sector, alignment_mean divides the sum by the number of terms. A safeguard
+// robot of each sector (with state_north_overflow, also the N sector's robots west of North,
+// as the authors' template does), alignment_mean divides the sum by the number of terms. A safeguard
 // beyond the paper, the range barrier, adds range_barrier_gain (rho - start) / (rho_sensor - rho)
 // to v_r beyond range_barrier_start.
 #include <vector>
@@ -54,7 +55,7 @@ class AlignmentLaw {
  private:
   RadialLaw cardinal_, diagonal_;
   double v_b_, rho_nearest_;
-  bool state_set_ = false, mean_ = false;
+  bool state_set_ = false, mean_ = false, overflow_ = false;
   double rho_far_ = 0;
   double rho_sensor_ = 0, barrier_gain_ = 0, barrier_start_ = 0;  // the range barrier (gain 0: off)
   std::vector<double> beta_des_;  // radians

@@ -24,6 +24,7 @@ PatternController::PatternController(std::shared_ptr<const RuleSet> rules, const
       slots_(c.action_timing == "slots"),
       push_(c.action_kind == "push"),
       state_motion_(c.motion_check == "state"),
+      overflow_(c.state_north_overflow),
       clearance_(c.action_clearance),
       slot_period_(c.slot_period),
       slot_window_(c.slot_window),
@@ -78,7 +79,12 @@ bool PatternController::kept_link_lost(const SensorReading& r) const {
 }
 
 bool PatternController::motion_seen(const SensorReading& r) const {
-  return state_motion_ ? r.state_acting : r.any_acting;
+  if (!state_motion_) return r.any_acting;
+  if (r.state_acting) return true;
+  if (overflow_ && r.any_acting)
+    for (std::size_t i = 0; i < r.neighbours.size(); ++i)
+      if (r.neighbours[i].acting && north_overflow(r, i)) return true;
+  return false;
 }
 
 ActuatorCommand PatternController::align(const SensorReading& reading, bool motion) const {

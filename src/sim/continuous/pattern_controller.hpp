@@ -69,7 +69,7 @@ class PatternController final : public Controller {
   std::shared_ptr<const rules::Policy> policy_;
   AlignmentLaw law_;
   double rho_des_, rho_safe_, t_adj1_, t_adj2_, v_action_, tolerance_;
-  bool slots_, push_, state_motion_, clearance_;
+  bool slots_, push_, state_motion_, overflow_, clearance_;
   double slot_period_, slot_window_, slot_reset_, push_gain_, push_duration_, link_guard_, keep_links_;
   std::vector<Vec2> kept_;
   std::uint64_t seed_ = 0;

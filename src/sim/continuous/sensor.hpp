@@ -43,6 +43,15 @@ struct SensorReading {
   double nearest_distance = 0;   // to the closest neighbour (infinity when alone)
 };
 
+// Whether neighbour i is one that the authors' simulator adds to the state's robots besides
+// the nearest per sector (SimConfig::state_north_overflow): in the N sector, west of due North.
+// Their template checks the last of its nine angles (360 deg) against a flag past the end of
+// the eight links, which is never set, so every such robot passes.
+inline bool north_overflow(const SensorReading& r, std::size_t i) {
+  const auto& n = r.neighbours[i];
+  return n.sector == 0 && n.offset.x < 0 && static_cast<int>(i) != r.nearest[0];
+}
+
 // Bins neighbour offsets (with their acting flags) into a reading. Used by Sensor and tests.
 SensorReading make_reading(std::vector<SensedNeighbour> neighbours, double time = 0, Vec2 odometry = {});
 // The same into `out`, reusing its storage (neighbours already in out.neighbours).

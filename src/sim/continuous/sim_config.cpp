@@ -118,6 +118,7 @@ json SimConfig::to_json() const {
           {"alignment_mean", alignment_mean},
           {"rho_align_nearest", rho_align_nearest},
           {"motion_check", motion_check},
+          {"state_north_overflow", state_north_overflow},
           {"action_timing", action_timing},
           {"slot_period", slot_period},
           {"slot_window", slot_window},
@@ -166,6 +167,7 @@ SimConfig SimConfig::from_json(const json& j, const std::string& where, SimConfi
     else if (key == "alignment_mean") c.alignment_mean = boolean(value, key, where);
     else if (key == "rho_align_nearest") num(c.rho_align_nearest);
     else if (key == "motion_check") word(c.motion_check);
+    else if (key == "state_north_overflow") c.state_north_overflow = boolean(value, key, where);
     else if (key == "action_timing") word(c.action_timing);
     else if (key == "slot_period") num(c.slot_period);
     else if (key == "slot_window") num(c.slot_window);
@@ -247,6 +249,7 @@ SimConfig sim_profile(const std::string& name) {
     c.alignment_mean = true;
     c.rho_align_nearest = 0.9;
     c.motion_check = "state";
+    c.state_north_overflow = true;
     c.action_timing = "slots";
     c.action_kind = "push";
     c.action_clearance = false;
@@ -264,6 +267,7 @@ SimConfig sim_profile(const std::string& name) {
     c.profile = name;
     c.variant = "alt4c";
     c.exempt = "auto";
+    c.state_north_overflow = false;  // a quirk of their code, not a mechanism worth keeping
     c.keep_links = 1.55;
     c.range_barrier_gain = 1.0;
     c.range_barrier_start = 1.45;
@@ -420,6 +424,7 @@ const std::vector<std::pair<std::string, std::string>>& sim_config_documentation
       {"alignment_mean", "true: average the alignment terms of the neighbours instead of summing them"},
       {"rho_align_nearest", "m, when the nearest robot is nearer than this only it is aligned to (paper: rho_safe)"},
       {"motion_check", "all (a robot acting anywhere in range holds a robot still) or state (only the sensed state's robots)"},
+      {"state_north_overflow", "true: the state's robots also hold every robot of the N sector west of due North (the authors' template fill)"},
       {"action_timing", "paper (t_adj1 quiet, t_adj2 after an action) or slots (private counter: act only in its window)"},
       {"slot_period", "s, period of the slot counter (slots)"},
       {"slot_window", "s, actions only while the counter is below this (slots)"},

@@ -83,6 +83,10 @@ struct SimConfig {
   double rho_align_nearest = 0.3;    // m, nearest robot nearer than this: only it is aligned to (paper: rho_safe)
   // Whose motion holds a robot still: "all" robots within rho_sensor, or "state" robots only.
   std::string motion_check = "all";
+  // The authors' simulator's template fill (docs/sim.md, "The North-sector overflow"): with
+  // it, the "state" robots of alignment_set and motion_check also hold every robot of the
+  // N sector west of due North (bearing in [337.5, 360) degrees), not only the sector's nearest.
+  bool state_north_overflow = false;
   // When a robot may start an action: "paper" (Algorithm 1: after t_adj1 without motion in
   // sight, and not within t_adj2 after its last action) or "slots" (a private counter of
   // period slot_period from a random phase; actions only while it is below slot_window;
