@@ -5,8 +5,12 @@
 
 #include <gtest/gtest.h>
 
+#include "core/pattern_file.hpp"
+#include "rules/rule_set.hpp"
 #include "support/progress.hpp"
+#include "unique/arrangement_search.hpp"
 #include "unique/search_progress.hpp"
+#include "unique/static_set.hpp"
 
 using namespace swarmform;
 
@@ -64,4 +68,41 @@ TEST(SearchProgress, ProgressLineWithoutTheCountEta) {
   EXPECT_NE(without.find("1/4"), std::string::npos) << without;
   EXPECT_EQ(without.find("eta"), std::string::npos) << without;
   EXPECT_NE(without.find("note"), std::string::npos) << without;
+}
+
+// The tick that `unique --out` shows progress with inside a long subtree: once per 65,536
+// nodes of the subtree, with the arrangements found so far, and nothing else changes.
+// triangle16 under alt3 without North: 3 of its 9,710 subtrees pass 65,536 nodes.
+TEST(SearchProgress, SubtreeTickCountsNodesAndArrangementsWithoutChangingTheSearch) {
+  const core::Layout moore = core::Layout::moore();
+  const auto file = core::load_pattern_file(std::string(SWARMFORM_SOURCE_DIR) + "/patterns/triangle16.txt", moore);
+  rules::Behaviour behaviour = rules::Behaviour::from_preset("alt3");
+  behaviour.no_north = true;
+  const rules::RuleSet rules(moore, core::ActionSpace::moore(), file.pattern.desired_states(moore), behaviour);
+  const auto statics = unique::StaticSet::from_rules(rules);
+  const unique::SubtreeSearch search(moore, statics, file.pattern.size(), &file.pattern, true);
+  std::size_t ticked = 0;
+  for (std::size_t t = 0; t < search.subtrees(); ++t) {
+    std::uint64_t ticks = 0, last_found = 0;
+    bool monotone = true;
+    const auto with = search.run(t, 10, [&](std::uint64_t found) {
+      ++ticks;
+      monotone = monotone && found >= last_found;
+      last_found = found;
+    });
+    ASSERT_EQ(ticks, with.nodes / unique::SubtreeSearch::kTickNodes) << "subtree " << t;
+    EXPECT_TRUE(monotone);
+    EXPECT_LE(last_found, with.count);
+    if (ticks == 0 && t % 1000 != 0) continue;
+    // The same subtree without the tick: the same search.
+    const auto without = search.run(t, 10);
+    EXPECT_EQ(with.nodes, without.nodes) << "subtree " << t;
+    EXPECT_EQ(with.count, without.count) << "subtree " << t;
+    EXPECT_EQ(with.arrangements, without.arrangements) << "subtree " << t;
+    if (ticks > 0) {
+      ++ticked;
+      EXPECT_GT(last_found, 0u) << "a long subtree of this search finds arrangements before its end";
+    }
+  }
+  EXPECT_GE(ticked, 1u);
 }

@@ -4,11 +4,13 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <map>
 #include <optional>
@@ -288,10 +290,28 @@ void run_unique(const UniqueArgs& args, CommandContext& context, const CLI::App*
     const SubtreeSearch search(layout, *statics, robots, desired, options.up_to_turns);
     const std::size_t tasks = search.subtrees();
     const std::size_t kept_per_subtree = options.max_kept;
+    // Progress inside long subtrees: the nodes of the subtrees being searched, and what the
+    // root shows with them (set below; empty on other ranks and with --quiet).
+    struct LiveCounts {
+      std::atomic<std::uint64_t> nodes{0}, found{0};
+      std::function<void()> show;
+    };
+    LiveCounts live;
     support::TaskPool pool;
     pool.threads = args.threads;
-    pool.run = [&search, kept_per_subtree](std::size_t t) {
-      return unique::subtree_result_json(t, search.run(t, kept_per_subtree)).dump();
+    pool.run = [&search, kept_per_subtree, &live](std::size_t t) {
+      std::uint64_t nodes = 0, found = 0;
+      auto r = search.run(t, kept_per_subtree, [&](std::uint64_t found_now) {
+        nodes += SubtreeSearch::kTickNodes;
+        live.nodes += SubtreeSearch::kTickNodes;
+        live.found += found_now - found;
+        found = found_now;
+        if (live.show) live.show();
+      });
+      // Counted in full when the result arrives.
+      live.nodes -= nodes;
+      live.found -= found;
+      return unique::subtree_result_json(t, r).dump();
     };
     if (!support::is_root()) {
       support::run_tasks({}, pool);
@@ -373,7 +393,8 @@ void run_unique(const UniqueArgs& args, CommandContext& context, const CLI::App*
     // share of it (a shard's subtrees are about share / tasks of the tree), made once the
     // run has taken a second. Counts of a resumed run include the subtrees done before it.
     progress.hide_count_eta();
-    std::uint64_t arrangements_done = 0, nodes_done = search.split_nodes(), nodes_here = 0;
+    // Atomic: read by the workers' progress (live.show) while the root adds to them.
+    std::atomic<std::uint64_t> arrangements_done = 0, nodes_done = search.split_nodes(), nodes_here = 0;
     for (const auto& [t, r] : done) {
       arrangements_done += r.count;
       nodes_done += r.nodes;
@@ -385,6 +406,11 @@ void run_unique(const UniqueArgs& args, CommandContext& context, const CLI::App*
                               static_cast<double>(std::max<std::size_t>(1, tasks));
                      }));
     progress.advance(done.size());
+    if (!args.quiet)
+      live.show = [&] {
+        const std::uint64_t nodes = live.nodes.load();
+        progress.advance(0, progress_note.note(arrangements_done + live.found.load(), nodes_done + nodes, nodes_here + nodes));
+      };
     pool.done = [&](std::size_t t, std::string&& text) {
       std::size_t index = 0;
       auto r = unique::subtree_result_from_json(json::parse(text), index);

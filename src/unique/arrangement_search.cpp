@@ -306,6 +306,7 @@ struct RunControl {
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
   Progress* progress = nullptr;
   SearchProgressNote* progress_note = nullptr;  // progress's note, in nodes (search_progress.hpp)
+  std::function<void()> on_tick;                 // after every 65,536 nodes of a worker (SubtreeSearch::run)
   std::string note() {
     const std::uint64_t n = nodes.load(std::memory_order_relaxed);
     return progress_note ? progress_note->note(found.load(std::memory_order_relaxed), n, n) : std::string();
@@ -778,6 +779,7 @@ class Searcher {
     }
     control_->nodes.fetch_add(0x10000, std::memory_order_relaxed);
     if (control_->progress) control_->progress->advance(0, control_->note());
+    if (control_->on_tick) control_->on_tick();
   }
 
  public:
@@ -1054,8 +1056,12 @@ double SubtreeSearch::estimated_nodes(std::size_t probes) const {
   return estimate_plan(impl_->plan, probes, 1).nodes;
 }
 
-SubtreeResult SubtreeSearch::run(std::size_t index, std::size_t max_kept) const {
-  Searcher searcher(impl_->plan);
+SubtreeResult SubtreeSearch::run(std::size_t index, std::size_t max_kept,
+                                 const std::function<void(std::uint64_t found)>& tick) const {
+  static_assert(kTickNodes == 0x10000, "Searcher::tick runs every 65,536 nodes");
+  RunControl control;
+  if (tick) control.on_tick = [&] { tick(control.found.load(std::memory_order_relaxed)); };
+  Searcher searcher(impl_->plan, tick ? &control : nullptr);
   TaskResult r;
   searcher.run(impl_->tasks.at(index), max_kept, r);
   SubtreeResult out;

@@ -76,8 +76,12 @@ class SubtreeSearch {
   SubtreeSearch(const SubtreeSearch&) = delete;
   SubtreeSearch& operator=(const SubtreeSearch&) = delete;
   std::size_t subtrees() const;
-  // Runs subtree `index` (thread-safe).
-  SubtreeResult run(std::size_t index, std::size_t max_kept) const;
+  // Runs subtree `index` (thread-safe). `tick`, when given, is called after every
+  // kTickNodes nodes of the subtree, on the thread running it, with the arrangements the
+  // subtree has found so far (for progress inside long subtrees).
+  SubtreeResult run(std::size_t index, std::size_t max_kept,
+                    const std::function<void(std::uint64_t found)>& tick = {}) const;
+  static constexpr std::uint64_t kTickNodes = 0x10000;
   // Every subtree's result, in subtree order: the whole search (complete; seconds left 0).
   ArrangementSearchResult join(std::vector<SubtreeResult> results, std::size_t max_kept) const;
   // Nodes of the split itself (the search's node count is these plus every subtree's).
