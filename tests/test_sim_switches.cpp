@@ -396,6 +396,48 @@ TEST(SimForensics, ASeparationNamesTheBrokenLinkItsHistoryAndWhoActed) {
   EXPECT_EQ(s.part_of_a, (std::vector<std::uint32_t>{0, 2}));
 }
 
+namespace {
+// East at 1 m/s for 0.9 s, back West as long, then still.
+struct OutAndBack final : Controller {
+  void init(std::uint64_t, double) override {}
+  void reset() override {}
+  ActuatorCommand control_step(const SensorReading& r, ControlEvent* e) override {
+    if (e) *e = ControlEvent::none;
+    if (r.time < 0.9) return {{1, 0}, true};
+    if (r.time < 1.8) return {{-1, 0}, true};
+    return {};
+  }
+};
+}  // namespace
+
+TEST(SimSwitches, SeparationCheckIntervalMissesASplitThatHealsBetweenChecks) {
+  // Robot 1 leaves robot 0's range for a few tenths of a second and comes back.
+  auto run = [](double interval, double* end) {
+    SimConfig c;
+    c.time_limit = 5;
+    c.separation_check_interval = interval;
+    auto rules = sim_rules(bundled("triangle4"), c);
+    std::vector<std::unique_ptr<Controller>> controllers;
+    controllers.push_back(std::make_unique<Stay>());
+    controllers.push_back(std::make_unique<OutAndBack>());
+    Simulation sim(c, rules, {{0, 0}, {1, 0}}, 1, std::move(controllers));
+    const auto outcome = sim.run();
+    *end = sim.stats().end_time;
+    return outcome;
+  };
+  double end = 0;
+  EXPECT_EQ(run(0, &end), SimOutcome::separated);  // every world step: seen at once
+  EXPECT_GT(end, 0.6);
+  EXPECT_LT(end, 0.8);
+  EXPECT_EQ(run(1, &end), SimOutcome::separated);  // still apart at the check at 1 s
+  EXPECT_NEAR(end, 1.0, 0.021);
+  EXPECT_EQ(run(2, &end), SimOutcome::time_limit);  // back in range before the first check
+  EXPECT_NEAR(end, 5.0, 1e-9);
+  // The authors' profile checks once a second; the default every step.
+  EXPECT_EQ(sim_profile("swarmulator-si").separation_check_interval, 1.0);
+  EXPECT_EQ(sim_profile("robust").separation_check_interval, 0.0);
+}
+
 TEST(SimFormed, PositionsMustBeThePatternWithinTheTolerance) {
   const Pattern t4 = bundled("triangle4");  // .#. / ###
   std::vector<Vec2> pos;

@@ -104,6 +104,7 @@ json SimConfig::to_json() const {
           {"action_tolerance", action_tolerance},
           {"dt", dt},
           {"t_settle", t_settle},
+          {"separation_check_interval", separation_check_interval},
           {"formed_criterion", formed_criterion},
           {"formed_tolerance", formed_tolerance},
           {"collision_radius", collision_radius},
@@ -202,6 +203,7 @@ SimConfig SimConfig::from_json(const json& j, const std::string& where, SimConfi
     else if (key == "controller_jitter") num(c.controller_jitter);
     else if (key == "action_tolerance") num(c.action_tolerance);
     else if (key == "dt") num(c.dt);
+    else if (key == "separation_check_interval") num(c.separation_check_interval);
     else if (key == "t_settle") num(c.t_settle);
     else if (key == "formed_criterion") word(c.formed_criterion);
     else if (key == "formed_tolerance") num(c.formed_tolerance);
@@ -250,6 +252,7 @@ SimConfig sim_profile(const std::string& name) {
     c.rho_align_nearest = 0.9;
     c.motion_check = "state";
     c.state_north_overflow = true;
+    c.separation_check_interval = 1.0;  // their logger's connectivity check, once a second
     c.action_timing = "slots";
     c.action_kind = "push";
     c.action_clearance = false;
@@ -268,6 +271,7 @@ SimConfig sim_profile(const std::string& name) {
     c.variant = "alt4c";
     c.exempt = "auto";
     c.state_north_overflow = false;  // a quirk of their code, not a mechanism worth keeping
+    c.separation_check_interval = 0;  // every world step: stricter than their logger
     c.keep_links = 1.55;
     c.range_barrier_gain = 1.0;
     c.range_barrier_start = 1.45;
@@ -299,6 +303,8 @@ void SimConfig::validate(const std::string& where) const {
   positive(action_tolerance, "action_tolerance");
   positive(dt, "dt");
   require(dt <= 1, where, "dt", "must be at most 1 s");
+  require(separation_check_interval == 0 || (separation_check_interval >= dt && separation_check_interval <= 3600), where,
+          "separation_check_interval", "must be 0 (every world step) or between dt and 3600 s");
   require(t_settle >= 0, where, "t_settle", "must be >= 0");
   require(collision_radius >= 0, where, "collision_radius", "must be >= 0");
   positive(time_limit, "time_limit");
@@ -400,6 +406,7 @@ const std::vector<std::pair<std::string, std::string>>& sim_config_documentation
       {"controller_jitter", "each controller period is uniform in period*(1 +- jitter)"},
       {"action_tolerance", "m, an action is complete when the robot is this near its lattice point (or has passed it)"},
       {"dt", "s, world step: trial ends, smallest distance and frames are evaluated every step"},
+      {"separation_check_interval", "s between the checks that end a trial as separated (0: every world step; the authors' simulator: 1)"},
       {"t_settle", "s, the formed condition must hold this long"},
       {"formed_criterion", "positions (states desired, none acting, and the positions the pattern within formed_tolerance) or states (sensed states only)"},
       {"formed_tolerance", "m, largest deviation of a pattern link from 1 m / sqrt(2) m for formed (positions)"},

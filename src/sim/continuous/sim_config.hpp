@@ -54,6 +54,9 @@ struct SimConfig {
   // World and trial ends.
   double dt = 0.02;                  // s, world step: ends, smallest distance and frames are checked each step
   double t_settle = 5.0;             // s, formed must hold this long
+  // s between the checks that end a trial as separated (0: every world step). The authors'
+  // simulator checks once a second, so a split that heals between two checks goes unseen.
+  double separation_check_interval = 0;
   // "positions": formed when the sensed states are desired, none acts and the positions are
   // the pattern with every link within formed_tolerance of its lattice length; "states":
   // the sensed states alone (a squeezed shape then counts).

@@ -178,7 +178,15 @@ void Simulation::world_step(double t) {
   const double nearest = std::sqrt(nearest2);
   stats_.min_distance = std::min(stats_.min_distance, nearest);
   if (nearest < config_.collision_radius) end(SimOutcome::collision, t);
-  if (!decided && components_.count > 1 && stats_.outcome == SimOutcome::running) {
+  // With separation_check_interval, a split ends the trial only if it is there at a check (at
+  // multiples of the interval), as in the authors' simulator; the components are kept up to
+  // date at every step all the same.
+  bool check_separation = true;
+  if (config_.separation_check_interval > 0) {
+    check_separation = t + 1e-9 >= (separation_checks_ + 1) * config_.separation_check_interval;
+    if (check_separation) separation_checks_ = std::floor((t + 1e-9) / config_.separation_check_interval);
+  }
+  if (!decided && check_separation && components_.count > 1 && stats_.outcome == SimOutcome::running) {
     if (!history_time_.empty()) stats_.separation = separation_record(t);
     end(SimOutcome::separated, t);
   }

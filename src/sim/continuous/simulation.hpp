@@ -166,6 +166,7 @@ class Simulation {
   double now_ = 0;
   double formed_since_ = -1;       // start of the current formed stretch, -1 none
   double states_since_ = -1;       // start of the current stretch of the states criterion
+  double separation_checks_ = 0;   // separation checks done (separation_check_interval > 0)
   std::optional<core::Pattern> pattern_;
   std::vector<int> headings_;  // empty: every robot in the world's frame
   double next_frame_ = 0;
