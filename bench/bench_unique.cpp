@@ -18,7 +18,7 @@ Pattern bundled(const std::string& name, const Layout& layout) {
 }
 
 void BM_Unique(benchmark::State& state, const char* pattern_name, const char* preset, bool no_north = false,
-               TurnMethod method = TurnMethod::automatic, bool closing_bound = true) {
+               TurnMethod method = TurnMethod::automatic, bool closing_bound = true, bool by_rows = false) {
   const Layout moore = Layout::moore();
   const Pattern pattern = bundled(pattern_name, moore);
   Behaviour behaviour = Behaviour::from_preset(preset);
@@ -28,6 +28,7 @@ void BM_Unique(benchmark::State& state, const char* pattern_name, const char* pr
   options.max_kept = 10;
   options.turn_method = method;
   options.closing_bound = closing_bound;
+  options.count_by_rows = by_rows;  // the count by rows (docs/unique.md), its first 10 found by the search
   UniqueSearchResult r;
   for (auto _ : state) {
     r = check_uniqueness(rules, pattern, options);
@@ -37,15 +38,17 @@ void BM_Unique(benchmark::State& state, const char* pattern_name, const char* pr
   state.counters["nodes"] = static_cast<double>(r.nodes);
   state.counters["unique"] = r.outcome == UniqueOutcome::desired_unique ? 1 : 0;
   if (no_north) state.counters["root_class"] = r.by_root_class ? 1 : 0;
+  if (by_rows) state.counters["row_states"] = static_cast<double>(r.row_states);
 }
 
-void BM_AllStatic(benchmark::State& state) {
+void all_static(benchmark::State& state, bool by_rows) {
   const Layout moore = Layout::moore();
   const StaticSet all = StaticSet::all(moore);
   UniqueSearchOptions options;
   options.robots = static_cast<std::size_t>(state.range(0));
   options.threads = static_cast<int>(state.range(1));
   options.max_kept = 0;
+  options.count_by_rows = by_rows;
   UniqueSearchResult r;
   for (auto _ : state) {
     r = check_uniqueness(moore, all, nullptr, options);
@@ -53,7 +56,10 @@ void BM_AllStatic(benchmark::State& state) {
   }
   state.counters["arrangements"] = static_cast<double>(r.count);
   state.counters["nodes"] = static_cast<double>(r.nodes);
+  if (by_rows) state.counters["row_states"] = static_cast<double>(r.row_states);
 }
+void BM_AllStatic(benchmark::State& state) { all_static(state, false); }
+void BM_AllStaticByRows(benchmark::State& state) { all_static(state, true); }
 
 }  // namespace
 
@@ -70,6 +76,15 @@ BENCHMARK_CAPTURE(BM_Unique, triangle16_alt3_without_closing_bound, "triangle16"
 BENCHMARK_CAPTURE(BM_Unique, triangle16_alt4_without_closing_bound, "triangle16", "alt4", false, TurnMethod::automatic, false)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3);
+// The same counts by rows, side by side with the search above.
+BENCHMARK_CAPTURE(BM_Unique, triangle16_alt3_by_rows, "triangle16", "alt3", false, TurnMethod::automatic, true, true)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
+BENCHMARK_CAPTURE(BM_Unique, triangle16_alt4_by_rows, "triangle16", "alt4", false, TurnMethod::automatic, true, true)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
+BENCHMARK_CAPTURE(BM_Unique, triangle25_alt2_by_rows, "triangle25", "alt2", false, TurnMethod::automatic, true, true)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Unique, triangle25_baseline, "triangle25", "baseline")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Unique, triangle25_alt2, "triangle25", "alt2")->Unit(benchmark::kMillisecond);
 // Without North (docs/no-north.md): at least as fast as with North on the same pattern.
@@ -91,4 +106,7 @@ BENCHMARK_CAPTURE(BM_Unique, triangle25_alt2_no_north_leaf_filter, "triangle25",
 // {N, threads}: the fixed polyplets of N robots (OEIS A006770); goals N = 11 < 10 s, N = 12 < 60 s
 // on 2 threads (docs/benchmarks.md). Real time, since 2 threads share the work.
 BENCHMARK(BM_AllStatic)->Args({8, 1})->Args({10, 1})->Args({11, 1})->Args({11, 2})->Args({12, 2})
+    ->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+// The same counts by rows (docs/unique.md, "Counting by rows").
+BENCHMARK(BM_AllStaticByRows)->Args({10, 1})->Args({11, 1})->Args({12, 2})
     ->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();

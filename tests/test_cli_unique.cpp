@@ -112,3 +112,37 @@ TEST(CliUnique, FirstStopsAtACounterExample) {
   EXPECT_GE(j["counter_examples"].size(), 1u);
   EXPECT_TRUE(j["outcome"].is_null());  // not settled which of the two "not unique" outcomes
 }
+
+TEST(CliUnique, ByRowsGivesTheSearchsCountOutcomeAndFirstCounterExamples) {
+  for (const std::string& args : {std::string("triangle16 --variant alt4"), std::string("patterns/triangle9.txt"),
+                                  std::string("triangle16 --variant alt2"), std::string("--all-static -n 7")}) {
+    const auto search = run_cli("unique " + args + " --format json --max-listed 4 -q");
+    const auto rows = run_cli("unique " + args + " --by-rows --format json --max-listed 4 -q");
+    ASSERT_EQ(rows.exit_code, search.exit_code) << args << ": " << rows.err;
+    const auto a = nlohmann::json::parse(search.out), b = nlohmann::json::parse(rows.out);
+    EXPECT_EQ(b["count"], a["count"]) << args;
+    EXPECT_EQ(b["outcome_id"], a["outcome_id"]) << args;
+    EXPECT_EQ(b["desired_found"], a["desired_found"]) << args;
+    EXPECT_EQ(b["counter_examples_total"], a["counter_examples_total"]) << args;
+    EXPECT_EQ(b["counter_examples"], a["counter_examples"]) << args;  // the search's first ones
+    EXPECT_EQ(b["search"]["method"], "rows") << args;
+    EXPECT_GT(b["search"]["row_states"].get<std::uint64_t>(), 0u) << args;
+  }
+  const auto text = run_cli("unique triangle16 --variant alt3 --by-rows --show 1");
+  EXPECT_EQ(text.exit_code, 1) << text.err;
+  EXPECT_NE(text.out.find("arrangements  2072 "), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("count         by rows:"), std::string::npos) << text.out;
+}
+
+TEST(CliUnique, ByRowsRefusesWhatItCannotCount) {
+  const auto dir = temp_dir("unique-rows");
+  for (const std::string& bad :
+       {std::string("triangle9 --by-rows --layout moore:2"), std::string("triangle9 --by-rows --no-north"),
+        std::string("triangle9 --by-rows --first"), std::string("triangle9 --by-rows --time-limit 5"),
+        std::string("triangle9 --by-rows --estimate 100"), std::string("triangle9 --by-rows --out " + (dir / "r").string()),
+        std::string("--all-static -n 29 --by-rows")}) {
+    const auto r = run_cli("unique " + bad);
+    EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.out;
+    EXPECT_NE(r.err.find("--by-rows"), std::string::npos) << bad << ": " << r.err;
+  }
+}

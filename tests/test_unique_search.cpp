@@ -1,6 +1,5 @@
 // The uniqueness search against fixed-polyplet counts and a brute-force enumerator.
 #include <map>
-#include <random>
 
 #include <gtest/gtest.h>
 
@@ -72,17 +71,7 @@ RuleSet preset_rules(const Layout& layout, const Pattern& pattern, const std::st
 // A random subset of the states that occur in the polyplets of n robots (so that the
 // subsets leave some arrangements standing).
 StaticSet random_subset(const Layout& layout, std::size_t n, double keep, unsigned seed) {
-  std::vector<State> seen;
-  for (const auto& p : polyplets(layout, n))
-    for (State s : p.states(layout)) seen.push_back(s);
-  std::sort(seen.begin(), seen.end());
-  seen.erase(std::unique(seen.begin(), seen.end()), seen.end());
-  std::mt19937 rng(seed);
-  std::bernoulli_distribution pick(keep);
-  std::vector<State> ids;
-  for (State s : seen)
-    if (s != 0 && pick(rng)) ids.push_back(s);  // the empty state (asymmetric layouts) is never in S
-  return StaticSet::from_ids(layout, ids);
+  return swarmform::testing::random_static_subset(layout, polyplets(layout, n), keep, seed);
 }
 
 }  // namespace

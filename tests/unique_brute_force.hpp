@@ -3,6 +3,7 @@
 // arrangement (polyplet under the layout's link relation) one robot at a time, keep each
 // once by its normalised Pattern, then keep those whose robots are all static.
 #include <algorithm>
+#include <random>
 #include <set>
 #include <vector>
 
@@ -42,6 +43,23 @@ inline std::vector<core::Pattern> brute_force_arrangements(const core::Layout& l
     if (std::all_of(states.begin(), states.end(), [&](core::State s) { return statics.contains(s); })) out.push_back(p);
   }
   return out;
+}
+
+// A random subset of the states that occur in the given arrangements (so that it leaves some
+// of them standing): each kept with probability `keep`.
+inline unique::StaticSet random_static_subset(const core::Layout& layout, const std::vector<core::Pattern>& arrangements,
+                                              double keep, unsigned seed) {
+  std::vector<core::State> seen;
+  for (const auto& p : arrangements)
+    for (core::State s : p.states(layout)) seen.push_back(s);
+  std::sort(seen.begin(), seen.end());
+  seen.erase(std::unique(seen.begin(), seen.end()), seen.end());
+  std::mt19937 rng(seed);
+  std::bernoulli_distribution pick(keep);
+  std::vector<core::State> ids;
+  for (core::State s : seen)
+    if (s != 0 && pick(rng)) ids.push_back(s);  // the empty state (asymmetric layouts) is never in S
+  return unique::StaticSet::from_ids(layout, ids);
 }
 
 inline std::vector<std::vector<core::Cell>> sorted_cells(const std::vector<core::Pattern>& patterns) {

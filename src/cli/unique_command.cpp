@@ -33,6 +33,7 @@
 #include "support/work_pool.hpp"
 #include "unique/arrangement_search.hpp"
 #include "unique/match_matrices.hpp"
+#include "unique/row_transfer_count.hpp"
 #include "unique/search_progress.hpp"
 #include "unique/unique_output.hpp"
 #include "unique/uniqueness.hpp"
@@ -80,6 +81,7 @@ struct UniqueArgs {
   std::size_t max_listed = 100000;
   double time_limit = 0;
   bool first = false;
+  bool by_rows = false;
   std::size_t estimate = 0;
   std::string out;     // a run directory (docs/cluster.md)
   std::string shard;   // I/K
@@ -162,7 +164,7 @@ void resume_unique(const UniqueArgs& args, CommandContext& context, const CLI::A
                       "--max-neighbours", "--require-cardinal", "--allow-non-cardinal", "--cardinal-connected",
                       "--allow-disconnected", "--exempt", "--no-north", "--import", "--robots", "--static-states",
                       "--all-static", "--matrices", "--format", "--show", "--max-listed", "--time-limit", "--first",
-                      "--estimate", "--out", "--shard"},
+                      "--estimate", "--out", "--shard", "--by-rows"},
                      fmt::format("the search's arguments come from {}/manifest.json", args.resume));
   const json manifest = sim::read_run_manifest(args.resume);
   if (manifest["command"] != "unique")
@@ -203,6 +205,14 @@ void run_unique(const UniqueArgs& args, CommandContext& context, const CLI::App*
     if (args.time_limit > 0)
       throw InputError(fmt::format("--time-limit: not with {} (stop it any time; --resume finishes it)", where));
     if (args.estimate > 0) throw InputError(fmt::format("--estimate: not with {}", where));
+    if (args.by_rows) throw InputError(fmt::format("--by-rows: not with {} (the count by rows is one piece)", where));
+  }
+  if (args.by_rows) {
+    if (args.first) throw InputError("--by-rows: not with --first (the count by rows is always whole)");
+    if (args.time_limit > 0) throw InputError("--by-rows: not with --time-limit (the count by rows is always whole)");
+    if (args.estimate > 0) throw InputError("--by-rows: not with --estimate");
+    if (args.rules.no_north)
+      throw InputError("--by-rows: not with --no-north (the classes under turns are counted by the search)");
   }
   if (arguments.empty() && cmd) arguments = search_arguments(context.command_line);
   if (args.all_static && !args.static_states.empty())
@@ -269,6 +279,7 @@ void run_unique(const UniqueArgs& args, CommandContext& context, const CLI::App*
   if (args.time_limit < 0) throw InputError("--time-limit: must be >= 0 seconds");
   options.max_seconds = args.time_limit;
   options.stop_at_counter_example = args.first;
+  options.count_by_rows = args.by_rows;
   options.up_to_turns = args.rules.no_north;
   // Keep what will be shown (the desired pattern may be among the kept ones).
   const std::size_t listed = args.format == "json" ? (args.max_listed == 0 ? std::numeric_limits<std::size_t>::max()
@@ -276,6 +287,11 @@ void run_unique(const UniqueArgs& args, CommandContext& context, const CLI::App*
                                                    : args.show;
   options.max_kept = listed == std::numeric_limits<std::size_t>::max() ? listed : listed + 1;
   const Pattern* desired = pattern ? &pattern->pattern : nullptr;
+  if (args.by_rows) {
+    const std::size_t robots = options.robots ? options.robots : (desired ? desired->size() : 0);
+    if (const std::string why = unique::row_count_unsupported(layout, robots); !why.empty())
+      throw InputError(fmt::format("--by-rows: {} (the search without --by-rows counts it)", why));
+  }
   std::optional<support::Shard> shard;
   const fs::path out_dir = args.out;
   json manifest;
@@ -521,6 +537,9 @@ void add_unique_options(CLI::App& command, UniqueArgs& a) {
                   "Stop after this many seconds (0: no limit); a stopped search is reported as incomplete (exit 1)")
       ->check(finite_at_least(0))
       ->capture_default_str();
+  cmd->add_flag("--by-rows", args->by_rows,
+                "Count row by row (a transfer-matrix count, docs/unique.md) instead of visiting every arrangement: the "
+                "same exact count, far faster when there are millions; the counter-examples shown are the search's first");
   cmd->add_flag("--first", args->first,
                 "Stop at the first counter-example: settles 'not unique' quickly (counts are then lower bounds)");
   cmd->add_option("--estimate", args->estimate,

@@ -303,6 +303,7 @@ struct RunControl {
   std::atomic<std::uint64_t> nodes{0};  // the split's, every 65,536 of a worker's, each subtree's rest
   std::atomic<bool> stop{false};
   bool stop_at_counter_example = false;
+  std::uint64_t stop_after_found = 0;  // > 0: stop once this many arrangements are found
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
   Progress* progress = nullptr;
   SearchProgressNote* progress_note = nullptr;  // progress's note, in nodes (search_progress.hpp)
@@ -606,7 +607,8 @@ class Searcher {
       out.kept.emplace_back(std::move(cells));
       out.orbit_sizes.push_back(1);
     }
-    if (!desired && control_ && control_->stop_at_counter_example) {
+    if (control_ && ((!desired && control_->stop_at_counter_example) ||
+                     (control_->stop_after_found > 0 && control_->found.load() >= control_->stop_after_found))) {
       control_->stop = true;
       stopped_ = true;
     }
@@ -980,6 +982,7 @@ ArrangementSearchResult search_arrangements(const Layout& layout, const StaticSe
   RunControl control;
   control.progress = &progress;
   control.stop_at_counter_example = options.stop_at_counter_example;
+  control.stop_after_found = options.stop_after_found;
   if (options.max_seconds > 0)
     control.deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                    std::chrono::duration<double>(options.max_seconds));

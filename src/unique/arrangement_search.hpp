@@ -29,6 +29,9 @@ struct ArrangementSearchOptions {
   double max_seconds = 0;  // > 0: stop after this long; the result is then incomplete
   // Stop at the first arrangement that is not the desired one (it settles "not unique").
   bool stop_at_counter_example = false;
+  // > 0: stop once this many arrangements are found (with one thread: the first ones of the
+  // search's order; with North only). The result is then incomplete.
+  std::uint64_t stop_after_found = 0;
   // Without North (docs/method.md §10): count each class of arrangements under quarter turns
   // and translation once (the static set must be closed under turns).
   bool up_to_turns = false;

@@ -121,8 +121,14 @@ std::string unique_report_text(const UniqueReport& r) {
   } else {
     out += fmt::format("outcome       {}\n", r.desired ? to_string(res.outcome) : "(no desired pattern given)");
   }
-  out += fmt::format("search        {:.3f} s, {} nodes, {} thread{}\n", res.seconds, res.nodes, r.threads,
-                     r.threads == 1 ? "" : "s");
+  if (res.by_rows)
+    out += fmt::format("count         by rows: {:.3f} s, {} row states, {} thread{}; the arrangements shown are the "
+                       "first {} the search finds ({} nodes)\n",
+                       res.row_seconds, res.row_states, r.threads, r.threads == 1 ? "" : "s", res.arrangements.size(),
+                       res.nodes);
+  else
+    out += fmt::format("search        {:.3f} s, {} nodes, {} thread{}\n", res.seconds, res.nodes, r.threads,
+                       r.threads == 1 ? "" : "s");
   const auto others = counter_examples(r);
   if (total_others > 0) {
     const std::size_t shown = std::min<std::size_t>(r.show, others.size());
@@ -189,6 +195,12 @@ nlohmann::json unique_report_json(const UniqueReport& r) {
   j["counter_examples"] = list;
   j["search"] = {{"seconds", res.seconds}, {"nodes", res.nodes}, {"threads", r.threads}};
   if (res.up_to_turns) j["search"]["method"] = res.by_root_class ? "root class" : "leaf filter";
+  if (res.by_rows) {
+    // The count by rows; the listed arrangements come from a search stopped once it had them.
+    j["search"]["method"] = "rows";
+    j["search"]["row_states"] = res.row_states;
+    j["search"]["row_seconds"] = res.row_seconds;
+  }
   if (r.matrices) j["matrices"] = matrices_json(*r.matrices);
   return j;
 }

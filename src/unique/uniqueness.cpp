@@ -1,13 +1,17 @@
 #include "unique/uniqueness.hpp"
 
+#include <algorithm>
+
 #include "support/input_error.hpp"
 #include "unique/arrangement_search.hpp"
+#include "unique/row_transfer_count.hpp"
 
 namespace swarmform::unique {
 
 using support::InputError;
 using core::Layout;
 using core::Pattern;
+using core::State;
 using rules::RuleSet;
 
 const char* to_string(UniqueOutcome o) {
@@ -36,6 +40,47 @@ UniqueOutcome classify_outcome(std::uint64_t count, bool desired_found) {
   return count == 1 ? UniqueOutcome::desired_unique : UniqueOutcome::desired_with_others;
 }
 
+namespace {
+
+// The count by rows, the first arrangements by a search that stops once it has them, and
+// whether the desired pattern is one by its own states (it is when every one is static).
+UniqueSearchResult count_by_rows(const Layout& layout, const StaticSet& statics, const Pattern* desired,
+                                 std::size_t robots, const UniqueSearchOptions& options) {
+  if (options.up_to_turns)
+    throw InputError("counting by rows: not without North (the classes under turns are counted by the search)");
+  if (options.stop_at_counter_example || options.max_seconds > 0)
+    throw InputError("counting by rows: the count is always whole (no --first or --time-limit)");
+  RowCountOptions rows;
+  rows.threads = options.threads;
+  rows.progress = options.progress;
+  const RowCountResult counted = count_arrangements_by_rows(layout, statics, robots, rows);
+  UniqueSearchResult result;
+  result.by_rows = true;
+  result.row_states = counted.states;
+  result.row_seconds = counted.seconds;
+  result.count = result.fixed_count = counted.count;
+  if (desired && desired->size() == robots && desired->is_connected(layout)) {
+    const auto states = desired->states(layout);
+    result.desired_found = std::all_of(states.begin(), states.end(), [&](State s) { return statics.contains(s); });
+  }
+  const std::size_t kept = static_cast<std::size_t>(std::min<std::uint64_t>(options.max_kept, counted.count));
+  if (kept > 0) {
+    ArrangementSearchOptions search;
+    search.max_kept = kept;
+    search.stop_after_found = kept;
+    const ArrangementSearchResult first = search_arrangements(layout, statics, robots, desired, search);
+    result.arrangements = first.arrangements;
+    result.orbit_sizes = first.orbit_sizes;
+    result.nodes = first.nodes;
+    result.seconds = first.seconds;
+  }
+  result.seconds += counted.seconds;
+  result.outcome = classify_outcome(result.count, result.desired_found);
+  return result;
+}
+
+}  // namespace
+
 UniqueSearchResult check_uniqueness(const Layout& layout, const StaticSet& statics, const Pattern* desired,
                                     const UniqueSearchOptions& options) {
   std::size_t robots = options.robots;
@@ -43,6 +88,7 @@ UniqueSearchResult check_uniqueness(const Layout& layout, const StaticSet& stati
     if (!desired) throw InputError("unique: give the number of robots (-n N) when there is no desired pattern");
     robots = desired->size();
   }
+  if (options.count_by_rows) return count_by_rows(layout, statics, desired, robots, options);
   ArrangementSearchOptions search;
   search.threads = options.threads;
   search.max_kept = options.max_kept;

@@ -33,6 +33,10 @@ struct UniqueSearchOptions {
   bool up_to_turns = false;
   TurnMethod turn_method = TurnMethod::automatic;  // up to turns (arrangement_search.hpp)
   bool closing_bound = true;  // arrangement_search.hpp; off only to measure it (bench_unique)
+  // Count by rows (row_transfer_count.hpp) instead of visiting every arrangement: the count is
+  // exact, the arrangements kept are the search's first max_kept (one thread). With North,
+  // layouts the row count takes (InputError otherwise).
+  bool count_by_rows = false;
 };
 
 struct UniqueSearchResult {
@@ -49,6 +53,11 @@ struct UniqueSearchResult {
   // False when stopped early (max_seconds or stop_at_counter_example): count is then a lower bound, and the outcome is
   // only certain when a counter-example was found (the desired pattern is not unique).
   bool complete = true;
+  // Counted by rows (count_by_rows): the row states the count went through; nodes and the
+  // arrangements are then those of the short search that found the first ones.
+  bool by_rows = false;
+  std::uint64_t row_states = 0;
+  double row_seconds = 0;
 };
 
 UniqueOutcome classify_outcome(std::uint64_t count, bool desired_found);

@@ -1,0 +1,585 @@
+#include "unique/row_transfer_count.hpp"
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <bit>
+#include <chrono>
+#include <functional>
+#include <mutex>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "support/input_error.hpp"
+#include "support/progress.hpp"
+#include "unique/cap_bound.hpp"
+
+namespace swarmform::unique {
+
+namespace {
+
+// Rows are bit masks, bit j = column j of a strip `width` columns wide, rows taken North to
+// South. A row state is what the rows still to come can depend on (docs/unique.md, "Counting by
+// rows"): the last two rows (the one before last is needed for the states of the last one's
+// robots), which robots of the last row are already joined through the rows above, and whether
+// the strip's two walls have been touched. How many robots are placed is not part of it: the
+// states form one graph whatever the count, and the count is carried along it.
+constexpr int kRowBits = 28;
+constexpr int kWallShift = 2 * kRowBits;
+constexpr int kHeightShift = kWallShift + 2;  // rows so far, up to the strip's least height (5 bits)
+constexpr std::uint64_t kRowMask = (std::uint64_t{1} << kRowBits) - 1;
+constexpr int kMaxRuns = 14;  // runs of a row of <= 28 cells; 4 bits of label each
+
+struct RowKey {
+  std::uint64_t rows = 0;    // previous | last << 28 | walls << 56 | min(rows so far, least height) << 58
+  std::uint64_t labels = 0;  // component label (0..13) of each run of the last row, 4 bits each
+  friend bool operator==(const RowKey&, const RowKey&) = default;
+};
+struct RowKeyHash {
+  std::size_t operator()(const RowKey& k) const {
+    std::uint64_t h = k.rows * 0x9e3779b97f4a7c15ULL ^ (k.labels + 0x632be59bd9b4e019ULL) * 0xff51afd7ed558ccdULL;
+    return static_cast<std::size_t>(h ^ (h >> 29));
+  }
+};
+struct IdHash {
+  std::size_t operator()(std::uint32_t id) const { return static_cast<std::size_t>(id * 0x9e3779b97f4a7c15ULL >> 20); }
+};
+
+// Open addressing with linear probing; `free` is a key that never occurs.
+template <class Key, class Value, class Hash>
+class FlatMap {
+ public:
+  explicit FlatMap(Key free) : free_(free) {}
+  std::size_t size() const { return size_; }
+  // The value of `key`, value-initialised when new (then `fresh`); valid until the next insert.
+  Value& at(const Key& key, bool& fresh) {
+    if ((size_ + 1) * 2 > slots_.size()) grow();
+    std::size_t i = Hash{}(key) & (slots_.size() - 1);
+    while (true) {
+      Slot& s = slots_[i];
+      if (s.key == free_) {
+        s.key = key;
+        s.value = Value{};
+        ++size_;
+        fresh = true;
+        return s.value;
+      }
+      if (s.key == key) {
+        fresh = false;
+        return s.value;
+      }
+      i = (i + 1) & (slots_.size() - 1);
+    }
+  }
+  template <class F>
+  void for_each(F&& f) const {
+    for (const auto& s : slots_)
+      if (!(s.key == free_)) f(s.key, s.value);
+  }
+  void release() {
+    std::vector<Slot>().swap(slots_);
+    size_ = 0;
+  }
+
+ private:
+  struct Slot {
+    Key key;
+    Value value;
+  };
+  void grow() {
+    std::vector<Slot> old = std::move(slots_);
+    slots_.assign(std::max<std::size_t>(64, old.size() * 2), Slot{free_, Value{}});
+    size_ = 0;
+    bool fresh = false;
+    for (const auto& s : old)
+      if (!(s.key == free_)) at(s.key, fresh) = s.value;
+  }
+  Key free_;
+  std::vector<Slot> slots_;
+  std::size_t size_ = 0;
+};
+
+// The three cells of row `r` around column c (bit 0: c - 1, bit 1: c, bit 2: c + 1).
+inline unsigned window3(std::uint64_t r, int c) { return static_cast<unsigned>(((r << 1) >> c) & 7u); }
+
+// What the layout and the static set say about a 3 x 3 window, indexed by
+// up3 | west << 3 | east << 4 | down3 << 5 (up3, down3 as window3, West to East).
+struct WindowTables {
+  std::array<bool, 256> is_static{};    // the centre robot's state is static
+  std::array<bool, 32> can_be_static{};  // some row below makes it static (index without down3)
+  std::array<std::uint8_t, 32> rows_below{};  // the rows below (down3 values, as bits) that make it static
+  std::array<bool, 3> links_down{};     // a robot links the robot below it at column offset d - 1
+  // The layout and the static set are the same mirrored East-West: a state and its mirror image
+  // have the same completions (walls swapped), so they are counted as one.
+  bool mirror_symmetric = false;
+};
+
+// Transposed, the strip runs over the arrangements mirrored in the NW-SE diagonal: a cell at
+// offset (dx, dy) of the strip is at (-dy, -dx) of the arrangement (rows become columns, West
+// to East becoming North to South).
+core::Offset oriented(core::Offset o, bool transposed) { return transposed ? core::Offset{-o.y, -o.x} : o; }
+
+WindowTables window_tables(const core::Layout& layout, const StaticSet& statics, bool transposed) {
+  WindowTables t;
+  for (unsigned w = 0; w < 256; ++w) {
+    core::State s = 0;
+    auto put = [&](int dx, int dy) {
+      const int link = layout.link_of(oriented({dx, dy}, transposed));
+      if (link >= 0) s |= layout.bit(link);
+    };
+    for (int k = 0; k < 3; ++k) {
+      if (w >> k & 1u) put(k - 1, 1);
+      if (w >> (5 + k) & 1u) put(k - 1, -1);
+    }
+    if (w >> 3 & 1u) put(-1, 0);
+    if (w >> 4 & 1u) put(1, 0);
+    t.is_static[w] = statics.contains(s);
+    if (t.is_static[w]) {
+      t.can_be_static[w & 31u] = true;
+      t.rows_below[w & 31u] |= static_cast<std::uint8_t>(1u << (w >> 5));
+    }
+  }
+  for (int d = -1; d <= 1; ++d) t.links_down[d + 1] = layout.linked({0, 0}, oriented({d, -1}, transposed));
+  t.mirror_symmetric = true;
+  for (const core::Offset o : layout.offsets()) {
+    const core::Offset m = transposed ? core::Offset{o.x, -o.y} : core::Offset{-o.x, o.y};
+    if (!layout.contains(m)) t.mirror_symmetric = false;
+  }
+  if (t.mirror_symmetric) {
+    for (unsigned w = 0; w < 256; ++w) {
+      // West and East swapped: the bits of each row of three reversed, and west with east.
+      auto flip3 = [](unsigned r) { return (r & 1u) << 2 | (r & 2u) | (r >> 2 & 1u); };
+      const unsigned m = flip3(w & 7u) | (w >> 4 & 1u) << 3 | (w >> 3 & 1u) << 4 | flip3(w >> 5 & 7u) << 5;
+      if (t.is_static[w] != t.is_static[m]) t.mirror_symmetric = false;
+    }
+  }
+  return t;
+}
+
+struct Runs {
+  int n = 0;
+  std::array<int, kMaxRuns> first{}, last{};
+};
+
+Runs runs_of(std::uint64_t row) {
+  Runs r;
+  int c = 0;
+  while (row >> c) {
+    c += std::countr_zero(row >> c);
+    const int len = std::countr_one(row >> c);
+    r.first[r.n] = c;
+    r.last[r.n] = c + len - 1;
+    ++r.n;
+    c += len;
+  }
+  return r;
+}
+
+// One strip width: every arrangement whose bounding box is exactly `width` columns wide, its
+// top row the strip's first. The row states are found as they are reached; the ways to reach
+// each with k robots are carried in order of k (every row below the top adds a robot).
+class StripCount {
+ public:
+  // Arrangements of at least `least_height` rows only (1: all).
+  // cap: the fewest robots that close off one robot (smallest_cap, cap_bound.hpp).
+  StripCount(const WindowTables& tables, int width, int least_height, int robots, int cap)
+      : t_(tables),
+        width_(width),
+        least_height_(least_height),
+        robots_(robots),
+        cap_(cap),
+        index_(RowKey{~std::uint64_t{0}, 0}) {}
+
+  // `layer_done(k, states)`, when given, is called after the states reached with k robots.
+  std::uint64_t run(std::uint64_t& states, std::uint64_t& largest,
+                    const std::function<void(int, std::size_t)>& layer_done = {}) {
+    std::vector<FlatMap<std::uint32_t, std::uint64_t, IdHash>> ways(
+        static_cast<std::size_t>(robots_) + 1, FlatMap<std::uint32_t, std::uint64_t, IdHash>(~std::uint32_t{0}));
+    bool fresh = false;
+    ways[0].at(node_of(RowKey{0, 0}, 0), fresh) = 1;  // nothing placed: the next row is the top row
+    std::uint64_t found = 0;
+    for (int k = 0; k <= robots_; ++k) {
+      largest = std::max<std::uint64_t>(largest, ways[static_cast<std::size_t>(k)].size());
+      ways[static_cast<std::size_t>(k)].for_each([&](std::uint32_t id, std::uint64_t w) {
+        if (nodes_[id].first_succ == kNotExpanded) expand(id, k);
+        if (k == robots_) {
+          if (nodes_[id].can_end) found += w;
+          return;
+        }
+        const Node& node = nodes_[id];
+        for (std::uint32_t e = node.first_succ; e < node.end_succ; ++e) {
+          const int k2 = k + succ_weight_[e];
+          if (k2 + nodes_[succ_[e]].need > robots_) continue;
+          ways[static_cast<std::size_t>(k2)].at(succ_[e], fresh) += w;
+        }
+      });
+      ways[static_cast<std::size_t>(k)].release();
+      if (layer_done) layer_done(k, nodes_.size());
+    }
+    states += nodes_.size();
+    return found;
+  }
+
+ private:
+  static constexpr std::uint32_t kNotExpanded = ~std::uint32_t{0};
+  struct Node {
+    RowKey key;
+    std::uint32_t first_succ = kNotExpanded, end_succ = 0;
+    std::uint8_t need = 0;   // robots still needed below, at least (robots_still_needed)
+    bool can_end = false;    // the arrangement may end with this state's last row
+  };
+
+  std::uint32_t node_of(const RowKey& key, int need) {
+    bool fresh = false;
+    std::uint32_t& id = index_.at(key, fresh);
+    if (fresh) {
+      id = static_cast<std::uint32_t>(nodes_.size());
+      Node node;
+      node.key = key;
+      node.need = static_cast<std::uint8_t>(need);
+      nodes_.push_back(node);
+    }
+    return id;
+  }
+
+  // Finds every next row X that keeps every robot of the last row static, and every robot of X
+  // able to be static, with at most robots_ - placed robots (placed: the fewest this state is
+  // reached with, the first time it is expanded), and the state each leads to.
+  void expand(std::uint32_t id, int placed) {
+    const RowKey k = nodes_[id].key;
+    prev_ = k.rows & kRowMask;
+    last_ = (k.rows >> kRowBits) & kRowMask;
+    walls_ = static_cast<unsigned>(k.rows >> kWallShift) & 3u;
+    height_ = static_cast<int>(k.rows >> kHeightShift);
+    top_ = last_ == 0;
+    placed_ = placed;
+    runs_ = runs_of(last_);
+    label_at_.fill(-1);
+    labels_ = 0;
+    for (int i = 0; i < runs_.n; ++i) {
+      const int label = static_cast<int>((k.labels >> (4 * i)) & 15u);
+      labels_ = std::max(labels_, label + 1);
+      for (int c = runs_.first[i]; c <= runs_.last[i]; ++c) label_at_[c] = label;
+    }
+    can_end_ = false;
+    const auto first = static_cast<std::uint32_t>(succ_.size());
+    choose(0, 0, 0, kCoverStart);
+    Node& node = nodes_[id];
+    node.first_succ = first;
+    node.end_succ = static_cast<std::uint32_t>(succ_.size());
+    node.can_end = can_end_;
+  }
+
+  // The fewest robots of the row below the next row that make the next row's robots decided so
+  // far static, by the last two cells of that row (a | b << 1: cells c - 1 and c); kNone when
+  // impossible. Advanced one column at a time while the next row is chosen.
+  static constexpr int kNone = 1 << 20;
+  using Cover = std::array<int, 4>;
+  static constexpr Cover kCoverStart{0, kNone, 1, kNone};  // the cell west of the strip is empty
+
+  // The cover after the robot (or empty cell) of the next row at column m, whose row below must
+  // be one of `allowed` (down3 values as bits); the row below ends at the strip's East wall.
+  Cover advance(const Cover& best, int m, std::uint8_t allowed) const {
+    Cover next{kNone, kNone, kNone, kNone};
+    const unsigned last_e = m + 1 < width_ ? 1u : 0u;
+    for (unsigned ab = 0; ab < 4; ++ab) {
+      if (best[ab] >= kNone) continue;
+      for (unsigned e = 0; e <= last_e; ++e) {
+        if (!(allowed >> (ab | e << 2) & 1u)) continue;
+        const unsigned to = (ab >> 1) | e << 1;
+        next[to] = std::min(next[to], best[ab] + static_cast<int>(e));
+      }
+    }
+    return next;
+  }
+
+  // Decides column c of the next row x (columns < c decided, `added` robots in them). The robot
+  // of the last row at c - 1 is complete once column c is decided, and the robot of x at c - 1
+  // has its row above and its West and East neighbours: the rows below that make it static are
+  // known, and the cover of the row below advances past it. A branch ends as soon as the robots
+  // added, the cover and the empty columns towards an untouched West wall exceed the robots left.
+  void choose(int c, std::uint64_t x, int added, const Cover& cover) {
+    if (c == width_) {
+      if (!last_robot_ok(c, x)) return;
+      const Cover done = advance(cover, c - 1, rows_below(c - 1, x));
+      const int below = *std::min_element(done.begin(), done.end());
+      if (below >= kNone) return;
+      emit(x, added, below);
+      return;
+    }
+    for (int v = 0; v <= 1; ++v) {
+      if (v == 1 && placed_ + added == robots_) break;
+      const std::uint64_t nx = x | (std::uint64_t{static_cast<unsigned>(v)} << c);
+      if (c == 0) {
+        choose(1, nx, added + v, cover);
+        continue;
+      }
+      if (!last_robot_ok(c, nx)) continue;
+      const std::uint8_t allowed = rows_below(c - 1, nx);
+      if (allowed == 0) continue;
+      const Cover next = advance(cover, c - 1, allowed);
+      const int below = *std::min_element(next.begin(), next.end());
+      const int west = (walls_ & 1u) || nx == 0 ? 0 : std::max(0, std::countr_zero(nx) - 1);
+      if (below >= kNone || placed_ + added + v + below + west > robots_) continue;
+      choose(c + 1, nx, added + v, next);
+    }
+  }
+
+  // The robot of the last row at column c - 1, if any, is static with x below it.
+  bool last_robot_ok(int c, std::uint64_t x) const {
+    const int m = c - 1;
+    if (!(last_ >> m & 1u)) return true;
+    const unsigned w = window3(prev_, m) | (((last_ << 1) >> m) & 1u) << 3 | ((last_ >> (m + 1)) & 1u) << 4 |
+                       window3(x, m) << 5;
+    return t_.is_static[w];
+  }
+
+  // The rows below under which the cell of x at column m is static (every row when it is empty).
+  std::uint8_t rows_below(int m, std::uint64_t x) const {
+    if (!(x >> m & 1u)) return 0xff;
+    return t_.rows_below[window3(last_, m) | (((x << 1) >> m) & 1u) << 3 | ((x >> (m + 1)) & 1u) << 4];
+  }
+
+  void emit(std::uint64_t x, int added, int below) {
+    if (x == 0) {
+      // The arrangement may end with the last row: one piece, both walls touched.
+      if (!top_ && labels_ == 1 && walls_ == 3u && height_ >= least_height_) can_end_ = true;
+      return;
+    }
+    const Runs xr = runs_of(x);
+    // Union-find over the last row's labels (0 .. labels_-1) and the new runs (kMaxRuns + i).
+    std::array<int, 2 * kMaxRuns> parent{};
+    for (int i = 0; i < 2 * kMaxRuns; ++i) parent[i] = i;
+    auto find = [&](int a) {
+      while (parent[a] != a) a = parent[a] = parent[parent[a]];
+      return a;
+    };
+    unsigned continued = 0;  // last-row labels that reach the new row
+    for (int i = 0; i < xr.n; ++i) {
+      for (int c = xr.first[i]; c <= xr.last[i]; ++c) {
+        for (int d = -1; d <= 1; ++d) {
+          const int col = c - d;  // the robot below at column offset d of the last row's robot at col
+          if (col < 0 || col >= width_ || !t_.links_down[d + 1] || label_at_[col] < 0) continue;
+          const int label = label_at_[col];
+          continued |= 1u << label;
+          const int a = find(label), b = find(kMaxRuns + i);
+          if (a != b) parent[a] = b;
+        }
+      }
+    }
+    if (continued != (1u << labels_) - 1u) return;  // a piece closed while the arrangement goes on
+    // The new runs' labels, numbered in order of first appearance.
+    std::array<int, 2 * kMaxRuns> renamed;
+    renamed.fill(-1);
+    std::array<int, kMaxRuns> label{};
+    int next = 0;
+    for (int i = 0; i < xr.n; ++i) {
+      const int root = find(kMaxRuns + i);
+      if (renamed[root] < 0) renamed[root] = next++;
+      label[i] = renamed[root];
+    }
+    const unsigned walls = walls_ | static_cast<unsigned>(x & 1u) | static_cast<unsigned>((x >> (width_ - 1)) & 1u) << 1;
+    const int height = std::min(height_ + 1, least_height_);
+    const int need = std::max({robots_still_needed(xr, label, next, walls, below), least_height_ - height, arms(x)});
+    if (placed_ + added + need > robots_) return;
+    std::uint64_t labels = 0;
+    for (int i = 0; i < xr.n; ++i) labels |= static_cast<std::uint64_t>(label[i]) << (4 * i);
+    const std::uint64_t rows = last_ | x << kRowBits | static_cast<std::uint64_t>(walls) << kWallShift |
+                               static_cast<std::uint64_t>(height) << kHeightShift;
+    RowKey key{rows, labels};
+    if (t_.mirror_symmetric)
+      key = std::min(key, mirrored(last_, x, walls, height, xr, label), [](const RowKey& a, const RowKey& b) {
+      return a.rows != b.rows ? a.rows < b.rows : a.labels < b.labels;
+    });
+    const std::uint32_t to = node_of(key, need);
+    succ_.push_back(to);
+    succ_weight_.push_back(static_cast<std::uint8_t>(added));
+  }
+
+  // A lower bound from the robots of x that need a robot below ("open": no static state with
+  // the row below empty), as the search's closing bound (docs/unique.md): the robots below that
+  // serve them form pieces; a piece next to one robot of x only is a cap (at least cap_
+  // robots), a piece next to an open robot o and another robot of x at distance d has at
+  // least d - 1, and a piece serving open robots from column a to column b at least b - a - 1.
+  // Pieces whose column ranges overlap cost no less merged, so the cheapest split of the open
+  // robots, in column order, into runs served by one piece each is a lower bound.
+  int arms(std::uint64_t x) const {
+    std::array<int, kRowBits> open{};
+    int m = 0;
+    for (int c = 0; c < width_; ++c)
+      if ((rows_below(c, x) & 1u) == 0) open[m++] = c;
+    if (m == 0) return 0;
+    std::array<int, kRowBits + 1> best{};
+    best[0] = 0;
+    for (int i = 1; i <= m; ++i) {
+      const int o = open[i - 1];
+      // Alone: a cap, or a piece reaching the nearest other robot of x.
+      int nearest = width_;
+      const std::uint64_t others = x & ~(std::uint64_t{1} << o);
+      if (const std::uint64_t east = others >> o; east) nearest = std::min(nearest, std::countr_zero(east));
+      if (const std::uint64_t west = others & ((std::uint64_t{1} << o) - 1); west)
+        nearest = std::min(nearest, o - (63 - std::countl_zero(west)));
+      best[i] = best[i - 1] + std::min(cap_, std::max(0, nearest - 1));
+      // With the open robots j + 1 .. i - 1 before it, one piece.
+      for (int j = i - 2; j >= 0; --j) best[i] = std::min(best[i], best[j] + std::max(1, o - open[j] - 1));
+    }
+    return best[m];
+  }
+
+  // The state of the same two rows mirrored East-West (runs in reverse order, labels renumbered
+  // in their new order of first appearance, the walls swapped).
+  RowKey mirrored(std::uint64_t prev, std::uint64_t last, unsigned walls, int height, const Runs& runs,
+                  const std::array<int, kMaxRuns>& label) const {
+    auto reverse = [&](std::uint64_t r) {
+      std::uint64_t out = 0;
+      for (int c = 0; c < width_; ++c)
+        if (r >> c & 1u) out |= std::uint64_t{1} << (width_ - 1 - c);
+      return out;
+    };
+    std::array<int, kMaxRuns> renamed;
+    renamed.fill(-1);
+    std::uint64_t labels = 0;
+    int next = 0;
+    for (int i = 0; i < runs.n; ++i) {
+      const int old = label[runs.n - 1 - i];
+      if (renamed[old] < 0) renamed[old] = next++;
+      labels |= static_cast<std::uint64_t>(renamed[old]) << (4 * i);
+    }
+    const unsigned w = (walls & 1u) << 1 | (walls >> 1 & 1u);
+    return RowKey{reverse(prev) | reverse(last) << kRowBits | static_cast<std::uint64_t>(w) << kWallShift |
+                      static_cast<std::uint64_t>(height) << kHeightShift,
+                  labels};
+  }
+
+  // A lower bound on the robots the rows below must still add (docs/unique.md, "Counting by
+  // rows"), the larger of two:
+  // - one in every column between the row's outermost robots and a wall not yet touched, and
+  //   in every column of each gap that separates pieces (no label on both sides of it): those
+  //   columns are empty in this row, and a path of linked robots steps one column per robot;
+  // - the fewest robots the next row needs for every robot of this row to be static, plus the
+  //   columns of the first kind that are not next to a robot of this row (cells the next row's
+  //   robots that serve this row cannot be in).
+  int robots_still_needed(const Runs& xr, const std::array<int, kMaxRuns>& label, int labels, unsigned walls,
+                          int below) const {
+    int span = 0, far = 0;
+    auto columns = [&](int n) {
+      span += n;
+      far += std::max(0, n - 1);
+    };
+    if (!(walls & 1u)) columns(xr.first[0]);
+    if (!(walls & 2u)) columns(width_ - 1 - xr.last[xr.n - 1]);
+    if (labels > 1) {
+      std::array<int, kMaxRuns> final_run{};
+      for (int i = 0; i < xr.n; ++i) final_run[label[i]] = i;
+      int reach = -1;  // the last run that a label seen so far appears in
+      for (int i = 0; i + 1 < xr.n; ++i) {
+        reach = std::max(reach, final_run[label[i]]);
+        if (reach == i) {
+          const int gap = xr.first[i + 1] - xr.last[i] - 1;
+          span += gap;
+          far += std::max(0, gap - 2);
+        }
+      }
+    }
+    return std::max(span, far + below);
+  }
+
+  const WindowTables& t_;
+  int width_, least_height_, robots_, cap_;
+  FlatMap<RowKey, std::uint32_t, RowKeyHash> index_;
+  std::vector<Node> nodes_;
+  std::vector<std::uint32_t> succ_;
+  std::vector<std::uint8_t> succ_weight_;
+  // The state being expanded.
+  std::uint64_t prev_ = 0, last_ = 0;
+  int placed_ = 0, labels_ = 0, height_ = 0;
+  unsigned walls_ = 0;
+  bool top_ = true, can_end_ = false;
+  Runs runs_;
+  std::array<int, kRowBits> label_at_{};
+};
+
+}  // namespace
+
+std::string row_count_unsupported(const core::Layout& layout, std::size_t robots) {
+  if (layout.reach() != 1) return fmt::format("layout {} reaches beyond one cell", layout.name());
+  if (!layout.linked({0, 0}, {1, 0}))
+    return fmt::format("layout {} does not link East-West neighbours", layout.name());
+  if (robots > kRowCountMaxRobots) return fmt::format("more than {} robots", kRowCountMaxRobots);
+  return "";
+}
+
+RowCountResult count_arrangements_by_rows(const core::Layout& layout, const StaticSet& statics, std::size_t robots,
+                                          const RowCountOptions& options) {
+  if (const std::string why = row_count_unsupported(layout, robots); !why.empty())
+    throw support::InputError("counting by rows: " + why);
+  if (robots < 1) throw support::InputError("counting by rows: at least 1 robot");
+  const auto start = std::chrono::steady_clock::now();
+  const int n = static_cast<int>(robots);
+  // The arrangements wider than `split` are counted transposed, in strips as wide as they are
+  // tall (docs/unique.md: measured, it does not pay on the bundled patterns, so it is off).
+  const bool transposable = layout.linked({0, 0}, {0, 1});
+  const int split = options.split_width > 0 ? std::min(options.split_width, n) : n;
+  if (split < n && !transposable)
+    throw support::InputError(fmt::format("counting by rows: layout {} does not link North-South neighbours, so "
+                                          "its arrangements cannot be counted transposed",
+                                          layout.name()));
+  const WindowTables tables = window_tables(layout, statics, false);
+  const int cap = smallest_cap(layout, statics, 5);
+  const WindowTables transposed = split < n ? window_tables(layout, statics, true) : WindowTables{};
+  RowCountResult result;
+  result.split_width = split;
+  result.by_width.assign(static_cast<std::size_t>(split) + 1, 0);
+  result.wide_by_height.assign(split < n ? robots + 1 : 0, 0);
+  struct Job {
+    bool transposed;
+    int width;
+  };
+  std::vector<Job> jobs;
+  for (int w = 1; w <= split; ++w) jobs.push_back({false, w});
+  if (split < n)
+    for (int h = 1; h <= n; ++h) jobs.push_back({true, h});
+  // The middle widths take longest: hand them out first.
+  std::stable_sort(jobs.begin(), jobs.end(),
+                   [&](const Job& a, const Job& b) { return std::abs(2 * a.width - n) < std::abs(2 * b.width - n); });
+  std::atomic<std::size_t> next{0};
+  std::atomic<std::uint64_t> found{0};
+  std::mutex mutex;
+  // The strips are uneven (the wide ones take longest): progress says which strip is at which
+  // robot count, not an eta from the strips done.
+  support::Progress progress("unique: rows: strips", jobs.size(), !options.progress);
+  progress.hide_count_eta();
+  auto worker = [&] {
+    std::uint64_t states = 0, largest = 0;
+    std::vector<std::pair<Job, std::uint64_t>> counts;
+    for (std::size_t i; (i = next.fetch_add(1)) < jobs.size();) {
+      const Job job = jobs[i];
+      StripCount strip(job.transposed ? transposed : tables, job.width, job.transposed ? split + 1 : 1, n, cap);
+      const std::uint64_t c = strip.run(states, largest, [&](int k, std::size_t seen) {
+        progress.advance(0, fmt::format("{} arrangements; {} {}: {} of {} robots, {} row states",
+                                        found.load(), job.transposed ? "transposed strip" : "strip", job.width, k, n,
+                                        seen));
+      });
+      found += c;
+      counts.emplace_back(job, c);
+      progress.advance(1, fmt::format("{} arrangements", found.load()));
+    }
+    std::lock_guard lock(mutex);
+    for (auto [job, c] : counts) (job.transposed ? result.wide_by_height : result.by_width)[static_cast<std::size_t>(job.width)] = c;
+    result.states += states;
+    result.largest_layer = std::max(result.largest_layer, largest);
+  };
+  const int threads = std::max(1, options.threads);
+  std::vector<std::thread> pool;
+  for (int i = 1; i < threads; ++i) pool.emplace_back(worker);
+  worker();
+  for (auto& th : pool) th.join();
+  progress.finish();
+  for (auto c : result.by_width) result.count += c;
+  for (auto c : result.wide_by_height) result.count += c;
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace swarmform::unique
