@@ -538,8 +538,9 @@ void add_unique_options(CLI::App& command, UniqueArgs& a) {
       ->check(finite_at_least(0))
       ->capture_default_str();
   cmd->add_flag("--by-rows", args->by_rows,
-                "Count row by row (a transfer-matrix count, docs/unique.md) instead of visiting every arrangement: the "
-                "same exact count, far faster when there are millions; the counter-examples shown are the search's first");
+                "Count row by row (a transfer-matrix count, docs/unique.md) instead of visiting every arrangement: "
+                "the same exact count, faster when there are millions of arrangements (2 x on 39 million); the "
+                "counter-examples shown are the search's first");
   cmd->add_flag("--first", args->first,
                 "Stop at the first counter-example: settles 'not unique' quickly (counts are then lower bounds)");
   cmd->add_option("--estimate", args->estimate,
