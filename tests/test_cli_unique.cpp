@@ -127,6 +127,9 @@ TEST(CliUnique, ByRowsGivesTheSearchsCountOutcomeAndFirstCounterExamples) {
     EXPECT_EQ(b["counter_examples"], a["counter_examples"]) << args;  // the search's first ones
     EXPECT_EQ(b["search"]["method"], "rows") << args;
     EXPECT_GT(b["search"]["row_states"].get<std::uint64_t>(), 0u) << args;
+    std::uint64_t by_width = 0;
+    for (const auto& c : b["search"]["by_width"]) by_width += c.get<std::uint64_t>();
+    EXPECT_EQ(by_width, b["count"].get<std::uint64_t>()) << args;
   }
   const auto text = run_cli("unique triangle16 --variant alt3 --by-rows --show 1");
   EXPECT_EQ(text.exit_code, 1) << text.err;

@@ -200,6 +200,7 @@ nlohmann::json unique_report_json(const UniqueReport& r) {
     j["search"]["method"] = "rows";
     j["search"]["row_states"] = res.row_states;
     j["search"]["row_seconds"] = res.row_seconds;
+    j["search"]["by_width"] = res.by_width;  // [w]: the arrangements w columns wide
   }
   if (r.matrices) j["matrices"] = matrices_json(*r.matrices);
   return j;

@@ -58,6 +58,7 @@ UniqueSearchResult count_by_rows(const Layout& layout, const StaticSet& statics,
   result.by_rows = true;
   result.row_states = counted.states;
   result.row_seconds = counted.seconds;
+  result.by_width = counted.by_width;
   result.count = result.fixed_count = counted.count;
   if (desired && desired->size() == robots && desired->is_connected(layout)) {
     const auto states = desired->states(layout);

@@ -58,6 +58,7 @@ struct UniqueSearchResult {
   bool by_rows = false;
   std::uint64_t row_states = 0;
   double row_seconds = 0;
+  std::vector<std::uint64_t> by_width;  // by rows: the arrangements by the width of their bounding box
 };
 
 UniqueOutcome classify_outcome(std::uint64_t count, bool desired_found);
