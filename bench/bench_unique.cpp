@@ -18,7 +18,8 @@ Pattern bundled(const std::string& name, const Layout& layout) {
 }
 
 void BM_Unique(benchmark::State& state, const char* pattern_name, const char* preset, bool no_north = false,
-               TurnMethod method = TurnMethod::automatic, bool closing_bound = true, bool by_rows = false) {
+               TurnMethod method = TurnMethod::automatic, bool closing_bound = true, bool by_rows = false,
+               int threads = 1) {
   const Layout moore = Layout::moore();
   const Pattern pattern = bundled(pattern_name, moore);
   Behaviour behaviour = Behaviour::from_preset(preset);
@@ -29,6 +30,7 @@ void BM_Unique(benchmark::State& state, const char* pattern_name, const char* pr
   options.turn_method = method;
   options.closing_bound = closing_bound;
   options.count_by_rows = by_rows;  // the count by rows (docs/unique.md), its first 10 found by the search
+  options.threads = threads;
   UniqueSearchResult r;
   for (auto _ : state) {
     r = check_uniqueness(rules, pattern, options);
@@ -38,7 +40,10 @@ void BM_Unique(benchmark::State& state, const char* pattern_name, const char* pr
   state.counters["nodes"] = static_cast<double>(r.nodes);
   state.counters["unique"] = r.outcome == UniqueOutcome::desired_unique ? 1 : 0;
   if (no_north) state.counters["root_class"] = r.by_root_class ? 1 : 0;
-  if (by_rows) state.counters["row_states"] = static_cast<double>(r.row_states);
+  if (by_rows) {
+    state.counters["row_states"] = static_cast<double>(r.row_states);
+    state.counters["wide_and_tall"] = static_cast<double>(r.wide_and_tall);
+  }
 }
 
 void all_static(benchmark::State& state, bool by_rows) {
@@ -85,6 +90,14 @@ BENCHMARK_CAPTURE(BM_Unique, triangle16_alt4_by_rows, "triangle16", "alt4", fals
     ->Iterations(3);
 BENCHMARK_CAPTURE(BM_Unique, triangle25_alt2_by_rows, "triangle25", "alt2", false, TurnMethod::automatic, true, true)
     ->Unit(benchmark::kMillisecond);
+// Goal: triangle25 under alt3 and alt4 exactly in under 60 s on 2 threads (docs/benchmarks.md:
+// 143 s and 197 s, not met). Real time, since 2 threads share the work.
+BENCHMARK_CAPTURE(BM_Unique, triangle25_alt3_by_rows_2_threads, "triangle25", "alt3", false, TurnMethod::automatic,
+                  true, true, 2)
+    ->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Unique, triangle25_alt4_by_rows_2_threads, "triangle25", "alt4", false, TurnMethod::automatic,
+                  true, true, 2)
+    ->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Unique, triangle25_baseline, "triangle25", "baseline")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Unique, triangle25_alt2, "triangle25", "alt2")->Unit(benchmark::kMillisecond);
 // Without North (docs/no-north.md): at least as fast as with North on the same pattern.

@@ -127,9 +127,19 @@ TEST(CliUnique, ByRowsGivesTheSearchsCountOutcomeAndFirstCounterExamples) {
     EXPECT_EQ(b["counter_examples"], a["counter_examples"]) << args;  // the search's first ones
     EXPECT_EQ(b["search"]["method"], "rows") << args;
     EXPECT_GT(b["search"]["row_states"].get<std::uint64_t>(), 0u) << args;
-    std::uint64_t by_width = 0;
-    for (const auto& c : b["search"]["by_width"]) by_width += c.get<std::uint64_t>();
-    EXPECT_EQ(by_width, b["count"].get<std::uint64_t>()) << args;
+    std::uint64_t parts = b["search"]["wide_and_tall"].get<std::uint64_t>();
+    for (const auto& c : b["search"]["by_width"]) parts += c.get<std::uint64_t>();
+    for (const auto& c : b["search"]["wide_by_height"]) parts += c.get<std::uint64_t>();
+    EXPECT_EQ(parts, b["count"].get<std::uint64_t>()) << args;
+  }
+  // The split changes how the count is made, not the count (triangle16: its own split is 10).
+  for (const std::string& split : {std::string("0"), std::string("16"), std::string("5")}) {
+    const auto r = run_cli("unique triangle16 --variant alt3 --by-rows --format json --max-listed 1 -q --split " + split);
+    ASSERT_EQ(r.exit_code, 1) << split << ": " << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["count"], 2072) << split;
+    EXPECT_EQ(j["search"]["split_width"], split == "0" ? 10 : std::stoi(split)) << split;
+    EXPECT_EQ(j["search"]["by_width"].size(), (split == "0" ? 10u : std::stoul(split)) + 1) << split;
   }
   const auto text = run_cli("unique triangle16 --variant alt3 --by-rows --show 1");
   EXPECT_EQ(text.exit_code, 1) << text.err;
@@ -147,5 +157,10 @@ TEST(CliUnique, ByRowsRefusesWhatItCannotCount) {
     const auto r = run_cli("unique " + bad);
     EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.out;
     EXPECT_NE(r.err.find("--by-rows"), std::string::npos) << bad << ": " << r.err;
+  }
+  for (const std::string& bad : {std::string("triangle9 --split 3"), std::string("triangle9 --by-rows --split -1")}) {
+    const auto r = run_cli("unique " + bad);
+    EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.out;
+    EXPECT_NE(r.err.find("--split"), std::string::npos) << bad << ": " << r.err;
   }
 }

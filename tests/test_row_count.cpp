@@ -44,36 +44,50 @@ std::pair<int, int> size_of(const Pattern& p) {
   return {xh->x - xl->x + 1, yh->y - yl->y + 1};
 }
 
-// What the row count reports, tallied from a list of arrangements: by width up to `split`,
-// by height beyond it.
-std::pair<std::vector<std::uint64_t>, std::vector<std::uint64_t>> tally(const std::vector<Pattern>& arrangements,
-                                                                        std::size_t n, int split) {
-  std::vector<std::uint64_t> by_width(static_cast<std::size_t>(split) + 1, 0);
-  std::vector<std::uint64_t> wide(static_cast<std::size_t>(split) < n ? n + 1 : 0, 0);
+// What the row count reports, tallied from a list of arrangements: by width up to `split`, the
+// wider ones by height up to `tall`, and the ones wider and taller.
+struct Tally {
+  std::vector<std::uint64_t> by_width, wide_by_height;
+  std::uint64_t wide_and_tall = 0;
+};
+Tally tally(const std::vector<Pattern>& arrangements, std::size_t n, int split, int tall) {
+  Tally t;
+  t.by_width.assign(static_cast<std::size_t>(split) + 1, 0);
+  t.wide_by_height.assign(static_cast<std::size_t>(split) < n ? static_cast<std::size_t>(tall) + 1 : 0, 0);
   for (const auto& p : arrangements) {
     const auto [w, h] = size_of(p);
-    if (w <= split) ++by_width[static_cast<std::size_t>(w)];
-    else ++wide[static_cast<std::size_t>(h)];
+    if (w <= split) ++t.by_width[static_cast<std::size_t>(w)];
+    else if (h <= tall) ++t.wide_by_height[static_cast<std::size_t>(h)];
+    else ++t.wide_and_tall;
   }
-  return {by_width, wide};
+  return t;
 }
 
-// The row count (with the given split, 0: its own) and the brute force agree width by width
-// and, beyond the split, height by height; returns the count.
+void expect_parts(const RowCountResult& rows, const std::vector<Pattern>& arrangements, std::size_t n,
+                  const std::string& what) {
+  const Tally t = tally(arrangements, n, rows.split_width, rows.split_height);
+  const std::string where = what + " N=" + std::to_string(n) + " split " + std::to_string(rows.split_width) + "/" +
+                            std::to_string(rows.split_height);
+  EXPECT_EQ(rows.by_width, t.by_width) << where;
+  EXPECT_EQ(rows.wide_by_height, t.wide_by_height) << where;
+  EXPECT_EQ(rows.wide_and_tall, t.wide_and_tall) << where;
+  EXPECT_EQ(rows.count, arrangements.size()) << where;
+}
+
+// The row count (with the given split, 0: its own) and the brute force agree width by width,
+// beyond the split height by height, and on the ones wide and tall; returns the count.
 std::uint64_t expect_agree(const Layout& layout, const StaticSet& statics, std::size_t n,
-                           const std::vector<Pattern>& polyplets, int split, const std::string& what) {
+                           const std::vector<Pattern>& polyplets, int split, int tall, const std::string& what) {
   RowCountOptions o;
   o.split_width = split;
+  o.split_height = tall;
   const auto rows = count_arrangements_by_rows(layout, statics, n, o);
   std::vector<Pattern> slow;
   for (const auto& p : polyplets) {
     const auto states = p.states(layout);
     if (std::all_of(states.begin(), states.end(), [&](State s) { return statics.contains(s); })) slow.push_back(p);
   }
-  const auto [by_width, wide] = tally(slow, n, rows.split_width);
-  EXPECT_EQ(rows.by_width, by_width) << what << " N=" << n << " split " << rows.split_width;
-  EXPECT_EQ(rows.wide_by_height, wide) << what << " N=" << n << " split " << rows.split_width;
-  EXPECT_EQ(rows.count, slow.size()) << what;
+  expect_parts(rows, slow, n, what);
   return rows.count;
 }
 
@@ -96,8 +110,8 @@ TEST(RowCount, BruteForceAgreesWidthByWidthOnPresetStaticSets) {
     const auto polyplets = all_polyplets(moore, n);
     for (const char* name : {"triangle4", "triangle9", "square4"})
       for (const char* preset : {"baseline", "alt1", "alt2", "alt3", "alt4"})
-        for (int split : {0, 3})
-          total += expect_agree(moore, preset_statics(moore, name, preset), n, polyplets, split,
+        for (auto [split, tall] : {std::pair{0, 0}, {3, 7}, {3, 2}})
+          total += expect_agree(moore, preset_statics(moore, name, preset), n, polyplets, split, tall,
                                 std::string(name) + "/" + preset);
   }
   EXPECT_GT(total, 0u);  // the comparison is not vacuous
@@ -112,12 +126,14 @@ TEST(RowCount, BruteForceAgreesOnRandomSubsetsAndOtherLayouts) {
     ASSERT_EQ(row_count_unsupported(layout, 7), "") << spec;
     for (std::size_t n = 3; n <= 7; ++n) {
       const auto polyplets = all_polyplets(layout, n);
-      // Without a split, transposed from the second column on, and half and half.
-      for (int split : {static_cast<int>(n), 1, static_cast<int>(n) / 2}) {
-        total += expect_agree(layout, StaticSet::all(layout), n, polyplets, split, std::string(spec) + " all");
+      // Without a split; transposed from the second column on, all of them or the ones at most 2
+      // tall (the rest searched); half and half; and both parts small.
+      const int h = static_cast<int>(n) / 2;
+      for (auto [split, tall] : {std::pair{static_cast<int>(n), 0}, {1, static_cast<int>(n)}, {1, 2}, {h, h}, {2, 3}}) {
+        total += expect_agree(layout, StaticSet::all(layout), n, polyplets, split, tall, std::string(spec) + " all");
         for (unsigned seed = 1; seed <= 3; ++seed)
           total += expect_agree(layout, random_static_subset(layout, polyplets, seed == 1 ? 0.6 : 0.85, seed), n, polyplets,
-                                split, std::string(spec) + " random " + std::to_string(seed));
+                                split, tall, std::string(spec) + " random " + std::to_string(seed));
       }
     }
   }
@@ -130,14 +146,13 @@ TEST(RowCount, AgreesWithTheSearchWidthByWidthOnTriangle16) {
   for (const char* preset : {"alt2", "alt3", "alt4"}) {
     const StaticSet statics = preset_statics(moore, "triangle16", preset);
     const auto search = search_arrangements(moore, statics, 16, nullptr, {});
-    for (int split : {0, 5}) {  // none transposed, and the arrangements wider than 5
+    // Its own split (10), none, the ones wider than 5 transposed (all, or those at most 5 tall
+    // with the rest searched), and a split that leaves many to the search.
+    for (auto [split, tall] : {std::pair{0, 0}, {16, 0}, {5, 16}, {5, 5}, {4, 6}}) {
       RowCountOptions o;
       o.split_width = split;
-      const auto rows = count_arrangements_by_rows(moore, statics, 16, o);
-      const auto [by_width, wide] = tally(search.arrangements, 16, rows.split_width);
-      EXPECT_EQ(rows.count, search.count) << preset;
-      EXPECT_EQ(rows.by_width, by_width) << preset << " split " << split;
-      EXPECT_EQ(rows.wide_by_height, wide) << preset << " split " << split;
+      o.split_height = tall;
+      expect_parts(count_arrangements_by_rows(moore, statics, 16, o), search.arrangements, 16, preset);
     }
   }
 }
@@ -151,7 +166,9 @@ TEST(RowCount, SameCountForAnyThreadCount) {
   EXPECT_EQ(one.count, three.count);
   EXPECT_EQ(one.by_width, three.by_width);
   EXPECT_EQ(one.wide_by_height, three.wide_by_height);
+  EXPECT_EQ(one.wide_and_tall, three.wide_and_tall);
   EXPECT_EQ(one.states, three.states);
+  EXPECT_LT(one.split_width, 14);  // the automatic split: some of the count transposed or searched
 }
 
 TEST(RowCount, RefusesWhatItCannotCount) {
@@ -169,4 +186,42 @@ TEST(RowCount, RefusesWhatItCannotCount) {
   EXPECT_EQ(row_count_unsupported(rows_only, 5), "");
   EXPECT_THROW(count_arrangements_by_rows(rows_only, StaticSet::all(rows_only), 5, split), swarmform::support::InputError);
   EXPECT_EQ(count_arrangements_by_rows(rows_only, StaticSet::all(rows_only), 5, {}).split_width, 5);
+  RowCountOptions negative;
+  negative.split_height = -1;
+  EXPECT_THROW(count_arrangements_by_rows(moore, StaticSet::all(moore), 5, negative), swarmform::support::InputError);
+}
+
+TEST(RowCount, DefaultSplit) {
+  const Layout moore = Layout::moore();
+  EXPECT_EQ(default_row_split(moore, 25), 15);  // ceil(0.6 * 25)
+  EXPECT_EQ(default_row_split(moore, 16), 10);  // ceil(9.6)
+  EXPECT_EQ(default_row_split(moore, 2), 2);    // ceil(1.2): no split
+  EXPECT_EQ(default_row_split(Layout::parse("offsets:1,0;-1,0;1,1"), 25), 25);  // cannot transpose
+}
+
+TEST(RowCount, SearchCountsOnlyTheArrangementsAtLeastThatBig) {
+  // The search's least width and height against its own full list, filtered by size.
+  const Layout moore = Layout::moore();
+  for (const char* preset : {"alt3", "alt4"}) {
+    const StaticSet statics = preset_statics(moore, "triangle16", preset);
+    const auto all = search_arrangements(moore, statics, 16, nullptr, {});
+    for (auto [w, h] : {std::pair{5, 5}, {7, 7}, {8, 3}, {2, 9}, {12, 12}})
+      for (int threads : {1, 2}) {
+        ArrangementSearchOptions o;
+        o.least_width = w;
+        o.least_height = h;
+        o.threads = threads;
+        const auto some = search_arrangements(moore, statics, 16, nullptr, o);
+        std::vector<Pattern> expected;
+        for (const auto& p : all.arrangements)
+          if (size_of(p).first >= w && size_of(p).second >= h) expected.push_back(p);
+        EXPECT_EQ(some.fixed_count, expected.size()) << preset << " " << w << "x" << h;
+        EXPECT_EQ(some.arrangements, expected) << preset << " " << w << "x" << h;  // the same, in the same order
+        EXPECT_LE(some.nodes, all.nodes);
+      }
+  }
+  ArrangementSearchOptions turns;
+  turns.up_to_turns = true;
+  turns.least_width = 3;
+  EXPECT_THROW(search_arrangements(moore, StaticSet::all(moore), 6, nullptr, turns), swarmform::support::InputError);
 }

@@ -82,6 +82,7 @@ struct UniqueArgs {
   double time_limit = 0;
   bool first = false;
   bool by_rows = false;
+  int split = 0;  // --split (with --by-rows)
   std::size_t estimate = 0;
   std::string out;     // a run directory (docs/cluster.md)
   std::string shard;   // I/K
@@ -213,6 +214,8 @@ void run_unique(const UniqueArgs& args, CommandContext& context, const CLI::App*
     if (args.estimate > 0) throw InputError("--by-rows: not with --estimate");
     if (args.rules.no_north)
       throw InputError("--by-rows: not with --no-north (the classes under turns are counted by the search)");
+  } else if (args.split != 0) {
+    throw InputError("--split: only with --by-rows (it splits the count by rows)");
   }
   if (arguments.empty() && cmd) arguments = search_arguments(context.command_line);
   if (args.all_static && !args.static_states.empty())
@@ -280,6 +283,7 @@ void run_unique(const UniqueArgs& args, CommandContext& context, const CLI::App*
   options.max_seconds = args.time_limit;
   options.stop_at_counter_example = args.first;
   options.count_by_rows = args.by_rows;
+  options.row_split = args.split;
   options.up_to_turns = args.rules.no_north;
   // Keep what will be shown (the desired pattern may be among the kept ones).
   const std::size_t listed = args.format == "json" ? (args.max_listed == 0 ? std::numeric_limits<std::size_t>::max()
@@ -541,6 +545,12 @@ void add_unique_options(CLI::App& command, UniqueArgs& a) {
                 "Count row by row (a transfer-matrix count, docs/unique.md) instead of visiting every arrangement: "
                 "the same exact count, faster when there are millions of arrangements (2 x on 39 million); the "
                 "counter-examples shown are the search's first");
+  cmd->add_option("--split", args->split,
+                  "With --by-rows: count the arrangements at most this wide in strips of their width, the wider "
+                  "ones at most this tall transposed, and those wider and taller by the search (0: automatic, "
+                  "ceil(0.6 N); N: no split)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->add_flag("--first", args->first,
                 "Stop at the first counter-example: settles 'not unique' quickly (counts are then lower bounds)");
   cmd->add_option("--estimate", args->estimate,

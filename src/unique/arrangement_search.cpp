@@ -101,6 +101,7 @@ struct SearchPlan {
   // The closing bound (docs/unique.md): smallest_cap of the static set, 0 when the bound is
   // off (layouts that are not symmetric or reach beyond one cell, or without the table).
   int cap_min = 0;
+  int least_width = 0, least_height = 0;  // ArrangementSearchOptions::least_width, least_height
   Cell cell_of(int index) const { return {index % width + x_min, index / width + y_min}; }
   // The order of the classes for the root: most links first, then the representative's id.
   std::uint64_t class_key(State s) const {
@@ -754,11 +755,12 @@ class Searcher {
     }
     for (;;) {
       if (frontier_.empty()) {
-        if (placed_.size() == p_.robots) leaves += weight;
+        if (placed_.size() == p_.robots && extent_reachable(0)) leaves += weight;
         return;
       }
       nodes += weight;
       const std::size_t remaining = p_.robots - placed_.size();
+      if (!extent_reachable(remaining)) return;
       std::size_t best = 0;
       State o = 0, e = 0;
       if (!select(remaining, best, o, e)) return;
@@ -788,9 +790,25 @@ class Searcher {
   bool stopped() const { return stopped_; }
 
  private:
+  // The bounding box of the placed robots can still grow to the least width and height with
+  // `remaining` robots (all of them placed: is that big).
+  bool extent_reachable(std::size_t remaining) const {
+    if (p_.least_width <= 0 && p_.least_height <= 0) return true;
+    int x0 = std::numeric_limits<int>::max(), x1 = std::numeric_limits<int>::min(), y0 = x0, y1 = x1;
+    for (int i : placed_) {
+      const int x = i % p_.width, y = i / p_.width;
+      x0 = std::min(x0, x);
+      x1 = std::max(x1, x);
+      y0 = std::min(y0, y);
+      y1 = std::max(y1, y);
+    }
+    const int left = static_cast<int>(remaining);
+    return x1 - x0 + 1 + left >= p_.least_width && y1 - y0 + 1 + left >= p_.least_height;
+  }
+
   void dfs() {
     if (frontier_.empty()) {
-      if (placed_.size() == p_.robots) {
+      if (placed_.size() == p_.robots && extent_reachable(0)) {
         if (tasks_) tasks_->push_back(path_);
         else leaf();
       }
@@ -803,6 +821,7 @@ class Searcher {
     if (stopped_) return;
     if ((++nodes_ & 0xffff) == 0 && control_) tick();
     const std::size_t remaining = p_.robots - placed_.size();
+    if (!extent_reachable(remaining)) return;
     if (p_.by_class && !root_chosen_) {
       // The root: each class's representative in turn, with that class's candidates.
       const int cell = frontier_.front();
@@ -973,6 +992,10 @@ ArrangementSearchResult search_arrangements(const Layout& layout, const StaticSe
   check_search_inputs(layout, statics, robots, options.up_to_turns);
   SearchPlan plan = make_search_plan(layout, statics, robots, desired, options.up_to_turns, options.turn_method);
   if (!options.closing_bound) plan.cap_min = 0;
+  if ((options.least_width > 0 || options.least_height > 0) && options.up_to_turns)
+    throw support::InputError("the search: a least width or height needs North (arrangements up to turns have none)");
+  plan.least_width = options.least_width;
+  plan.least_height = options.least_height;
 
   std::uint64_t split_nodes = 0;
   const std::vector<std::vector<Decision>> tasks = split_tasks(plan, split_nodes);

@@ -40,6 +40,12 @@ struct ArrangementSearchOptions {
   // apart to be served by the robots left. It cuts only branches without an arrangement, so
   // counts and the order of the arrangements are the same without it (for tests, benchmarks).
   bool closing_bound = true;
+  // > 0: only arrangements at least this many columns wide (rows tall) are counted, and a branch
+  // ends once its robots' bounding box cannot grow to that with the robots left (each new robot
+  // is next to one placed, so it widens the box by at most one column and one row). With North
+  // only (InputError with up_to_turns). For the row count's arrangements wide and tall.
+  int least_width = 0;
+  int least_height = 0;
 };
 
 struct ArrangementSearchResult {

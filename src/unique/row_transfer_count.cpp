@@ -13,6 +13,7 @@
 
 #include "support/input_error.hpp"
 #include "support/progress.hpp"
+#include "unique/arrangement_search.hpp"
 #include "unique/cap_bound.hpp"
 
 namespace swarmform::unique {
@@ -103,6 +104,30 @@ class FlatMap {
 // The three cells of row `r` around column c (bit 0: c - 1, bit 1: c, bit 2: c + 1).
 inline unsigned window3(std::uint64_t r, int c) { return static_cast<unsigned>(((r << 1) >> c) & 7u); }
 
+// The lookahead bound (docs/unique.md, "Counting by rows"): the fewest robots in the next two
+// rows below a row x that make every robot of x and of the first of them static (the second
+// one's robots able to be), ignoring links and walls. Found by a pass over the columns whose
+// state is the cells of the two rows at the two columns before: state a1 a2 b1 b2 (cells of
+// rows 1 and 2 at columns m - 1 and m) is index b1 | b2 << 1 | a1 << 2 | a2 << 3. The fewest
+// robots of the 16 states are 16 bytes, advanced by a few vector operations per column.
+using LookBytes = std::uint8_t __attribute__((vector_size(16)));
+struct Look {
+  LookBytes v;
+};
+constexpr std::uint8_t kLookNone = 192;  // no way; stays >= 192 and < 256 after the adds
+
+struct LookTables {
+  // blocked[context][choice]: kLookNone where the choice (the two rows' cells at column m + 1,
+  // bit r - 1: row r) would leave a robot at column m unstatic, else 0; context: the row above
+  // x and x at m - 1 .. m + 1.
+  std::array<std::array<LookBytes, 4>, 64> blocked{};
+};
+
+// Transposed, the strip runs over the arrangements mirrored in the NW-SE diagonal: a cell at
+// offset (dx, dy) of the strip is at (-dy, -dx) of the arrangement (rows become columns, West
+// to East becoming North to South).
+core::Offset oriented(core::Offset o, bool transposed) { return transposed ? core::Offset{-o.y, -o.x} : o; }
+
 // What the layout and the static set say about a 3 x 3 window, indexed by
 // up3 | west << 3 | east << 4 | down3 << 5 (up3, down3 as window3, West to East).
 struct WindowTables {
@@ -113,12 +138,79 @@ struct WindowTables {
   // The layout and the static set are the same mirrored East-West: a state and its mirror image
   // have the same completions (walls swapped), so they are counted as one.
   bool mirror_symmetric = false;
+  LookTables look;
 };
 
-// Transposed, the strip runs over the arrangements mirrored in the NW-SE diagonal: a cell at
-// offset (dx, dy) of the strip is at (-dy, -dx) of the arrangement (rows become columns, West
-// to East becoming North to South).
-core::Offset oriented(core::Offset o, bool transposed) { return transposed ? core::Offset{-o.y, -o.x} : o; }
+LookTables look_tables(const WindowTables& t) {
+  LookTables lt;
+  for (unsigned ctx = 0; ctx < 64; ++ctx)
+    for (int st = 0; st < 16; ++st)
+      for (int ch = 0; ch < 4; ++ch) {
+        // window[r]: row r's cells at m - 1, m, m + 1 (r = 0: the row above x, 1: x, 2 and 3:
+        // the two rows below)
+        std::array<unsigned, 4> window{ctx & 7u, ctx >> 3 & 7u};
+        for (int r = 0; r < 2; ++r)
+          window[r + 2] = static_cast<unsigned>((st >> (r + 2) & 1) | (st >> r & 1) << 1 | (ch >> r & 1) << 2);
+        bool ok = true;
+        for (int r = 1; r <= 3 && ok; ++r) {
+          if (!(window[r] >> 1 & 1u)) continue;
+          const unsigned index = window[r - 1] | (window[r] & 1u) << 3 | (window[r] >> 2 & 1u) << 4;
+          ok = r <= 2 ? t.is_static[index | window[r + 1] << 5] : t.can_be_static[index];
+        }
+        if (!ok) lt.blocked[ctx][ch][st] = kLookNone;
+      }
+  return lt;
+}
+
+// The lookahead past column m of x (context: the row above x and x at m - 1 .. m + 1):
+// the robots at column m checked, the two rows' cells at m + 1 chosen (none when m + 1 is
+// past the strip's East wall: `last`).
+Look advance_look(const LookTables& lt, const Look& cur, unsigned context, bool last) {
+  const auto& blocked = lt.blocked[context];
+  const LookBytes none = LookBytes{} + kLookNone;
+  std::array<LookBytes, 4> by_choice;
+  for (int ch = 0; ch < 4; ++ch) {
+    if (last && ch > 0) {
+      by_choice[ch] = none;
+      continue;
+    }
+    LookBytes m = cur.v > blocked[ch] ? cur.v : blocked[ch];
+    // The fewest over a1 a2 (the index's high bits): bytes 0..3 by b1 b2.
+    LookBytes h = __builtin_shufflevector(m, m, 8, 9, 10, 11, 12, 13, 14, 15, 8, 9, 10, 11, 12, 13, 14, 15);
+    m = m < h ? m : h;
+    h = __builtin_shufflevector(m, m, 4, 5, 6, 7, 4, 5, 6, 7, 4, 5, 6, 7, 4, 5, 6, 7);
+    m = m < h ? m : h;
+    by_choice[ch] = m + static_cast<std::uint8_t>(std::popcount(static_cast<unsigned>(ch)));
+  }
+  // The new state of choice c from b1 b2 = j is c | j << 2: byte 4j + c is by_choice[c][j].
+  const LookBytes p01 = __builtin_shufflevector(by_choice[0], by_choice[1], 0, 16, 1, 17, 2, 18, 3, 19, 0, 16, 1,
+                                                17, 2, 18, 3, 19);
+  const LookBytes p23 = __builtin_shufflevector(by_choice[2], by_choice[3], 0, 16, 1, 17, 2, 18, 3, 19, 0, 16, 1,
+                                                17, 2, 18, 3, 19);
+  const LookBytes next =
+      __builtin_shufflevector(p01, p23, 0, 1, 16, 17, 2, 3, 18, 19, 4, 5, 20, 21, 6, 7, 22, 23);
+  return Look{next < none ? next : none};
+}
+
+// The fewest robots over every state.
+int look_min(const Look& l) {
+  LookBytes m = l.v;
+  LookBytes h = __builtin_shufflevector(m, m, 8, 9, 10, 11, 12, 13, 14, 15, 8, 9, 10, 11, 12, 13, 14, 15);
+  m = m < h ? m : h;
+  h = __builtin_shufflevector(m, m, 4, 5, 6, 7, 4, 5, 6, 7, 4, 5, 6, 7, 4, 5, 6, 7);
+  m = m < h ? m : h;
+  h = __builtin_shufflevector(m, m, 2, 3, 2, 3, 2, 3, 2, 3, 2, 3, 2, 3, 2, 3, 2, 3);
+  m = m < h ? m : h;
+  return std::min(m[0], m[1]);
+}
+
+// The lookahead before column 0 is checked: the cells west of the strip are empty, those of
+// column 0 chosen.
+Look look_start() {
+  Look l{LookBytes{} + kLookNone};
+  for (int ch = 0; ch < 4; ++ch) l.v[ch] = static_cast<std::uint8_t>(std::popcount(static_cast<unsigned>(ch)));
+  return l;
+}
 
 WindowTables window_tables(const core::Layout& layout, const StaticSet& statics, bool transposed) {
   WindowTables t;
@@ -154,6 +246,7 @@ WindowTables window_tables(const core::Layout& layout, const StaticSet& statics,
       if (t.is_static[w] != t.is_static[m]) t.mirror_symmetric = false;
     }
   }
+  t.look = look_tables(t);
   return t;
 }
 
@@ -264,7 +357,7 @@ class StripCount {
     }
     can_end_ = false;
     const auto first = static_cast<std::uint32_t>(succ_.size());
-    choose(0, 0, 0, kCoverStart);
+    choose(0, 0, 0, kCoverStart, kLookStartState);
     Node& node = nodes_[id];
     node.first_succ = first;
     node.end_succ = static_cast<std::uint32_t>(succ_.size());
@@ -277,6 +370,7 @@ class StripCount {
   static constexpr int kNone = 1 << 20;
   using Cover = std::array<int, 4>;
   static constexpr Cover kCoverStart{0, kNone, 1, kNone};  // the cell west of the strip is empty
+  inline static const Look kLookStartState = look_start();
 
   // The cover after the robot (or empty cell) of the next row at column m, whose row below must
   // be one of `allowed` (down3 values as bits); the row below ends at the strip's East wall.
@@ -297,22 +391,25 @@ class StripCount {
   // Decides column c of the next row x (columns < c decided, `added` robots in them). The robot
   // of the last row at c - 1 is complete once column c is decided, and the robot of x at c - 1
   // has its row above and its West and East neighbours: the rows below that make it static are
-  // known, and the cover of the row below advances past it. A branch ends as soon as the robots
-  // added, the cover and the empty columns towards an untouched West wall exceed the robots left.
-  void choose(int c, std::uint64_t x, int added, const Cover& cover) {
+  // known, and the cover of the row below and the lookahead advance past it. A branch ends as
+  // soon as the robots added and the larger of two bounds exceed the robots left: the cover and
+  // the empty columns towards an untouched West wall, or the lookahead.
+  void choose(int c, std::uint64_t x, int added, const Cover& cover, const Look& look) {
     if (c == width_) {
       if (!last_robot_ok(c, x)) return;
       const Cover done = advance(cover, c - 1, rows_below(c - 1, x));
       const int below = *std::min_element(done.begin(), done.end());
       if (below >= kNone) return;
-      emit(x, added, below);
+      const int further = look_min(advance_look(t_.look, look, context(c - 1, x), true));
+      if (further >= kLookNone || placed_ + added + further > robots_) return;
+      emit(x, added, below, further);
       return;
     }
     for (int v = 0; v <= 1; ++v) {
       if (v == 1 && placed_ + added == robots_) break;
       const std::uint64_t nx = x | (std::uint64_t{static_cast<unsigned>(v)} << c);
       if (c == 0) {
-        choose(1, nx, added + v, cover);
+        choose(1, nx, added + v, cover, look);
         continue;
       }
       if (!last_robot_ok(c, nx)) continue;
@@ -322,9 +419,15 @@ class StripCount {
       const int below = *std::min_element(next.begin(), next.end());
       const int west = (walls_ & 1u) || nx == 0 ? 0 : std::max(0, std::countr_zero(nx) - 1);
       if (below >= kNone || placed_ + added + v + below + west > robots_) continue;
-      choose(c + 1, nx, added + v, next);
+      const Look ahead = advance_look(t_.look, look, context(c - 1, nx), false);
+      const int further = look_min(ahead);
+      if (further >= kLookNone || placed_ + added + v + further > robots_) continue;
+      choose(c + 1, nx, added + v, next, ahead);
     }
   }
+
+  // The lookahead's context at column m: the last row's and x's cells at m - 1 .. m + 1.
+  unsigned context(int m, std::uint64_t x) const { return window3(last_, m) | window3(x, m) << 3; }
 
   // The robot of the last row at column c - 1, if any, is static with x below it.
   bool last_robot_ok(int c, std::uint64_t x) const {
@@ -341,7 +444,7 @@ class StripCount {
     return t_.rows_below[window3(last_, m) | (((x << 1) >> m) & 1u) << 3 | ((x >> (m + 1)) & 1u) << 4];
   }
 
-  void emit(std::uint64_t x, int added, int below) {
+  void emit(std::uint64_t x, int added, int below, int further) {
     if (x == 0) {
       // The arrangement may end with the last row: one piece, both walls touched.
       if (!top_ && labels_ == 1 && walls_ == 3u && height_ >= least_height_) can_end_ = true;
@@ -381,7 +484,8 @@ class StripCount {
     }
     const unsigned walls = walls_ | static_cast<unsigned>(x & 1u) | static_cast<unsigned>((x >> (width_ - 1)) & 1u) << 1;
     const int height = std::min(height_ + 1, least_height_);
-    const int need = std::max({robots_still_needed(xr, label, next, walls, below), least_height_ - height, arms(x)});
+    const int need =
+        std::max({robots_still_needed(xr, label, next, walls, below), least_height_ - height, arms(x), further});
     if (placed_ + added + need > robots_) return;
     std::uint64_t labels = 0;
     for (int i = 0; i < xr.n; ++i) labels |= static_cast<std::uint64_t>(label[i]) << (4 * i);
@@ -510,18 +614,28 @@ std::string row_count_unsupported(const core::Layout& layout, std::size_t robots
   return "";
 }
 
+int default_row_split(const core::Layout& layout, std::size_t robots) {
+  const int n = static_cast<int>(robots);
+  if (!layout.linked({0, 0}, {0, 1})) return n;
+  return (3 * n + 4) / 5;  // ceil(0.6 n)
+}
+
 RowCountResult count_arrangements_by_rows(const core::Layout& layout, const StaticSet& statics, std::size_t robots,
                                           const RowCountOptions& options) {
   if (const std::string why = row_count_unsupported(layout, robots); !why.empty())
     throw support::InputError("counting by rows: " + why);
   if (robots < 1) throw support::InputError("counting by rows: at least 1 robot");
+  if (options.split_width < 0 || options.split_height < 0)
+    throw support::InputError("counting by rows: the split is a number of columns or rows, 0 or more");
   const auto start = std::chrono::steady_clock::now();
   const int n = static_cast<int>(robots);
-  // The arrangements wider than `split` are counted transposed, in strips as wide as they are
-  // tall (docs/unique.md: measured, it does not pay on the bundled patterns, so it is off).
-  const bool transposable = layout.linked({0, 0}, {0, 1});
-  const int split = options.split_width > 0 ? std::min(options.split_width, n) : n;
-  if (split < n && !transposable)
+  // The arrangements at most `split` wide in strips of their width, the wider ones at most
+  // `tall` high transposed, in strips as wide as they are tall, and the ones wide and tall by
+  // the search (docs/unique.md: the wide strips are the costly ones, the search of those both
+  // wide and tall is cut hard by their extent).
+  const int split = std::min(options.split_width > 0 ? options.split_width : default_row_split(layout, robots), n);
+  const int tall = split < n ? std::min(options.split_height > 0 ? options.split_height : split, n) : 0;
+  if (split < n && !layout.linked({0, 0}, {0, 1}))
     throw support::InputError(fmt::format("counting by rows: layout {} does not link North-South neighbours, so "
                                           "its arrangements cannot be counted transposed",
                                           layout.name()));
@@ -530,19 +644,19 @@ RowCountResult count_arrangements_by_rows(const core::Layout& layout, const Stat
   const WindowTables transposed = split < n ? window_tables(layout, statics, true) : WindowTables{};
   RowCountResult result;
   result.split_width = split;
+  result.split_height = tall;
   result.by_width.assign(static_cast<std::size_t>(split) + 1, 0);
-  result.wide_by_height.assign(split < n ? robots + 1 : 0, 0);
+  result.wide_by_height.assign(split < n ? static_cast<std::size_t>(tall) + 1 : 0, 0);
   struct Job {
     bool transposed;
     int width;
   };
   std::vector<Job> jobs;
   for (int w = 1; w <= split; ++w) jobs.push_back({false, w});
-  if (split < n)
-    for (int h = 1; h <= n; ++h) jobs.push_back({true, h});
-  // The middle widths take longest: hand them out first.
-  std::stable_sort(jobs.begin(), jobs.end(),
-                   [&](const Job& a, const Job& b) { return std::abs(2 * a.width - n) < std::abs(2 * b.width - n); });
+  for (int h = 1; h <= tall; ++h) jobs.push_back({true, h});
+  // The wide strips take longest (a strip costs about twice the one a column narrower on
+  // triangle25 alt3): hand them out first.
+  std::stable_sort(jobs.begin(), jobs.end(), [](const Job& a, const Job& b) { return a.width > b.width; });
   std::atomic<std::size_t> next{0};
   std::atomic<std::uint64_t> found{0};
   std::mutex mutex;
@@ -578,6 +692,18 @@ RowCountResult count_arrangements_by_rows(const core::Layout& layout, const Stat
   progress.finish();
   for (auto c : result.by_width) result.count += c;
   for (auto c : result.wide_by_height) result.count += c;
+  if (split < n && tall < n && robots >= 2) {
+    ArrangementSearchOptions search;
+    search.threads = threads;
+    search.max_kept = 0;
+    search.progress = options.progress;
+    search.least_width = split + 1;
+    search.least_height = tall + 1;
+    const ArrangementSearchResult wide = search_arrangements(layout, statics, robots, nullptr, search);
+    result.wide_and_tall = wide.fixed_count;
+    result.search_nodes = wide.nodes;
+    result.count += wide.fixed_count;
+  }
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

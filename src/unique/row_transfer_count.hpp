@@ -23,19 +23,31 @@ std::string row_count_unsupported(const core::Layout& layout, std::size_t robots
 struct RowCountOptions {
   int threads = 1;
   bool progress = false;  // progress on stderr (support/progress.hpp)
-  // Arrangements at most this wide are counted in strips of their width, wider ones transposed
-  // (in strips of their height, at least split_width + 1 rows long; the layout must link
-  // North-South neighbours). 0: N, none transposed.
+  // The count in three parts (docs/unique.md, "Counting by rows"): the arrangements at most
+  // split_width wide in strips of their width; the wider ones at most split_height tall
+  // transposed (in strips of their height, at least split_width + 1 rows long; the layout must
+  // link North-South neighbours); those wider and taller than both by the search, which cuts
+  // every branch whose bounding box cannot grow that big (ArrangementSearchOptions::least_width).
+  // split_width 0: automatic (default_row_split), N or more: all in strips of their width.
+  // split_height 0: the same as split_width; N: all the wider ones transposed, none searched.
   int split_width = 0;
+  int split_height = 0;
 };
+
+// The split the row count takes by default for N robots on this layout: ceil(0.6 N), for both
+// split_width and split_height (measured on triangle25 alt3 and the fixed polyplets:
+// docs/benchmarks.md); N (no split) when the layout does not link North-South neighbours.
+int default_row_split(const core::Layout& layout, std::size_t robots);
 
 struct RowCountResult {
   std::uint64_t count = 0;                // connected all-static arrangements up to translation
-  int split_width = 0;                    // the split used (RowCountOptions::split_width)
+  int split_width = 0, split_height = 0;  // the split used (RowCountOptions, resolved)
   std::vector<std::uint64_t> by_width;    // by_width[w], w <= split_width: those w columns wide
-  std::vector<std::uint64_t> wide_by_height;  // wide_by_height[h]: those wider than split_width, h rows tall
+  std::vector<std::uint64_t> wide_by_height;  // wide_by_height[h], h <= split_height: those wider than split_width, h rows tall
+  std::uint64_t wide_and_tall = 0;        // those wider than split_width and taller than split_height (the search's)
   std::uint64_t states = 0;               // row states found, over every strip
-  std::uint64_t largest_layer = 0;          // most states reached with one robot count, in one strip
+  std::uint64_t largest_layer = 0;        // most states reached with one robot count, in one strip
+  std::uint64_t search_nodes = 0;         // the search's nodes, for the wide and tall ones
   double seconds = 0;
 };
 

@@ -1,6 +1,7 @@
 #include "unique/unique_output.hpp"
 
 #include <algorithm>
+#include <numeric>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -121,11 +122,19 @@ std::string unique_report_text(const UniqueReport& r) {
   } else {
     out += fmt::format("outcome       {}\n", r.desired ? to_string(res.outcome) : "(no desired pattern given)");
   }
-  if (res.by_rows)
+  if (res.by_rows) {
     out += fmt::format("count         by rows: {:.3f} s, {} row states, {} thread{}; the arrangements shown are the "
                        "first {} the search finds ({} nodes)\n",
                        res.row_seconds, res.row_states, r.threads, r.threads == 1 ? "" : "s", res.arrangements.size(),
                        res.nodes);
+    if (res.row_split_height > 0)
+      out += fmt::format("              split: {} at most {} wide, {} wider and at most {} tall (transposed), {} "
+                         "wider and taller (by the search)\n",
+                         std::accumulate(res.by_width.begin(), res.by_width.end(), std::uint64_t{0}),
+                         res.row_split_width,
+                         std::accumulate(res.wide_by_height.begin(), res.wide_by_height.end(), std::uint64_t{0}),
+                         res.row_split_height, res.wide_and_tall);
+  }
   else
     out += fmt::format("search        {:.3f} s, {} nodes, {} thread{}\n", res.seconds, res.nodes, r.threads,
                        r.threads == 1 ? "" : "s");
@@ -200,7 +209,12 @@ nlohmann::json unique_report_json(const UniqueReport& r) {
     j["search"]["method"] = "rows";
     j["search"]["row_states"] = res.row_states;
     j["search"]["row_seconds"] = res.row_seconds;
-    j["search"]["by_width"] = res.by_width;  // [w]: the arrangements w columns wide
+    j["search"]["split_width"] = res.row_split_width;
+    j["search"]["split_height"] = res.row_split_height;
+    j["search"]["by_width"] = res.by_width;  // [w], w <= split_width: the arrangements w columns wide
+    // [h], h <= split_height: those wider than split_width, h rows tall (counted transposed)
+    j["search"]["wide_by_height"] = res.wide_by_height;
+    j["search"]["wide_and_tall"] = res.wide_and_tall;  // wider and taller than the split: by the search
   }
   if (r.matrices) j["matrices"] = matrices_json(*r.matrices);
   return j;

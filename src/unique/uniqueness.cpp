@@ -53,12 +53,17 @@ UniqueSearchResult count_by_rows(const Layout& layout, const StaticSet& statics,
   RowCountOptions rows;
   rows.threads = options.threads;
   rows.progress = options.progress;
+  rows.split_width = rows.split_height = options.row_split;
   const RowCountResult counted = count_arrangements_by_rows(layout, statics, robots, rows);
   UniqueSearchResult result;
   result.by_rows = true;
   result.row_states = counted.states;
   result.row_seconds = counted.seconds;
+  result.row_split_width = counted.split_width;
+  result.row_split_height = counted.split_height;
   result.by_width = counted.by_width;
+  result.wide_by_height = counted.wide_by_height;
+  result.wide_and_tall = counted.wide_and_tall;
   result.count = result.fixed_count = counted.count;
   if (desired && desired->size() == robots && desired->is_connected(layout)) {
     const auto states = desired->states(layout);

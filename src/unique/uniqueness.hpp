@@ -37,6 +37,7 @@ struct UniqueSearchOptions {
   // exact, the arrangements kept are the search's first max_kept (one thread). With North,
   // layouts the row count takes (InputError otherwise).
   bool count_by_rows = false;
+  int row_split = 0;  // by rows: RowCountOptions::split_width and split_height (0: automatic)
 };
 
 struct UniqueSearchResult {
@@ -58,7 +59,12 @@ struct UniqueSearchResult {
   bool by_rows = false;
   std::uint64_t row_states = 0;
   double row_seconds = 0;
-  std::vector<std::uint64_t> by_width;  // by rows: the arrangements by the width of their bounding box
+  // By rows (RowCountResult): the split, the arrangements by the width of their bounding box up
+  // to split_width, the wider ones by height up to split_height, and the ones wider and taller.
+  int row_split_width = 0, row_split_height = 0;
+  std::vector<std::uint64_t> by_width;
+  std::vector<std::uint64_t> wide_by_height;
+  std::uint64_t wide_and_tall = 0;
 };
 
 UniqueOutcome classify_outcome(std::uint64_t count, bool desired_found);
