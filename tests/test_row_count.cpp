@@ -36,14 +36,6 @@ StaticSet preset_statics(const Layout& layout, const std::string& pattern, const
                                        Behaviour::from_preset(preset)));
 }
 
-std::pair<int, int> size_of(const Pattern& p) {
-  const auto [xl, xh] = std::minmax_element(p.cells().begin(), p.cells().end(),
-                                            [](const Cell& a, const Cell& b) { return a.x < b.x; });
-  const auto [yl, yh] = std::minmax_element(p.cells().begin(), p.cells().end(),
-                                            [](const Cell& a, const Cell& b) { return a.y < b.y; });
-  return {xh->x - xl->x + 1, yh->y - yl->y + 1};
-}
-
 // What the row count reports, tallied from a list of arrangements: by width up to `split`, the
 // wider ones by height up to `tall`, and the ones wider and taller.
 struct Tally {
@@ -55,7 +47,7 @@ Tally tally(const std::vector<Pattern>& arrangements, std::size_t n, int split, 
   t.by_width.assign(static_cast<std::size_t>(split) + 1, 0);
   t.wide_by_height.assign(static_cast<std::size_t>(split) < n ? static_cast<std::size_t>(tall) + 1 : 0, 0);
   for (const auto& p : arrangements) {
-    const auto [w, h] = size_of(p);
+    const int w = p.width(), h = p.height();
     if (w <= split) ++t.by_width[static_cast<std::size_t>(w)];
     else if (h <= tall) ++t.wide_by_height[static_cast<std::size_t>(h)];
     else ++t.wide_and_tall;
@@ -214,7 +206,7 @@ TEST(RowCount, SearchCountsOnlyTheArrangementsAtLeastThatBig) {
         const auto some = search_arrangements(moore, statics, 16, nullptr, o);
         std::vector<Pattern> expected;
         for (const auto& p : all.arrangements)
-          if (size_of(p).first >= w && size_of(p).second >= h) expected.push_back(p);
+          if (p.width() >= w && p.height() >= h) expected.push_back(p);
         EXPECT_EQ(some.fixed_count, expected.size()) << preset << " " << w << "x" << h;
         EXPECT_EQ(some.arrangements, expected) << preset << " " << w << "x" << h;  // the same, in the same order
         EXPECT_LE(some.nodes, all.nodes);
