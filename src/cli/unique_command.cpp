@@ -549,7 +549,7 @@ void add_unique_options(CLI::App& command, UniqueArgs& a) {
                   "With --by-rows: count the arrangements at most this wide in strips of their width, the wider "
                   "ones at most this tall transposed, and those wider and taller by the search (0: automatic, "
                   "ceil(0.6 N); N: no split)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(whole_number(0))
       ->capture_default_str();
   cmd->add_flag("--first", args->first,
                 "Stop at the first counter-example: settles 'not unique' quickly (counts are then lower bounds)");
