@@ -5,6 +5,7 @@
 #include <atomic>
 #include <bit>
 #include <chrono>
+#include <cstring>
 #include <functional>
 #include <mutex>
 #include <thread>
@@ -43,8 +44,11 @@ struct RowKeyHash {
     return static_cast<std::size_t>(h ^ (h >> 29));
   }
 };
+// The ids themselves: a layer's states are a spread subset of ids handed out in order, so they
+// seldom collide, and the layer's pass then reads the states and their edges in about the
+// order they were made (12 % faster than a mixing hash on triangle25 alt3, width 11).
 struct IdHash {
-  std::size_t operator()(std::uint32_t id) const { return static_cast<std::size_t>(id * 0x9e3779b97f4a7c15ULL >> 20); }
+  std::size_t operator()(std::uint32_t id) const { return id; }
 };
 
 // Open addressing with linear probing; `free` is a key that never occurs.
@@ -72,6 +76,11 @@ class FlatMap {
       }
       i = (i + 1) & (slots_.size() - 1);
     }
+  }
+  // Starts loading the slot where `key` would be looked up first (the tables are far larger
+  // than the caches: a lookup's time is mostly the wait for its slot).
+  void prefetch(const Key& key) const {
+    if (!slots_.empty()) __builtin_prefetch(&slots_[Hash{}(key) & (slots_.size() - 1)]);
   }
   template <class F>
   void for_each(F&& f) const {
@@ -180,7 +189,7 @@ Look advance_look(const LookTables& lt, const Look& cur, unsigned context, bool 
     m = m < h ? m : h;
     h = __builtin_shufflevector(m, m, 4, 5, 6, 7, 4, 5, 6, 7, 4, 5, 6, 7, 4, 5, 6, 7);
     m = m < h ? m : h;
-    by_choice[ch] = m + static_cast<std::uint8_t>(std::popcount(static_cast<unsigned>(ch)));
+    by_choice[ch] = m + static_cast<std::uint8_t>((ch & 1) + (ch >> 1));  // a library call as std::popcount
   }
   // The new state of choice c from b1 b2 = j is c | j << 2: byte 4j + c is by_choice[c][j].
   const LookBytes p01 = __builtin_shufflevector(by_choice[0], by_choice[1], 0, 16, 1, 17, 2, 18, 3, 19, 0, 16, 1,
@@ -199,9 +208,11 @@ int look_min(const Look& l) {
   m = m < h ? m : h;
   h = __builtin_shufflevector(m, m, 4, 5, 6, 7, 4, 5, 6, 7, 4, 5, 6, 7, 4, 5, 6, 7);
   m = m < h ? m : h;
-  h = __builtin_shufflevector(m, m, 2, 3, 2, 3, 2, 3, 2, 3, 2, 3, 2, 3, 2, 3, 2, 3);
-  m = m < h ? m : h;
-  return std::min(m[0], m[1]);
+  // The last four bytes as one word: GCC builds the narrower shuffles byte by byte on the stack,
+  // and the vector load of those bytes then waits for the stores (measured: 9 % of the count).
+  std::uint32_t w = 0;
+  std::memcpy(&w, &m, sizeof w);
+  return static_cast<int>(std::min(std::min(w & 0xffu, w >> 8 & 0xffu), std::min(w >> 16 & 0xffu, w >> 24)));
 }
 
 // The lookahead before column 0 is checked: the cells west of the strip are empty, those of
@@ -250,10 +261,22 @@ WindowTables window_tables(const core::Layout& layout, const StaticSet& statics,
   return t;
 }
 
+// Four ints in one vector register (the cover of the row below, StripCount::advance).
+using Quad = int __attribute__((vector_size(16)));
+constexpr Quad lanes(int i) { return Quad{-(i & 1), -(i >> 1 & 1), -(i >> 2 & 1), -(i >> 3 & 1)}; }
+// Lane b all ones when bit b of the index is set.
+constexpr std::array<Quad, 16> kLanes{lanes(0), lanes(1), lanes(2),  lanes(3),  lanes(4),  lanes(5),  lanes(6),  lanes(7),
+                                      lanes(8), lanes(9), lanes(10), lanes(11), lanes(12), lanes(13), lanes(14), lanes(15)};
+
 struct Runs {
   int n = 0;
   std::array<int, kMaxRuns> first{}, last{};
 };
+
+// Columns first .. last as bits.
+inline std::uint64_t run_mask(int first, int last) {
+  return ((std::uint64_t{2} << last) - 1) & ~((std::uint64_t{1} << first) - 1);
+}
 
 Runs runs_of(std::uint64_t row) {
   Runs r;
@@ -290,7 +313,7 @@ class StripCount {
     std::vector<FlatMap<std::uint32_t, std::uint64_t, IdHash>> ways(
         static_cast<std::size_t>(robots_) + 1, FlatMap<std::uint32_t, std::uint64_t, IdHash>(~std::uint32_t{0}));
     bool fresh = false;
-    ways[0].at(node_of(RowKey{0, 0}, 0), fresh) = 1;  // nothing placed: the next row is the top row
+    ways[0].at(node_of(RowKey{0, 0}, 0).id, fresh) = 1;  // nothing placed: the next row is the top row
     std::uint64_t found = 0;
     for (int k = 0; k <= robots_; ++k) {
       largest = std::max<std::uint64_t>(largest, ways[static_cast<std::size_t>(k)].size());
@@ -301,11 +324,10 @@ class StripCount {
           return;
         }
         const Node& node = nodes_[id];
-        for (std::uint32_t e = node.first_succ; e < node.end_succ; ++e) {
-          const int k2 = k + succ_weight_[e];
-          if (k2 + nodes_[succ_[e]].need > robots_) continue;
-          ways[static_cast<std::size_t>(k2)].at(succ_[e], fresh) += w;
-        }
+        for (std::uint32_t e = node.first_succ; e < node.end_succ; ++e)
+          if (k + succ_cost_[e] <= robots_) ways[static_cast<std::size_t>(k + succ_weight_[e])].prefetch(succ_[e]);
+        for (std::uint32_t e = node.first_succ; e < node.end_succ; ++e)
+          if (k + succ_cost_[e] <= robots_) ways[static_cast<std::size_t>(k + succ_weight_[e])].at(succ_[e], fresh) += w;
       });
       ways[static_cast<std::size_t>(k)].release();
       if (layer_done) layer_done(k, nodes_.size());
@@ -319,21 +341,25 @@ class StripCount {
   struct Node {
     RowKey key;
     std::uint32_t first_succ = kNotExpanded, end_succ = 0;
-    std::uint8_t need = 0;   // robots still needed below, at least (robots_still_needed)
     bool can_end = false;    // the arrangement may end with this state's last row
   };
+  // A state's id and the robots still needed below it, at least (robots_still_needed), kept in
+  // the index: an edge's cost is known without loading its state.
+  struct Indexed {
+    std::uint32_t id = 0;
+    std::uint8_t need = 0;
+  };
 
-  std::uint32_t node_of(const RowKey& key, int need) {
+  Indexed node_of(const RowKey& key, int need) {
     bool fresh = false;
-    std::uint32_t& id = index_.at(key, fresh);
+    Indexed& at = index_.at(key, fresh);
     if (fresh) {
-      id = static_cast<std::uint32_t>(nodes_.size());
+      at = Indexed{static_cast<std::uint32_t>(nodes_.size()), static_cast<std::uint8_t>(need)};
       Node node;
       node.key = key;
-      node.need = static_cast<std::uint8_t>(need);
       nodes_.push_back(node);
     }
-    return id;
+    return at;
   }
 
   // Finds every next row X that keeps every robot of the last row static, and every robot of X
@@ -348,16 +374,32 @@ class StripCount {
     top_ = last_ == 0;
     placed_ = placed;
     runs_ = runs_of(last_);
-    label_at_.fill(-1);
+    reach_.fill(0);
     labels_ = 0;
+    const std::uint64_t strip = (std::uint64_t{1} << width_) - 1;
     for (int i = 0; i < runs_.n; ++i) {
       const int label = static_cast<int>((k.labels >> (4 * i)) & 15u);
       labels_ = std::max(labels_, label + 1);
-      for (int c = runs_.first[i]; c <= runs_.last[i]; ++c) label_at_[c] = label;
+      const std::uint64_t run = run_mask(runs_.first[i], runs_.last[i]);
+      // The cells of the next row that a robot of this run links: at column offset d below it.
+      std::uint64_t& r = reach_[static_cast<std::size_t>(label)];
+      if (t_.links_down[0]) r |= run >> 1;
+      if (t_.links_down[1]) r |= run;
+      if (t_.links_down[2]) r |= (run << 1) & strip;
     }
     can_end_ = false;
     const auto first = static_cast<std::uint32_t>(succ_.size());
-    choose(0, 0, 0, kCoverStart, kLookStartState);
+    suffix_table();
+    choose(0, 0, 0, kCoverStart, kLookStartState, 0);
+    // The next states are looked up together, their slots loaded first.
+    for (const Pending& p : pending_) index_.prefetch(p.key);
+    for (const Pending& p : pending_) {
+      const Indexed to = node_of(p.key, p.need);
+      succ_.push_back(to.id);
+      succ_weight_.push_back(p.added);
+      succ_cost_.push_back(static_cast<std::uint8_t>(p.added + to.need));
+    }
+    pending_.clear();
     Node& node = nodes_[id];
     node.first_succ = first;
     node.end_succ = static_cast<std::uint32_t>(succ_.size());
@@ -367,62 +409,95 @@ class StripCount {
   // The fewest robots of the row below the next row that make the next row's robots decided so
   // far static, by the last two cells of that row (a | b << 1: cells c - 1 and c); kNone when
   // impossible. Advanced one column at a time while the next row is chosen.
+  // (Four ints in one vector register: built in an array, they went through the stack, and the
+  // load of the stored halves waited for the stores.) No way is kNone or more.
   static constexpr int kNone = 1 << 20;
-  using Cover = std::array<int, 4>;
+  using Cover = Quad;
   static constexpr Cover kCoverStart{0, kNone, 1, kNone};  // the cell west of the strip is empty
   inline static const Look kLookStartState = look_start();
 
+
   // The cover after the robot (or empty cell) of the next row at column m, whose row below must
   // be one of `allowed` (down3 values as bits); the row below ends at the strip's East wall.
-  Cover advance(const Cover& best, int m, std::uint8_t allowed) const {
-    Cover next{kNone, kNone, kNone, kNone};
-    const unsigned last_e = m + 1 < width_ ? 1u : 0u;
-    for (unsigned ab = 0; ab < 4; ++ab) {
-      if (best[ab] >= kNone) continue;
-      for (unsigned e = 0; e <= last_e; ++e) {
-        if (!(allowed >> (ab | e << 2) & 1u)) continue;
-        const unsigned to = (ab >> 1) | e << 1;
-        next[to] = std::min(next[to], best[ab] + static_cast<int>(e));
-      }
-    }
-    return next;
+  // From state ab (the row below's cells at m - 1 and m), the cell e at m + 1 leads to state
+  // ab >> 1 | e << 1 with e more robots, when bit ab | e << 2 of `allowed` is set.
+  Cover advance(Cover best, int m, std::uint8_t allowed) const {
+    const Cover none = Cover{} + kNone;
+    const Cover keep0 = kLanes[allowed & 15u];
+    const Cover keep1 = m + 1 < width_ ? kLanes[allowed >> 4] : Cover{};
+    const Cover e0 = (best & keep0) | (none & ~keep0);
+    const Cover e1 = ((best + 1) & keep1) | (none & ~keep1);
+    const Cover lo = __builtin_shufflevector(e0, e1, 0, 2, 4, 6);
+    const Cover hi = __builtin_shufflevector(e0, e1, 1, 3, 5, 7);
+    return lo < hi ? lo : hi;
   }
+  static int fewest(Cover c) { return std::min(std::min(c[0], c[1]), std::min(c[2], c[3])); }
 
   // Decides column c of the next row x (columns < c decided, `added` robots in them). The robot
   // of the last row at c - 1 is complete once column c is decided, and the robot of x at c - 1
   // has its row above and its West and East neighbours: the rows below that make it static are
   // known, and the cover of the row below and the lookahead advance past it. A branch ends as
-  // soon as the robots added and the larger of two bounds exceed the robots left: the cover and
-  // the empty columns towards an untouched West wall, or the lookahead.
-  void choose(int c, std::uint64_t x, int added, const Cover& cover, const Look& look) {
+  // soon as the robots added, the fewest that the rest of x needs (rest_of_row_) and the larger
+  // of two bounds exceed the robots left: the cover and the empty columns towards an untouched
+  // West wall, or the lookahead (both count robots of the rows below x only).
+  // `open`: the robots of x at columns < c - 1 that need a robot below (arms).
+  void choose(int c, std::uint64_t x, int added, Cover cover, Look look, std::uint64_t open) {
     if (c == width_) {
       if (!last_robot_ok(c, x)) return;
-      const Cover done = advance(cover, c - 1, rows_below(c - 1, x));
-      const int below = *std::min_element(done.begin(), done.end());
+      const std::uint8_t allowed = rows_below(c - 1, x);
+      const int below = fewest(advance(cover, c - 1, allowed));
       if (below >= kNone) return;
       const int further = look_min(advance_look(t_.look, look, context(c - 1, x), true));
       if (further >= kLookNone || placed_ + added + further > robots_) return;
-      emit(x, added, below, further);
+      emit(x, added, below, further, open | std::uint64_t{(allowed & 1u) ^ 1u} << (c - 1));
       return;
     }
     for (int v = 0; v <= 1; ++v) {
       if (v == 1 && placed_ + added == robots_) break;
       const std::uint64_t nx = x | (std::uint64_t{static_cast<unsigned>(v)} << c);
       if (c == 0) {
-        choose(1, nx, added + v, cover, look);
+        choose(1, nx, added + v, cover, look, open);
         continue;
       }
       if (!last_robot_ok(c, nx)) continue;
       const std::uint8_t allowed = rows_below(c - 1, nx);
       if (allowed == 0) continue;
+      const int rest = rest_of_row_[c][(nx >> (c - 1)) & 3u];
+      if (rest >= kNone) continue;
       const Cover next = advance(cover, c - 1, allowed);
-      const int below = *std::min_element(next.begin(), next.end());
+      const int below = fewest(next);
       const int west = (walls_ & 1u) || nx == 0 ? 0 : std::max(0, std::countr_zero(nx) - 1);
-      if (below >= kNone || placed_ + added + v + below + west > robots_) continue;
+      const int in_x = placed_ + added + v + rest;
+      if (below >= kNone || in_x + below + west > robots_) continue;
       const Look ahead = advance_look(t_.look, look, context(c - 1, nx), false);
       const int further = look_min(ahead);
-      if (further >= kLookNone || placed_ + added + v + further > robots_) continue;
-      choose(c + 1, nx, added + v, next, ahead);
+      if (further >= kLookNone || in_x + further > robots_) continue;
+      choose(c + 1, nx, added + v, next, ahead, open | std::uint64_t{(allowed & 1u) ^ 1u} << (c - 1));
+    }
+  }
+
+  // rest_of_row_[c][a | b << 1]: with x's cells at columns c - 1 and c being a and b, the fewest
+  // robots of x at columns c + 1 .. that keep every robot of the last row at columns c .. static
+  // and every robot of x at c .. able to be (kNone: no way). One pass from the East wall per
+  // state expanded; it ends the branches of x that the rest of the row cannot complete.
+  void suffix_table() {
+    rest_of_row_[static_cast<std::size_t>(width_)] = {0, 0, kNone, kNone};  // no cell at width_
+    for (int c = width_ - 1; c >= 1; --c) {
+      for (unsigned ab = 0; ab < 4; ++ab) {
+        const unsigned a = ab & 1u, b = ab >> 1;
+        int best = kNone;
+        for (unsigned e = 0; e <= (c + 1 < width_ ? 1u : 0u); ++e) {
+          if (last_ >> c & 1u) {
+            const unsigned w = window3(prev_, c) | (((last_ << 1) >> c) & 1u) << 3 | ((last_ >> (c + 1)) & 1u) << 4 |
+                               (a | b << 1 | e << 2) << 5;
+            if (!t_.is_static[w]) continue;
+          }
+          if (b && !t_.can_be_static[window3(last_, c) | a << 3 | e << 4]) continue;
+          const int r = rest_of_row_[static_cast<std::size_t>(c) + 1][b | e << 1];
+          if (r < kNone) best = std::min(best, r + static_cast<int>(e));
+        }
+        rest_of_row_[static_cast<std::size_t>(c)][ab] = best;
+      }
     }
   }
 
@@ -444,38 +519,36 @@ class StripCount {
     return t_.rows_below[window3(last_, m) | (((x << 1) >> m) & 1u) << 3 | ((x >> (m + 1)) & 1u) << 4];
   }
 
-  void emit(std::uint64_t x, int added, int below, int further) {
+  void emit(std::uint64_t x, int added, int below, int further, std::uint64_t open) {
     if (x == 0) {
       // The arrangement may end with the last row: one piece, both walls touched.
       if (!top_ && labels_ == 1 && walls_ == 3u && height_ >= least_height_) can_end_ = true;
       return;
     }
+    for (int l = 0; l < labels_; ++l)
+      if (!(x & reach_[static_cast<std::size_t>(l)])) return;  // a piece closed while the arrangement goes on
     const Runs xr = runs_of(x);
     // Union-find over the last row's labels (0 .. labels_-1) and the new runs (kMaxRuns + i).
-    std::array<int, 2 * kMaxRuns> parent{};
-    for (int i = 0; i < 2 * kMaxRuns; ++i) parent[i] = i;
+    std::array<int, 2 * kMaxRuns> parent;
+    for (int i = 0; i < labels_; ++i) parent[i] = i;
+    for (int i = 0; i < xr.n; ++i) parent[kMaxRuns + i] = kMaxRuns + i;
     auto find = [&](int a) {
       while (parent[a] != a) a = parent[a] = parent[parent[a]];
       return a;
     };
-    unsigned continued = 0;  // last-row labels that reach the new row
-    for (int i = 0; i < xr.n; ++i) {
-      for (int c = xr.first[i]; c <= xr.last[i]; ++c) {
-        for (int d = -1; d <= 1; ++d) {
-          const int col = c - d;  // the robot below at column offset d of the last row's robot at col
-          if (col < 0 || col >= width_ || !t_.links_down[d + 1] || label_at_[col] < 0) continue;
-          const int label = label_at_[col];
-          continued |= 1u << label;
-          const int a = find(label), b = find(kMaxRuns + i);
-          if (a != b) parent[a] = b;
-        }
+    for (int l = 0; l < labels_; ++l) {
+      const std::uint64_t hits = x & reach_[static_cast<std::size_t>(l)];
+      for (int i = 0; i < xr.n; ++i) {
+        if (!(hits & run_mask(xr.first[i], xr.last[i]))) continue;
+        const int a = find(l), b = find(kMaxRuns + i);
+        if (a != b) parent[a] = b;
       }
     }
-    if (continued != (1u << labels_) - 1u) return;  // a piece closed while the arrangement goes on
-    // The new runs' labels, numbered in order of first appearance.
+    // The new runs' labels, numbered in order of first appearance (whatever the order of the
+    // unions above: the pieces decide them).
     std::array<int, 2 * kMaxRuns> renamed;
     renamed.fill(-1);
-    std::array<int, kMaxRuns> label{};
+    std::array<int, kMaxRuns> label;
     int next = 0;
     for (int i = 0; i < xr.n; ++i) {
       const int root = find(kMaxRuns + i);
@@ -485,7 +558,7 @@ class StripCount {
     const unsigned walls = walls_ | static_cast<unsigned>(x & 1u) | static_cast<unsigned>((x >> (width_ - 1)) & 1u) << 1;
     const int height = std::min(height_ + 1, least_height_);
     const int need =
-        std::max({robots_still_needed(xr, label, next, walls, below), least_height_ - height, arms(x), further});
+        std::max({robots_still_needed(xr, label, next, walls, below), least_height_ - height, arms(x, open), further});
     if (placed_ + added + need > robots_) return;
     std::uint64_t labels = 0;
     for (int i = 0; i < xr.n; ++i) labels |= static_cast<std::uint64_t>(label[i]) << (4 * i);
@@ -496,9 +569,7 @@ class StripCount {
       key = std::min(key, mirrored(last_, x, walls, height, xr, label), [](const RowKey& a, const RowKey& b) {
       return a.rows != b.rows ? a.rows < b.rows : a.labels < b.labels;
     });
-    const std::uint32_t to = node_of(key, need);
-    succ_.push_back(to);
-    succ_weight_.push_back(static_cast<std::uint8_t>(added));
+    pending_.push_back(Pending{key, static_cast<std::uint8_t>(need), static_cast<std::uint8_t>(added)});
   }
 
   // A lower bound from the robots of x that need a robot below ("open": no static state with
@@ -508,13 +579,13 @@ class StripCount {
   // least d - 1, and a piece serving open robots from column a to column b at least b - a - 1.
   // Pieces whose column ranges overlap cost no less merged, so the cheapest split of the open
   // robots, in column order, into runs served by one piece each is a lower bound.
-  int arms(std::uint64_t x) const {
-    std::array<int, kRowBits> open{};
+  // `open_robots`: those robots as bits.
+  int arms(std::uint64_t x, std::uint64_t open_robots) const {
+    if (open_robots == 0) return 0;
+    std::array<int, kRowBits> open;
     int m = 0;
-    for (int c = 0; c < width_; ++c)
-      if ((rows_below(c, x) & 1u) == 0) open[m++] = c;
-    if (m == 0) return 0;
-    std::array<int, kRowBits + 1> best{};
+    for (std::uint64_t r = open_robots; r; r &= r - 1) open[m++] = std::countr_zero(r);
+    std::array<int, kRowBits + 1> best;
     best[0] = 0;
     for (int i = 1; i <= m; ++i) {
       const int o = open[i - 1];
@@ -535,11 +606,14 @@ class StripCount {
   // in their new order of first appearance, the walls swapped).
   RowKey mirrored(std::uint64_t prev, std::uint64_t last, unsigned walls, int height, const Runs& runs,
                   const std::array<int, kMaxRuns>& label) const {
-    auto reverse = [&](std::uint64_t r) {
-      std::uint64_t out = 0;
-      for (int c = 0; c < width_; ++c)
-        if (r >> c & 1u) out |= std::uint64_t{1} << (width_ - 1 - c);
-      return out;
+    auto reverse = [&](std::uint64_t r) {  // the strip's columns in reverse order (rows < 2^32)
+      auto v = static_cast<std::uint32_t>(r);
+      v = (v >> 1 & 0x55555555u) | (v & 0x55555555u) << 1;
+      v = (v >> 2 & 0x33333333u) | (v & 0x33333333u) << 2;
+      v = (v >> 4 & 0x0f0f0f0fu) | (v & 0x0f0f0f0fu) << 4;
+      v = (v >> 8 & 0x00ff00ffu) | (v & 0x00ff00ffu) << 8;
+      v = v >> 16 | v << 16;
+      return std::uint64_t{v} >> (32 - width_);
     };
     std::array<int, kMaxRuns> renamed;
     renamed.fill(-1);
@@ -591,17 +665,24 @@ class StripCount {
 
   const WindowTables& t_;
   int width_, least_height_, robots_, cap_;
-  FlatMap<RowKey, std::uint32_t, RowKeyHash> index_;
+  FlatMap<RowKey, Indexed, RowKeyHash> index_;
   std::vector<Node> nodes_;
   std::vector<std::uint32_t> succ_;
-  std::vector<std::uint8_t> succ_weight_;
+  std::vector<std::uint8_t> succ_weight_;  // robots of the edge's new row
+  std::vector<std::uint8_t> succ_cost_;    // those and the robots still needed below its state
+  struct Pending {
+    RowKey key;
+    std::uint8_t need, added;
+  };
+  std::vector<Pending> pending_;  // the next states of the state being expanded
   // The state being expanded.
   std::uint64_t prev_ = 0, last_ = 0;
   int placed_ = 0, labels_ = 0, height_ = 0;
   unsigned walls_ = 0;
   bool top_ = true, can_end_ = false;
   Runs runs_;
-  std::array<int, kRowBits> label_at_{};
+  std::array<std::uint64_t, kMaxRuns> reach_{};  // by label: the next row's cells its robots link
+  std::array<std::array<int, 4>, kRowBits + 1> rest_of_row_{};
 };
 
 }  // namespace
