@@ -138,7 +138,7 @@ TEST(RowCount, AgreesWithTheSearchWidthByWidthOnTriangle16) {
   for (const char* preset : {"alt2", "alt3", "alt4"}) {
     const StaticSet statics = preset_statics(moore, "triangle16", preset);
     const auto search = search_arrangements(moore, statics, 16, nullptr, {});
-    // Its own split (10), none, the ones wider than 5 transposed (all, or those at most 5 tall
+    // Its own split (9, the wider ones transposed), none, the ones wider than 5 transposed (all, or those at most 5 tall
     // with the rest searched), and a split that leaves many to the search.
     for (auto [split, tall] : {std::pair{0, 0}, {16, 0}, {5, 16}, {5, 5}, {4, 6}}) {
       RowCountOptions o;
@@ -160,7 +160,10 @@ TEST(RowCount, SameCountForAnyThreadCount) {
   EXPECT_EQ(one.wide_by_height, three.wide_by_height);
   EXPECT_EQ(one.wide_and_tall, three.wide_and_tall);
   EXPECT_EQ(one.states, three.states);
-  EXPECT_LT(one.split_width, 14);  // the automatic split: some of the count transposed or searched
+  EXPECT_LT(one.split_width, 14);  // the automatic split: the wider ones transposed, none searched
+  EXPECT_EQ(one.split_height, 14);
+  EXPECT_EQ(one.wide_and_tall, 0u);
+  EXPECT_EQ(one.search_nodes, 0u);
 }
 
 TEST(RowCount, RefusesWhatItCannotCount) {
@@ -185,9 +188,11 @@ TEST(RowCount, RefusesWhatItCannotCount) {
 
 TEST(RowCount, DefaultSplit) {
   const Layout moore = Layout::moore();
-  EXPECT_EQ(default_row_split(moore, 25), 15);  // ceil(0.6 * 25)
-  EXPECT_EQ(default_row_split(moore, 16), 10);  // ceil(9.6)
-  EXPECT_EQ(default_row_split(moore, 2), 2);    // ceil(1.2): no split
+  EXPECT_EQ(default_row_split(moore, 25), 14);  // (N + 3) / 2
+  EXPECT_EQ(default_row_split(moore, 16), 9);
+  EXPECT_EQ(default_row_split(moore, 12), 7);
+  EXPECT_EQ(default_row_split(moore, 2), 2);    // no split
+  EXPECT_EQ(default_row_split(moore, 1), 1);
   EXPECT_EQ(default_row_split(Layout::parse("offsets:1,0;-1,0;1,1"), 25), 25);  // cannot transpose
 }
 

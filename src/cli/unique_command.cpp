@@ -546,9 +546,8 @@ void add_unique_options(CLI::App& command, UniqueArgs& a) {
                 "the same exact count, faster when there are millions of arrangements (2 x on 39 million); the "
                 "counter-examples shown are the search's first");
   cmd->add_option("--split", args->split,
-                  "With --by-rows: count the arrangements at most this wide in strips of their width, the wider "
-                  "ones at most this tall transposed, and those wider and taller by the search (0: automatic, "
-                  "ceil(0.6 N); N: no split)")
+                  "With --by-rows: count the arrangements at most this wide in strips of their width and the "
+                  "wider ones transposed, in strips of their height (0: automatic, (N + 3) / 2; N: no split)")
       ->check(whole_number(0))
       ->capture_default_str();
   cmd->add_flag("--first", args->first,

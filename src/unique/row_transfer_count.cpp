@@ -208,11 +208,16 @@ int look_min(const Look& l) {
   m = m < h ? m : h;
   h = __builtin_shufflevector(m, m, 4, 5, 6, 7, 4, 5, 6, 7, 4, 5, 6, 7, 4, 5, 6, 7);
   m = m < h ? m : h;
-  // The last four bytes as one word: GCC builds the narrower shuffles byte by byte on the stack,
-  // and the vector load of those bytes then waits for the stores (measured: 9 % of the count).
+  // The last four bytes as two 16-bit lanes, then one word: GCC builds the narrower byte
+  // shuffles byte by byte on the stack, and the vector load of those bytes then waits for the
+  // stores (measured: 9 % of the count).
+  using Pairs = std::uint16_t __attribute__((vector_size(16)));
+  Pairs p = reinterpret_cast<Pairs>(m);
+  const Pairs lo = p & 0xff, hi = p >> 8;
+  p = lo < hi ? lo : hi;
   std::uint32_t w = 0;
-  std::memcpy(&w, &m, sizeof w);
-  return static_cast<int>(std::min(std::min(w & 0xffu, w >> 8 & 0xffu), std::min(w >> 16 & 0xffu, w >> 24)));
+  std::memcpy(&w, &p, sizeof w);
+  return static_cast<int>(std::min(w & 0xffffu, w >> 16));
 }
 
 // The lookahead before column 0 is checked: the cells west of the strip are empty, those of
@@ -371,6 +376,7 @@ class StripCount {
     last_ = (k.rows >> kRowBits) & kRowMask;
     walls_ = static_cast<unsigned>(k.rows >> kWallShift) & 3u;
     height_ = static_cast<int>(k.rows >> kHeightShift);
+    rows_after_ = std::max(0, least_height_ - height_ - 1);
     top_ = last_ == 0;
     placed_ = placed;
     runs_ = runs_of(last_);
@@ -448,7 +454,7 @@ class StripCount {
       const int below = fewest(advance(cover, c - 1, allowed));
       if (below >= kNone) return;
       const int further = look_min(advance_look(t_.look, look, context(c - 1, x), true));
-      if (further >= kLookNone || placed_ + added + further > robots_) return;
+      if (further >= kLookNone || placed_ + added + further + std::max(0, rows_after_ - 2) > robots_) return;
       emit(x, added, below, further, open | std::uint64_t{(allowed & 1u) ^ 1u} << (c - 1));
       return;
     }
@@ -468,10 +474,10 @@ class StripCount {
       const int below = fewest(next);
       const int west = (walls_ & 1u) || nx == 0 ? 0 : std::max(0, std::countr_zero(nx) - 1);
       const int in_x = placed_ + added + v + rest;
-      if (below >= kNone || in_x + below + west > robots_) continue;
+      if (below >= kNone || in_x + below + std::max(west, rows_after_ - 1) > robots_) continue;
       const Look ahead = advance_look(t_.look, look, context(c - 1, nx), false);
       const int further = look_min(ahead);
-      if (further >= kLookNone || in_x + further > robots_) continue;
+      if (further >= kLookNone || in_x + further + std::max(0, rows_after_ - 2) > robots_) continue;
       choose(c + 1, nx, added + v, next, ahead, open | std::uint64_t{(allowed & 1u) ^ 1u} << (c - 1));
     }
   }
@@ -558,7 +564,8 @@ class StripCount {
     const unsigned walls = walls_ | static_cast<unsigned>(x & 1u) | static_cast<unsigned>((x >> (width_ - 1)) & 1u) << 1;
     const int height = std::min(height_ + 1, least_height_);
     const int need =
-        std::max({robots_still_needed(xr, label, next, walls, below), least_height_ - height, arms(x, open), further});
+        std::max({robots_still_needed(xr, label, next, walls, below), least_height_ - height, arms(x, open),
+                  below + std::max(0, least_height_ - height - 1), further + std::max(0, least_height_ - height - 2)});
     if (placed_ + added + need > robots_) return;
     std::uint64_t labels = 0;
     for (int i = 0; i < xr.n; ++i) labels |= static_cast<std::uint64_t>(label[i]) << (4 * i);
@@ -678,6 +685,7 @@ class StripCount {
   // The state being expanded.
   std::uint64_t prev_ = 0, last_ = 0;
   int placed_ = 0, labels_ = 0, height_ = 0;
+  int rows_after_ = 0;  // rows the arrangement still needs below the next row (its least height)
   unsigned walls_ = 0;
   bool top_ = true, can_end_ = false;
   Runs runs_;
@@ -698,7 +706,7 @@ std::string row_count_unsupported(const core::Layout& layout, std::size_t robots
 int default_row_split(const core::Layout& layout, std::size_t robots) {
   const int n = static_cast<int>(robots);
   if (!layout.linked({0, 0}, {0, 1})) return n;
-  return (3 * n + 4) / 5;  // ceil(0.6 n)
+  return std::min(n, (n + 3) / 2);
 }
 
 RowCountResult count_arrangements_by_rows(const core::Layout& layout, const StaticSet& statics, std::size_t robots,
@@ -715,7 +723,7 @@ RowCountResult count_arrangements_by_rows(const core::Layout& layout, const Stat
   // the search (docs/unique.md: the wide strips are the costly ones, the search of those both
   // wide and tall is cut hard by their extent).
   const int split = std::min(options.split_width > 0 ? options.split_width : default_row_split(layout, robots), n);
-  const int tall = split < n ? std::min(options.split_height > 0 ? options.split_height : split, n) : 0;
+  const int tall = split < n ? std::min(options.split_height > 0 ? options.split_height : n, n) : 0;
   if (split < n && !layout.linked({0, 0}, {0, 1}))
     throw support::InputError(fmt::format("counting by rows: layout {} does not link North-South neighbours, so "
                                           "its arrangements cannot be counted transposed",

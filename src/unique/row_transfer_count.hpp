@@ -29,14 +29,15 @@ struct RowCountOptions {
   // link North-South neighbours); those wider and taller than both by the search, which cuts
   // every branch whose bounding box cannot grow that big (ArrangementSearchOptions::least_width).
   // split_width 0: automatic (default_row_split), N or more: all in strips of their width.
-  // split_height 0: the same as split_width; N: all the wider ones transposed, none searched.
+  // split_height 0 or N: all the wider ones transposed, none searched (the default: counted
+  // transposed, they are the cheap part, since they must be more than split_width rows long).
   int split_width = 0;
   int split_height = 0;
 };
 
-// The split the row count takes by default for N robots on this layout: ceil(0.6 N), for both
-// split_width and split_height (measured on triangle25 alt3 and the fixed polyplets:
-// docs/benchmarks.md); N (no split) when the layout does not link North-South neighbours.
+// The split_width the row count takes by default for N robots on this layout: (N + 3) / 2
+// (measured on triangle16, triangle25 and the fixed polyplets of 11 and 12: docs/unique.md);
+// N (no split) when the layout does not link North-South neighbours.
 int default_row_split(const core::Layout& layout, std::size_t robots);
 
 struct RowCountResult {

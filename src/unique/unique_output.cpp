@@ -127,13 +127,15 @@ std::string unique_report_text(const UniqueReport& r) {
                        "first {} the search finds ({} nodes)\n",
                        res.row_seconds, res.row_states, r.threads, r.threads == 1 ? "" : "s", res.arrangements.size(),
                        res.nodes);
-    if (res.row_split_height > 0)
+    const auto narrow = std::accumulate(res.by_width.begin(), res.by_width.end(), std::uint64_t{0});
+    const auto wide = std::accumulate(res.wide_by_height.begin(), res.wide_by_height.end(), std::uint64_t{0});
+    if (res.row_split_height >= static_cast<int>(r.robots))
+      out += fmt::format("              split: {} at most {} wide, {} wider (transposed)\n", narrow,
+                         res.row_split_width, wide);
+    else if (res.row_split_height > 0)
       out += fmt::format("              split: {} at most {} wide, {} wider and at most {} tall (transposed), {} "
                          "wider and taller (by the search)\n",
-                         std::accumulate(res.by_width.begin(), res.by_width.end(), std::uint64_t{0}),
-                         res.row_split_width,
-                         std::accumulate(res.wide_by_height.begin(), res.wide_by_height.end(), std::uint64_t{0}),
-                         res.row_split_height, res.wide_and_tall);
+                         narrow, res.row_split_width, wide, res.row_split_height, res.wide_and_tall);
   }
   else
     out += fmt::format("search        {:.3f} s, {} nodes, {} thread{}\n", res.seconds, res.nodes, r.threads,

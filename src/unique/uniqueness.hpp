@@ -37,7 +37,7 @@ struct UniqueSearchOptions {
   // exact, the arrangements kept are the search's first max_kept (one thread). With North,
   // layouts the row count takes (InputError otherwise).
   bool count_by_rows = false;
-  int row_split = 0;  // by rows: RowCountOptions::split_width and split_height (0: automatic)
+  int row_split = 0;  // by rows: RowCountOptions::split_width (0: automatic; the wider ones transposed)
 };
 
 struct UniqueSearchResult {
