@@ -132,20 +132,22 @@ TEST(CliUnique, ByRowsGivesTheSearchsCountOutcomeAndFirstCounterExamples) {
     for (const auto& c : b["search"]["wide_by_height"]) parts += c.get<std::uint64_t>();
     EXPECT_EQ(parts, b["count"].get<std::uint64_t>()) << args;
   }
-  // The split changes how the count is made, not the count (triangle16: its own split is 9).
+  // The split changes how the count is made, not the count (0: by the shorter side).
   for (const std::string& split : {std::string("0"), std::string("16"), std::string("5")}) {
     const auto r = run_cli("unique triangle16 --variant alt3 --by-rows --format json --max-listed 1 -q --split " + split);
     ASSERT_EQ(r.exit_code, 1) << split << ": " << r.err;
     const auto j = nlohmann::json::parse(r.out);
     EXPECT_EQ(j["count"], 2072) << split;
-    EXPECT_EQ(j["search"]["split_width"], split == "0" ? 9 : std::stoi(split)) << split;
-    EXPECT_EQ(j["search"]["by_width"].size(), (split == "0" ? 9u : std::stoul(split)) + 1) << split;
+    EXPECT_EQ(j["search"]["split_width"], std::stoi(split)) << split;
+    EXPECT_EQ(j["search"]["shorter_side"], split == "0") << split;
+    EXPECT_EQ(j["search"]["by_width"].size(), (split == "0" ? 16u : std::stoul(split)) + 1) << split;
     EXPECT_EQ(j["search"]["wide_and_tall"], 0) << split;  // the wider ones all transposed
   }
   const auto text = run_cli("unique triangle16 --variant alt3 --by-rows --show 1");
   EXPECT_EQ(text.exit_code, 1) << text.err;
   EXPECT_NE(text.out.find("arrangements  2072 "), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("count         by rows:"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("wider than tall (transposed)"), std::string::npos) << text.out;
 }
 
 TEST(CliUnique, ByRowsRefusesWhatItCannotCount) {

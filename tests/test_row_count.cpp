@@ -37,7 +37,8 @@ StaticSet preset_statics(const Layout& layout, const std::string& pattern, const
 }
 
 // What the row count reports, tallied from a list of arrangements: by width up to `split`, the
-// wider ones by height up to `tall`, and the ones wider and taller.
+// wider ones by height up to `tall`, and the ones wider and taller; or, by the shorter side,
+// by width the ones at least as tall as wide and by height the wider ones.
 struct Tally {
   std::vector<std::uint64_t> by_width, wide_by_height;
   std::uint64_t wide_and_tall = 0;
@@ -54,12 +55,24 @@ Tally tally(const std::vector<Pattern>& arrangements, std::size_t n, int split, 
   }
   return t;
 }
+Tally tally_by_shorter_side(const std::vector<Pattern>& arrangements, std::size_t n) {
+  Tally t;
+  t.by_width.assign(n + 1, 0);
+  t.wide_by_height.assign(n + 1, 0);
+  for (const auto& p : arrangements) {
+    const auto w = static_cast<std::size_t>(p.width()), h = static_cast<std::size_t>(p.height());
+    ++(h >= w ? t.by_width[w] : t.wide_by_height[h]);
+  }
+  return t;
+}
 
 void expect_parts(const RowCountResult& rows, const std::vector<Pattern>& arrangements, std::size_t n,
                   const std::string& what) {
-  const Tally t = tally(arrangements, n, rows.split_width, rows.split_height);
-  const std::string where = what + " N=" + std::to_string(n) + " split " + std::to_string(rows.split_width) + "/" +
-                            std::to_string(rows.split_height);
+  const Tally t = rows.shorter_side ? tally_by_shorter_side(arrangements, n)
+                                    : tally(arrangements, n, rows.split_width, rows.split_height);
+  const std::string where = what + " N=" + std::to_string(n) + " split " +
+                            (rows.shorter_side ? std::string("by the shorter side")
+                                               : std::to_string(rows.split_width) + "/" + std::to_string(rows.split_height));
   EXPECT_EQ(rows.by_width, t.by_width) << where;
   EXPECT_EQ(rows.wide_by_height, t.wide_by_height) << where;
   EXPECT_EQ(rows.wide_and_tall, t.wide_and_tall) << where;
@@ -138,7 +151,7 @@ TEST(RowCount, AgreesWithTheSearchWidthByWidthOnTriangle16) {
   for (const char* preset : {"alt2", "alt3", "alt4"}) {
     const StaticSet statics = preset_statics(moore, "triangle16", preset);
     const auto search = search_arrangements(moore, statics, 16, nullptr, {});
-    // Its own split (9, the wider ones transposed), none, the ones wider than 5 transposed (all, or those at most 5 tall
+    // Its own (by the shorter side), none, the ones wider than 5 transposed (all, or those at most 5 tall
     // with the rest searched), and a split that leaves many to the search.
     for (auto [split, tall] : {std::pair{0, 0}, {16, 0}, {5, 16}, {5, 5}, {4, 6}}) {
       RowCountOptions o;
@@ -160,8 +173,8 @@ TEST(RowCount, SameCountForAnyThreadCount) {
   EXPECT_EQ(one.wide_by_height, three.wide_by_height);
   EXPECT_EQ(one.wide_and_tall, three.wide_and_tall);
   EXPECT_EQ(one.states, three.states);
-  EXPECT_LT(one.split_width, 14);  // the automatic split: the wider ones transposed, none searched
-  EXPECT_EQ(one.split_height, 14);
+  EXPECT_TRUE(one.shorter_side);  // the default: by the shorter side, none searched
+  EXPECT_GT(one.wide_by_height[6], 0u);
   EXPECT_EQ(one.wide_and_tall, 0u);
   EXPECT_EQ(one.search_nodes, 0u);
 }
@@ -186,14 +199,26 @@ TEST(RowCount, RefusesWhatItCannotCount) {
   EXPECT_THROW(count_arrangements_by_rows(moore, StaticSet::all(moore), 5, negative), swarmform::support::InputError);
 }
 
-TEST(RowCount, DefaultSplit) {
+TEST(RowCount, DefaultSplitIsByTheShorterSide) {
   const Layout moore = Layout::moore();
-  EXPECT_EQ(default_row_split(moore, 25), 14);  // (N + 3) / 2
-  EXPECT_EQ(default_row_split(moore, 16), 9);
-  EXPECT_EQ(default_row_split(moore, 12), 7);
-  EXPECT_EQ(default_row_split(moore, 2), 2);    // no split
-  EXPECT_EQ(default_row_split(moore, 1), 1);
-  EXPECT_EQ(default_row_split(Layout::parse("offsets:1,0;-1,0;1,1"), 25), 25);  // cannot transpose
+  const auto r = count_arrangements_by_rows(moore, StaticSet::all(moore), 6, {});
+  EXPECT_TRUE(r.shorter_side);
+  EXPECT_EQ(r.split_width, 0);
+  EXPECT_EQ(r.split_height, 0);
+  EXPECT_EQ(r.by_width.size(), 7u);
+  EXPECT_EQ(r.wide_by_height.size(), 7u);
+  EXPECT_EQ(r.wide_and_tall, 0u);
+  // By hand: the 4 fixed polyplets of 2 robots are 2 tall (1 x 2; and the two diagonals, 2 x 2)
+  // or 1 tall and 2 wide (2 x 1).
+  const auto two = count_arrangements_by_rows(moore, StaticSet::all(moore), 2, {});
+  EXPECT_EQ(two.by_width, (std::vector<std::uint64_t>{0, 1, 2}));
+  EXPECT_EQ(two.wide_by_height, (std::vector<std::uint64_t>{0, 1, 0}));
+  // One robot, or no North-South link: everything in strips of its width.
+  EXPECT_FALSE(count_arrangements_by_rows(moore, StaticSet::all(moore), 1, {}).shorter_side);
+  const Layout rows_only = Layout::parse("offsets:1,0;-1,0;1,1");
+  const auto flat = count_arrangements_by_rows(rows_only, StaticSet::all(rows_only), 5, {});
+  EXPECT_FALSE(flat.shorter_side);
+  EXPECT_EQ(flat.split_width, 5);
 }
 
 TEST(RowCount, SearchCountsOnlyTheArrangementsAtLeastThatBig) {

@@ -547,7 +547,8 @@ void add_unique_options(CLI::App& command, UniqueArgs& a) {
                 "counter-examples shown are the search's first");
   cmd->add_option("--split", args->split,
                   "With --by-rows: count the arrangements at most this wide in strips of their width and the "
-                  "wider ones transposed, in strips of their height (0: automatic, (N + 3) / 2; N: no split)")
+                  "wider ones transposed, in strips of their height (0: each in the orientation of its shorter "
+                  "side; N: no split)")
       ->check(whole_number(0))
       ->capture_default_str();
   cmd->add_flag("--first", args->first,

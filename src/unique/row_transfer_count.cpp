@@ -703,12 +703,6 @@ std::string row_count_unsupported(const core::Layout& layout, std::size_t robots
   return "";
 }
 
-int default_row_split(const core::Layout& layout, std::size_t robots) {
-  const int n = static_cast<int>(robots);
-  if (!layout.linked({0, 0}, {0, 1})) return n;
-  return std::min(n, (n + 3) / 2);
-}
-
 RowCountResult count_arrangements_by_rows(const core::Layout& layout, const StaticSet& statics, std::size_t robots,
                                           const RowCountOptions& options) {
   if (const std::string why = row_count_unsupported(layout, robots); !why.empty())
@@ -718,33 +712,39 @@ RowCountResult count_arrangements_by_rows(const core::Layout& layout, const Stat
     throw support::InputError("counting by rows: the split is a number of columns or rows, 0 or more");
   const auto start = std::chrono::steady_clock::now();
   const int n = static_cast<int>(robots);
-  // The arrangements at most `split` wide in strips of their width, the wider ones at most
-  // `tall` high transposed, in strips as wide as they are tall, and the ones wide and tall by
-  // the search (docs/unique.md: the wide strips are the costly ones, the search of those both
-  // wide and tall is cut hard by their extent).
-  const int split = std::min(options.split_width > 0 ? options.split_width : default_row_split(layout, robots), n);
-  const int tall = split < n ? std::min(options.split_height > 0 ? options.split_height : n, n) : 0;
-  if (split < n && !layout.linked({0, 0}, {0, 1}))
+  // By default each arrangement in the orientation of its shorter side (docs/unique.md: with a
+  // least height every row still to come costs a robot on top of the next rows' bounds, which
+  // makes a strip with a long least height cheap). Otherwise the arrangements at most `split`
+  // wide in strips of their width, the wider ones at most `tall` high transposed, in strips as
+  // wide as they are tall, and the ones wide and tall by the search (cut by their extent).
+  const bool can_transpose = layout.linked({0, 0}, {0, 1});
+  const bool shorter = options.split_width == 0 && can_transpose && n > 1;
+  const int split = shorter ? n : std::min(options.split_width > 0 ? options.split_width : n, n);
+  const int tall = split < n ? std::min(options.split_height > 0 ? options.split_height : n, n) : (shorter ? n : 0);
+  if (split < n && !can_transpose)
     throw support::InputError(fmt::format("counting by rows: layout {} does not link North-South neighbours, so "
                                           "its arrangements cannot be counted transposed",
                                           layout.name()));
   const WindowTables tables = window_tables(layout, statics, false);
   const int cap = smallest_cap(layout, statics, 5);
-  const WindowTables transposed = split < n ? window_tables(layout, statics, true) : WindowTables{};
+  const WindowTables transposed = tall > 0 ? window_tables(layout, statics, true) : WindowTables{};
   RowCountResult result;
-  result.split_width = split;
-  result.split_height = tall;
+  result.shorter_side = shorter;
+  result.split_width = shorter ? 0 : split;
+  result.split_height = shorter ? 0 : tall;
   result.by_width.assign(static_cast<std::size_t>(split) + 1, 0);
-  result.wide_by_height.assign(split < n ? static_cast<std::size_t>(tall) + 1 : 0, 0);
+  result.wide_by_height.assign(tall > 0 ? static_cast<std::size_t>(tall) + 1 : 0, 0);
   struct Job {
     bool transposed;
     int width;
+    int least_height;  // rows, at least
   };
   std::vector<Job> jobs;
-  for (int w = 1; w <= split; ++w) jobs.push_back({false, w});
-  for (int h = 1; h <= tall; ++h) jobs.push_back({true, h});
+  for (int w = 1; w <= split; ++w) jobs.push_back({false, w, shorter ? w : 1});
+  // Transposed, the strip's width is the arrangement's height and its rows are columns.
+  for (int h = 1; h <= tall; ++h) jobs.push_back({true, h, shorter ? h + 1 : split + 1});
   // The wide strips take longest (a strip costs about twice the one a column narrower on
-  // triangle25 alt3): hand them out first.
+  // triangle25 alt3 with the least height 1): hand them out first.
   std::stable_sort(jobs.begin(), jobs.end(), [](const Job& a, const Job& b) { return a.width > b.width; });
   std::atomic<std::size_t> next{0};
   std::atomic<std::uint64_t> found{0};
@@ -758,7 +758,7 @@ RowCountResult count_arrangements_by_rows(const core::Layout& layout, const Stat
     std::vector<std::pair<Job, std::uint64_t>> counts;
     for (std::size_t i; (i = next.fetch_add(1)) < jobs.size();) {
       const Job job = jobs[i];
-      StripCount strip(job.transposed ? transposed : tables, job.width, job.transposed ? split + 1 : 1, n, cap);
+      StripCount strip(job.transposed ? transposed : tables, job.width, job.least_height, n, cap);
       const std::uint64_t c = strip.run(states, largest, [&](int k, std::size_t seen) {
         progress.advance(0, fmt::format("{} arrangements; {} {}: {} of {} robots, {} row states",
                                         found.load(), job.transposed ? "transposed strip" : "strip", job.width, k, n,

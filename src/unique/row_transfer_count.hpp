@@ -23,25 +23,27 @@ std::string row_count_unsupported(const core::Layout& layout, std::size_t robots
 struct RowCountOptions {
   int threads = 1;
   bool progress = false;  // progress on stderr (support/progress.hpp)
-  // The count in three parts (docs/unique.md, "Counting by rows"): the arrangements at most
-  // split_width wide in strips of their width; the wider ones at most split_height tall
-  // transposed (in strips of their height, at least split_width + 1 rows long; the layout must
-  // link North-South neighbours); those wider and taller than both by the search, which cuts
-  // every branch whose bounding box cannot grow that big (ArrangementSearchOptions::least_width).
-  // split_width 0: automatic (default_row_split), N or more: all in strips of their width.
-  // split_height 0 or N: all the wider ones transposed, none searched (the default: counted
-  // transposed, they are the cheap part, since they must be more than split_width rows long).
+  // How the arrangements are shared out (docs/unique.md, "Counting by rows"). split_width 0 (the
+  // default): each in the orientation of its shorter side, the ones at least as tall as wide in
+  // strips of their width, at least that many rows long, and the wider ones transposed, in
+  // strips of their height, at least one row longer than that. split_width S > 0: in three
+  // parts, the arrangements at most S wide in strips of their width; the wider ones at most
+  // split_height tall transposed (in strips of their height, at least S + 1 rows long); those
+  // wider and taller than both by the search, which cuts every branch whose bounding box cannot
+  // grow that big (ArrangementSearchOptions::least_width). S = N or more: all in strips of
+  // their width. split_height 0 or N: all the wider ones transposed, none searched. Counting
+  // transposed needs a layout that links North-South neighbours; without one the default is
+  // everything in strips of its width.
   int split_width = 0;
   int split_height = 0;
 };
 
-// The split_width the row count takes by default for N robots on this layout: (N + 3) / 2
-// (measured on triangle16, triangle25 and the fixed polyplets of 11 and 12: docs/unique.md);
-// N (no split) when the layout does not link North-South neighbours.
-int default_row_split(const core::Layout& layout, std::size_t robots);
-
 struct RowCountResult {
   std::uint64_t count = 0;                // connected all-static arrangements up to translation
+  // By the shorter side (split_width 0 asked for on a layout that can transpose): then split_width
+  // and split_height are 0, by_width[w] counts those w wide and at least w tall, and
+  // wide_by_height[h] those h tall and wider than h.
+  bool shorter_side = false;
   int split_width = 0, split_height = 0;  // the split used (RowCountOptions, resolved)
   std::vector<std::uint64_t> by_width;    // by_width[w], w <= split_width: those w columns wide
   std::vector<std::uint64_t> wide_by_height;  // wide_by_height[h], h <= split_height: those wider than split_width, h rows tall

@@ -129,7 +129,10 @@ std::string unique_report_text(const UniqueReport& r) {
                        res.nodes);
     const auto narrow = std::accumulate(res.by_width.begin(), res.by_width.end(), std::uint64_t{0});
     const auto wide = std::accumulate(res.wide_by_height.begin(), res.wide_by_height.end(), std::uint64_t{0});
-    if (res.row_split_height >= static_cast<int>(r.robots))
+    if (res.row_shorter_side)
+      out += fmt::format("              split: {} at least as tall as wide, {} wider than tall (transposed)\n", narrow,
+                         wide);
+    else if (res.row_split_height >= static_cast<int>(r.robots))
       out += fmt::format("              split: {} at most {} wide, {} wider (transposed)\n", narrow,
                          res.row_split_width, wide);
     else if (res.row_split_height > 0)
@@ -213,6 +216,7 @@ nlohmann::json unique_report_json(const UniqueReport& r) {
     j["search"]["row_seconds"] = res.row_seconds;
     j["search"]["split_width"] = res.row_split_width;
     j["search"]["split_height"] = res.row_split_height;
+    j["search"]["shorter_side"] = res.row_shorter_side;
     j["search"]["by_width"] = res.by_width;  // [w], w <= split_width: the arrangements w columns wide
     // [h], h <= split_height: those wider than split_width, h rows tall (counted transposed)
     j["search"]["wide_by_height"] = res.wide_by_height;

@@ -61,6 +61,7 @@ UniqueSearchResult count_by_rows(const Layout& layout, const StaticSet& statics,
   result.row_seconds = counted.seconds;
   result.row_split_width = counted.split_width;
   result.row_split_height = counted.split_height;
+  result.row_shorter_side = counted.shorter_side;
   result.by_width = counted.by_width;
   result.wide_by_height = counted.wide_by_height;
   result.wide_and_tall = counted.wide_and_tall;

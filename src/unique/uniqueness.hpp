@@ -37,7 +37,7 @@ struct UniqueSearchOptions {
   // exact, the arrangements kept are the search's first max_kept (one thread). With North,
   // layouts the row count takes (InputError otherwise).
   bool count_by_rows = false;
-  int row_split = 0;  // by rows: RowCountOptions::split_width (0: automatic; the wider ones transposed)
+  int row_split = 0;  // by rows: RowCountOptions::split_width (0: by the shorter side)
 };
 
 struct UniqueSearchResult {
@@ -62,6 +62,7 @@ struct UniqueSearchResult {
   // By rows (RowCountResult): the split, the arrangements by the width of their bounding box up
   // to split_width, the wider ones by height up to split_height, and the ones wider and taller.
   int row_split_width = 0, row_split_height = 0;
+  bool row_shorter_side = false;  // each in the orientation of its shorter side (split 0 and 0)
   std::vector<std::uint64_t> by_width;
   std::vector<std::uint64_t> wide_by_height;
   std::uint64_t wide_and_tall = 0;
