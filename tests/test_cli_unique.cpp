@@ -111,6 +111,11 @@ TEST(CliUnique, FirstStopsAtACounterExample) {
   EXPECT_EQ(j["not_unique"], true);
   EXPECT_GE(j["counter_examples"].size(), 1u);
   EXPECT_TRUE(j["outcome"].is_null());  // not settled which of the two "not unique" outcomes
+  // The text points at the exact count where the layout allows it, not where it does not.
+  const auto text = run_cli("unique triangle16 --variant alt4 --first -q");
+  EXPECT_NE(text.out.find("--by-rows"), std::string::npos) << text.out;
+  const auto far = run_cli("unique triangle9 --layout moore:2 --variant alt4 --first -q");
+  EXPECT_EQ(far.out.find("--by-rows"), std::string::npos) << far.out;
 }
 
 TEST(CliUnique, ByRowsGivesTheSearchsCountOutcomeAndFirstCounterExamples) {

@@ -9,6 +9,7 @@
 #include "core/core_json.hpp"
 #include "core/rotation.hpp"
 #include "rules/rules_json.hpp"
+#include "unique/row_transfer_count.hpp"
 
 namespace swarmform::unique {
 
@@ -119,6 +120,8 @@ std::string unique_report_text(const UniqueReport& r) {
                        total_others > 0 ? "but a counter-example was found, so the desired pattern is NOT unique"
                                         : "no counter-example found so far");
     if (res.desired_found && total_others > 0) out += fmt::format("              (at least: {})\n", to_string(res.outcome));
+    if (r.layout && !res.up_to_turns && row_count_unsupported(*r.layout, r.robots).empty())
+      out += "              the exact count without visiting every arrangement: --by-rows (docs/unique.md)\n";
   } else {
     out += fmt::format("outcome       {}\n", r.desired ? to_string(res.outcome) : "(no desired pattern given)");
   }
