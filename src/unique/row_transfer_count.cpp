@@ -422,7 +422,6 @@ class StripCount {
   static constexpr Cover kCoverStart{0, kNone, 1, kNone};  // the cell west of the strip is empty
   inline static const Look kLookStartState = look_start();
 
-
   // The cover after the robot (or empty cell) of the next row at column m, whose row below must
   // be one of `allowed` (down3 values as bits); the row below ends at the strip's East wall.
   // From state ab (the row below's cells at m - 1 and m), the cell e at m + 1 leads to state
@@ -493,12 +492,8 @@ class StripCount {
         const unsigned a = ab & 1u, b = ab >> 1;
         int best = kNone;
         for (unsigned e = 0; e <= (c + 1 < width_ ? 1u : 0u); ++e) {
-          if (last_ >> c & 1u) {
-            const unsigned w = window3(prev_, c) | (((last_ << 1) >> c) & 1u) << 3 | ((last_ >> (c + 1)) & 1u) << 4 |
-                               (a | b << 1 | e << 2) << 5;
-            if (!t_.is_static[w]) continue;
-          }
-          if (b && !t_.can_be_static[window3(last_, c) | a << 3 | e << 4]) continue;
+          if ((last_ >> c & 1u) && !t_.is_static[around_last(c) | (a | b << 1 | e << 2) << 5]) continue;
+          if (b && !t_.can_be_static[above_x(c, a, e)]) continue;
           const int r = rest_of_row_[static_cast<std::size_t>(c) + 1][b | e << 1];
           if (r < kNone) best = std::min(best, r + static_cast<int>(e));
         }
@@ -513,17 +508,22 @@ class StripCount {
   // The robot of the last row at column c - 1, if any, is static with x below it.
   bool last_robot_ok(int c, std::uint64_t x) const {
     const int m = c - 1;
-    if (!(last_ >> m & 1u)) return true;
-    const unsigned w = window3(prev_, m) | (((last_ << 1) >> m) & 1u) << 3 | ((last_ >> (m + 1)) & 1u) << 4 |
-                       window3(x, m) << 5;
-    return t_.is_static[w];
+    return !(last_ >> m & 1u) || t_.is_static[around_last(m) | window3(x, m) << 5];
   }
 
   // The rows below under which the cell of x at column m is static (every row when it is empty).
   std::uint8_t rows_below(int m, std::uint64_t x) const {
     if (!(x >> m & 1u)) return 0xff;
-    return t_.rows_below[window3(last_, m) | (((x << 1) >> m) & 1u) << 3 | ((x >> (m + 1)) & 1u) << 4];
+    return t_.rows_below[above_x(m, ((x << 1) >> m) & 1u, (x >> (m + 1)) & 1u)];
   }
+
+  // The window index (WindowTables) of the last row's cell at column m without the row below:
+  // the row before it and its West and East neighbours.
+  unsigned around_last(int m) const {
+    return window3(prev_, m) | (((last_ << 1) >> m) & 1u) << 3 | ((last_ >> (m + 1)) & 1u) << 4;
+  }
+  // The same for x's cell at column m, with its West and East neighbours `west` and `east`.
+  unsigned above_x(int m, unsigned west, unsigned east) const { return window3(last_, m) | west << 3 | east << 4; }
 
   void emit(std::uint64_t x, int added, int below, int further, std::uint64_t open) {
     if (x == 0) {
@@ -563,9 +563,10 @@ class StripCount {
     }
     const unsigned walls = walls_ | static_cast<unsigned>(x & 1u) | static_cast<unsigned>((x >> (width_ - 1)) & 1u) << 1;
     const int height = std::min(height_ + 1, least_height_);
-    const int need =
-        std::max({robots_still_needed(xr, label, next, walls, below), least_height_ - height, arms(x, open),
-                  below + std::max(0, least_height_ - height - 1), further + std::max(0, least_height_ - height - 2)});
+    // rows_after_ rows still to come below x, one robot each, on top of the next row's robots
+    // (below) or the next two rows' (further): bound (d).
+    const int need = std::max({robots_still_needed(xr, label, next, walls, below), rows_after_, arms(x, open),
+                               below + std::max(0, rows_after_ - 1), further + std::max(0, rows_after_ - 2)});
     if (placed_ + added + need > robots_) return;
     std::uint64_t labels = 0;
     for (int i = 0; i < xr.n; ++i) labels |= static_cast<std::uint64_t>(label[i]) << (4 * i);
@@ -719,8 +720,9 @@ RowCountResult count_arrangements_by_rows(const core::Layout& layout, const Stat
   // wide as they are tall, and the ones wide and tall by the search (cut by their extent).
   const bool can_transpose = layout.linked({0, 0}, {0, 1});
   const bool shorter = options.split_width == 0 && can_transpose && n > 1;
-  const int split = shorter ? n : std::min(options.split_width > 0 ? options.split_width : n, n);
-  const int tall = split < n ? std::min(options.split_height > 0 ? options.split_height : n, n) : (shorter ? n : 0);
+  // By the shorter side every width and every height has its strip.
+  const int split = shorter || options.split_width == 0 ? n : std::min(options.split_width, n);
+  const int tall = shorter ? n : split < n ? std::min(options.split_height > 0 ? options.split_height : n, n) : 0;
   if (split < n && !can_transpose)
     throw support::InputError(fmt::format("counting by rows: layout {} does not link North-South neighbours, so "
                                           "its arrangements cannot be counted transposed",

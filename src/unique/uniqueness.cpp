@@ -53,7 +53,7 @@ UniqueSearchResult count_by_rows(const Layout& layout, const StaticSet& statics,
   RowCountOptions rows;
   rows.threads = options.threads;
   rows.progress = options.progress;
-  rows.split_width = options.row_split;  // the wider ones all transposed
+  rows.split_width = options.row_split;  // 0: by the shorter side; else the wider ones all transposed
   const RowCountResult counted = count_arrangements_by_rows(layout, statics, robots, rows);
   UniqueSearchResult result;
   result.by_rows = true;
