@@ -543,7 +543,8 @@ void add_unique_options(CLI::App& command, UniqueArgs& a) {
       ->capture_default_str();
   cmd->add_flag("--by-rows", args->by_rows,
                 "Count row by row (a transfer-matrix count, docs/unique.md) instead of visiting every arrangement: "
-                "the same exact count, faster when there are millions of arrangements (2 x on 39 million); the "
+                "the same exact count, faster when there are many arrangements (30 x on the 39 million of "
+                "--all-static -n 11); the "
                 "counter-examples shown are the search's first");
   cmd->add_option("--split", args->split,
                   "With --by-rows: count the arrangements at most this wide in strips of their width and the "
