@@ -29,7 +29,7 @@ void BM_Unique(benchmark::State& state, const char* pattern_name, const char* pr
   options.max_kept = 10;
   options.turn_method = method;
   options.closing_bound = closing_bound;
-  options.count_by_rows = by_rows;  // the count by rows (docs/unique.md), its first 10 found by the search
+  options.method = by_rows ? CountMethod::rows : CountMethod::search;  // the count by rows (docs/unique.md), its first 10 found by the search
   options.threads = threads;
   UniqueSearchResult r;
   for (auto _ : state) {
@@ -53,7 +53,7 @@ void all_static(benchmark::State& state, bool by_rows) {
   options.robots = static_cast<std::size_t>(state.range(0));
   options.threads = static_cast<int>(state.range(1));
   options.max_kept = 0;
-  options.count_by_rows = by_rows;
+  options.method = by_rows ? CountMethod::rows : CountMethod::search;
   UniqueSearchResult r;
   for (auto _ : state) {
     r = check_uniqueness(moore, all, nullptr, options);

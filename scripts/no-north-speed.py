@@ -31,7 +31,7 @@ res, loads = {}, []
 for rnd in range(rounds):
     for c in cases:
         for nn in ["", "--no-north"]:
-            cmd = f"nice -n 10 /usr/bin/time -f 'CPU %U %S' {B} unique {c} {nn} -q --format json --max-listed 1 --threads 1"
+            cmd = f"nice -n 10 /usr/bin/time -f 'CPU %U %S' {B} unique {c} {nn} --method search -q --format json --max-listed 1 --threads 1"
             p = subprocess.run(cmd, shell=True, capture_output=True, text=True)
             j = json.loads(p.stdout)
             cpu = [l for l in p.stderr.splitlines() if l.startswith("CPU ")][-1].split()

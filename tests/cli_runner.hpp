@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -23,12 +24,29 @@ inline std::string slurp(const std::filesystem::path& p) {
   return s.str();
 }
 
-inline std::filesystem::path temp_dir(const std::string& name) {
-  auto dir = std::filesystem::temp_directory_path() / ("swarmform-test-" + name + "-" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+// A fresh directory for one test, removed with everything in it when the test is done (so
+// that a test run leaves nothing behind in the temporary directory). SWARMFORM_KEEP_TEST_DIRS
+// set in the environment keeps them, to look at a failing test's files. It is a path, so
+// `dir / "name"` and `dir.string()` work; hold it in a named variable for as long as the
+// files are used.
+class TempDir : public std::filesystem::path {
+ public:
+  explicit TempDir(const std::string& name)
+      : std::filesystem::path(std::filesystem::temp_directory_path() /
+                              ("swarmform-test-" + name + "-" + std::to_string(::getpid()))) {
+    std::filesystem::remove_all(*this);
+    std::filesystem::create_directories(*this);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  ~TempDir() {
+    if (std::getenv("SWARMFORM_KEEP_TEST_DIRS")) return;
+    std::error_code ignored;
+    std::filesystem::remove_all(*this, ignored);
+  }
+};
+
+inline TempDir temp_dir(const std::string& name) { return TempDir(name); }
 
 // `args` is appended to the binary path as-is (shell syntax).
 inline CliResult run_cli(const std::string& args) {

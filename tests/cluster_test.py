@@ -108,8 +108,9 @@ def reference(command):
 def shard_case(command):
     ref = reference(command)
     if command == "unique":
-        # The run directory's report is the plain search's (stdout JSON), timings aside.
-        plain = run(COMMANDS[command], expect=(0, 1)).stdout
+        # The run directory's report is the plain search's (stdout JSON), timings aside. A run
+        # directory always searches (in subtrees); without one, --method search does.
+        plain = run(COMMANDS[command] + ["--method", "search"], expect=(0, 1)).stdout
         j = json.loads(plain)
         j["search"].pop("seconds")
         j["search"].pop("threads")

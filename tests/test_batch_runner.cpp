@@ -1,4 +1,7 @@
 #include <atomic>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -110,4 +113,19 @@ TEST(BatchRunner, RefusesToOverwriteOrResumeAnotherConfiguration) {
   other.master_seed = 7;
   EXPECT_THROW(run_batch(other), InputError);
   std::filesystem::remove_all(dir);
+}
+
+// The tests' scratch directories go when the test is done, so a test run leaves nothing in the
+// temporary directory (SWARMFORM_KEEP_TEST_DIRS keeps them for a look after a failure).
+TEST(TestDirs, RemovedWithTheirFilesWhenDone) {
+  if (std::getenv("SWARMFORM_KEEP_TEST_DIRS")) GTEST_SKIP() << "SWARMFORM_KEEP_TEST_DIRS is set";
+  std::filesystem::path where;
+  {
+    const auto dir = temp_dir("scratch-check");
+    where = dir;
+    std::filesystem::create_directories(dir / "sub");
+    std::ofstream(dir / "sub" / "f.txt") << "x";
+    ASSERT_TRUE(std::filesystem::exists(dir / "sub" / "f.txt"));
+  }
+  EXPECT_FALSE(std::filesystem::exists(where));
 }

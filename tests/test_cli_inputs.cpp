@@ -237,8 +237,7 @@ TEST(CliInputs, EveryCommandWithProgressTakesDashQ) {
     ASSERT_EQ(r.exit_code, 0) << command;
     EXPECT_NE(r.out.find("-q,--quiet"), std::string::npos) << command << " --help lacks -q,--quiet";
   }
-  const auto r = run_cli("grid triangle4 --trials 2 --seed 1 -q --out " +
-                         (swarmform::testing::temp_dir("dash-q") / "g").string());
+  const auto dir = swarmform::testing::temp_dir("dash-q");
+  const auto r = run_cli("grid triangle4 --trials 2 --seed 1 -q --out " + (dir / "g").string());
   EXPECT_EQ(r.err, "");
-  std::filesystem::remove_all(swarmform::testing::temp_dir("dash-q"));
 }

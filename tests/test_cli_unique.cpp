@@ -113,15 +113,15 @@ TEST(CliUnique, FirstStopsAtACounterExample) {
   EXPECT_TRUE(j["outcome"].is_null());  // not settled which of the two "not unique" outcomes
   // The text points at the exact count where the layout allows it, not where it does not.
   const auto text = run_cli("unique triangle16 --variant alt4 --first -q");
-  EXPECT_NE(text.out.find("--by-rows"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("--method rows"), std::string::npos) << text.out;
   const auto far = run_cli("unique triangle9 --layout moore:2 --variant alt4 --first -q");
-  EXPECT_EQ(far.out.find("--by-rows"), std::string::npos) << far.out;
+  EXPECT_EQ(far.out.find("--method rows"), std::string::npos) << far.out;
 }
 
 TEST(CliUnique, ByRowsGivesTheSearchsCountOutcomeAndFirstCounterExamples) {
   for (const std::string& args : {std::string("triangle16 --variant alt4"), std::string("patterns/triangle9.txt"),
                                   std::string("triangle16 --variant alt2"), std::string("--all-static -n 7")}) {
-    const auto search = run_cli("unique " + args + " --format json --max-listed 4 -q");
+    const auto search = run_cli("unique " + args + " --method search --format json --max-listed 4 -q");
     const auto rows = run_cli("unique " + args + " --by-rows --format json --max-listed 4 -q");
     ASSERT_EQ(rows.exit_code, search.exit_code) << args << ": " << rows.err;
     const auto a = nlohmann::json::parse(search.out), b = nlohmann::json::parse(rows.out);
@@ -153,6 +153,58 @@ TEST(CliUnique, ByRowsGivesTheSearchsCountOutcomeAndFirstCounterExamples) {
   EXPECT_NE(text.out.find("arrangements  2072 "), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("count         by rows:"), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("wider than tall (transposed)"), std::string::npos) << text.out;
+}
+
+// --method auto (the default) counts by rows where they apply and the search is estimated at a
+// million nodes or more, and searches otherwise; the count is the same either way.
+TEST(CliUnique, AutoMethodCountsByRowsOnlyWhereTheSearchIsLarge) {
+  const auto parse = [](const std::string& args) {
+    const auto r = run_cli("unique " + args + " --format json --max-listed 3 -q");
+    EXPECT_EQ(r.exit_code, 0) << args << ": " << r.err;
+    return nlohmann::json::parse(r.out);
+  };
+  // N = 9: Knuth's estimate (1,000 descents) is 1.3 million nodes, so auto counts by rows.
+  const auto automatic = parse("--all-static -n 9");
+  const auto search = parse("--all-static -n 9 --method search");
+  EXPECT_EQ(automatic["count"], 940982);  // OEIS A006770(9), the fixed polyplets of 9 cells
+  EXPECT_EQ(search["count"], automatic["count"]);
+  EXPECT_EQ(automatic["search"]["method"], "rows");
+  EXPECT_EQ(automatic["search"]["method_asked"], "auto");
+  EXPECT_GE(automatic["search"]["estimated_nodes"].get<double>(), 1e6);
+  EXPECT_EQ(search["search"]["method"], "search");
+  EXPECT_EQ(search["search"]["method_asked"], "search");
+  EXPECT_TRUE(search["search"]["estimated_nodes"].is_null());  // no estimate when not asked
+  EXPECT_EQ(automatic["counter_examples"], search["counter_examples"]);  // the search's first three
+  // The search's own nodes exceed the estimate's threshold too: it was worth skipping.
+  EXPECT_GE(search["search"]["nodes"].get<double>(), 1e6);
+  // N = 8: estimated below a million, so auto searches (and says what it estimated).
+  const auto small = parse("--all-static -n 8");
+  EXPECT_EQ(small["count"], 147941);  // A006770(8)
+  EXPECT_EQ(small["search"]["method"], "search");
+  EXPECT_LT(small["search"]["estimated_nodes"].get<double>(), 1e6);
+  // Where rows do not apply auto searches without estimating: a stop before the end, no
+  // North, a layout reaching two cells, a run directory.
+  const auto dir = temp_dir("unique-auto");
+  for (const std::string& args : {std::string("--all-static -n 9 --first"), std::string("--all-static -n 9 --time-limit 60"),
+                                  std::string("--all-static -n 6 --no-north"), std::string("--all-static -n 5 --layout moore:2"),
+                                  std::string("--all-static -n 9 --out " + (dir / "run").string())}) {
+    const auto j = parse(args);
+    EXPECT_NE(j["search"]["method"], "rows") << args;
+    EXPECT_TRUE(j["search"]["estimated_nodes"].is_null()) << args;
+  }
+  // The text says when auto chose the rows, and how to have the search instead.
+  const auto text = run_cli("unique --all-static -n 9 --show 0");
+  EXPECT_NE(text.out.find("chosen by --method auto"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("--method search"), std::string::npos) << text.out;
+  EXPECT_EQ(run_cli("unique --all-static -n 8 --show 0").out.find("chosen by --method auto"), std::string::npos);
+  // Bad choices are input errors naming the option.
+  for (const std::string& bad : {std::string("triangle9 --method fast"), std::string("triangle9 --by-rows --method search"),
+                                 std::string("triangle9 --method rows --first")}) {
+    const auto r = run_cli("unique " + bad);
+    EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.out;
+    EXPECT_TRUE(r.err.find("--method") != std::string::npos || r.err.find("--by-rows") != std::string::npos)
+        << bad << ": " << r.err;
+  }
 }
 
 TEST(CliUnique, ByRowsRefusesWhatItCannotCount) {

@@ -133,6 +133,27 @@ TEST(CliVerify, AStoppedUniquenessSearchVerifiesNothing) {
   }
 }
 
+// Where the uniqueness search would be long (and no --unique-seconds stops it) verify counts by
+// rows, as `unique --method auto` does: the same count as the search.
+TEST(CliVerify, CountsByRowsWhereTheSearchIsLarge) {
+  const auto dir = swarmform::testing::temp_dir("verify-rows");
+  // Only the robot with all eight neighbours may act, so every other state is static: every
+  // arrangement of 9 robots but the 3x3 block (the only one holding that state) is all-static.
+  const std::string table = swarmform::testing::write_file(dir, "one-rule.txt", "255 0\n");
+  const auto r = run_cli("verify triangle9 --import " + table + " --format json -q --examples 2 --global-limit 0");
+  ASSERT_EQ(r.exit_code, 1) << r.err;
+  const auto u = nlohmann::json::parse(r.out)["uniqueness"];
+  EXPECT_EQ(u["method"], "rows");
+  EXPECT_EQ(u["count"], 940982 - 1);  // OEIS A006770(9) fixed polyplets, less the 3x3 block
+  EXPECT_EQ(u["complete"], true);
+  EXPECT_EQ(u["counter_examples"].size(), 2u);
+  const auto search = run_cli("unique triangle9 --import " + table + " --method search --format json -q --max-listed 1");
+  EXPECT_EQ(nlohmann::json::parse(search.out)["count"], u["count"]);
+  // A small search stays a search.
+  const auto small = run_cli("verify triangle9 --format json -q --global-limit 0");
+  EXPECT_EQ(nlohmann::json::parse(small.out)["uniqueness"]["method"], "search");
+}
+
 TEST(CliVerify, GlobalVerdictSideBySide) {
   // triangle4 baseline: the local conditions fail, the exact analysis proves it (110 arrangements).
   auto r = run_cli("verify triangle4 --format json -q");

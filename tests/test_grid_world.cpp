@@ -439,7 +439,8 @@ TEST(GridTrial, TraceReplaysToTheFinalArrangement) {
   const Pattern t9 = bundled("triangle9", layout);
   const RuleSet rules = rules_for(t9, Behaviour::from_preset("alt1"));
   const auto start = start_for(layout, t9, 21);
-  const auto path = (swarmform::testing::temp_dir("gridtrace") / "t.jsonl").string();
+  const auto dir = swarmform::testing::temp_dir("gridtrace");
+  const auto path = (dir / "t.jsonl").string();
   GridTrialResult r;
   {
     GridTraceWriter writer(path, 4, 21, rules, t9, start);

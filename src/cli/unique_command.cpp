@@ -81,8 +81,9 @@ struct UniqueArgs {
   std::size_t max_listed = 100000;
   double time_limit = 0;
   bool first = false;
-  bool by_rows = false;
-  int split = 0;  // --split (with --by-rows)
+  bool by_rows = false;      // --by-rows: --method rows
+  std::string method = "auto";  // --method: auto, search or rows
+  int split = 0;  // --split (with --method rows)
   std::size_t estimate = 0;
   std::string out;     // a run directory (docs/cluster.md)
   std::string shard;   // I/K
@@ -165,7 +166,7 @@ void resume_unique(const UniqueArgs& args, CommandContext& context, const CLI::A
                       "--max-neighbours", "--require-cardinal", "--allow-non-cardinal", "--cardinal-connected",
                       "--allow-disconnected", "--exempt", "--no-north", "--import", "--robots", "--static-states",
                       "--all-static", "--matrices", "--format", "--show", "--max-listed", "--time-limit", "--first",
-                      "--estimate", "--out", "--shard", "--by-rows"},
+                      "--estimate", "--out", "--shard", "--by-rows", "--method"},
                      fmt::format("the search's arguments come from {}/manifest.json", args.resume));
   const json manifest = sim::read_run_manifest(args.resume);
   if (manifest["command"] != "unique")
@@ -197,6 +198,10 @@ void resume_unique(const UniqueArgs& args, CommandContext& context, const CLI::A
 
 void run_unique(const UniqueArgs& args, CommandContext& context, const CLI::App* cmd, std::vector<std::string> arguments) {
   if (cmd && !args.resume.empty()) return resume_unique(args, context, *cmd);
+  if (args.by_rows && args.method == "search") throw InputError("--by-rows: not with --method search");
+  // The count by rows asked for (--by-rows is --method rows); auto chooses below.
+  const bool rows = args.by_rows || args.method == "rows";
+  const std::string rows_flag = args.by_rows ? "--by-rows" : "--method rows";  // as the user gave it
   const bool run_dir = !args.out.empty() || !args.shard.empty();
   if (!args.shard.empty() && args.out.empty())
     throw InputError("--shard: give the shard's run directory with --out DIR");
@@ -206,16 +211,16 @@ void run_unique(const UniqueArgs& args, CommandContext& context, const CLI::App*
     if (args.time_limit > 0)
       throw InputError(fmt::format("--time-limit: not with {} (stop it any time; --resume finishes it)", where));
     if (args.estimate > 0) throw InputError(fmt::format("--estimate: not with {}", where));
-    if (args.by_rows) throw InputError(fmt::format("--by-rows: not with {} (the count by rows is one piece)", where));
+    if (rows) throw InputError(fmt::format("{}: not with {} (the count by rows is one piece)", rows_flag, where));
   }
-  if (args.by_rows) {
-    if (args.first) throw InputError("--by-rows: not with --first (the count by rows is always whole)");
-    if (args.time_limit > 0) throw InputError("--by-rows: not with --time-limit (the count by rows is always whole)");
-    if (args.estimate > 0) throw InputError("--by-rows: not with --estimate");
+  if (rows) {
+    if (args.first) throw InputError(rows_flag + ": not with --first (the count by rows is always whole)");
+    if (args.time_limit > 0) throw InputError(rows_flag + ": not with --time-limit (the count by rows is always whole)");
+    if (args.estimate > 0) throw InputError(rows_flag + ": not with --estimate");
     if (args.rules.no_north)
-      throw InputError("--by-rows: not with --no-north (the classes under turns are counted by the search)");
+      throw InputError(rows_flag + ": not with --no-north (the classes under turns are counted by the search)");
   } else if (args.split != 0) {
-    throw InputError("--split: only with --by-rows (it splits the count by rows)");
+    throw InputError("--split: only with --by-rows or --method rows (it splits the count by rows)");
   }
   if (arguments.empty() && cmd) arguments = search_arguments(context.command_line);
   if (args.all_static && !args.static_states.empty())
@@ -282,7 +287,11 @@ void run_unique(const UniqueArgs& args, CommandContext& context, const CLI::App*
   if (args.time_limit < 0) throw InputError("--time-limit: must be >= 0 seconds");
   options.max_seconds = args.time_limit;
   options.stop_at_counter_example = args.first;
-  options.count_by_rows = args.by_rows;
+  // auto: by rows where they apply and the search is estimated large (never in a run directory
+  // or an MPI job, which split the search itself).
+  options.method = rows                                         ? unique::CountMethod::rows
+                   : args.method == "search" || run_dir || support::rank_count() > 1 ? unique::CountMethod::search
+                                                                                    : unique::CountMethod::automatic;
   options.row_split = args.split;
   options.up_to_turns = args.rules.no_north;
   // Keep what will be shown (the desired pattern may be among the kept ones).
@@ -291,10 +300,10 @@ void run_unique(const UniqueArgs& args, CommandContext& context, const CLI::App*
                                                    : args.show;
   options.max_kept = listed == std::numeric_limits<std::size_t>::max() ? listed : listed + 1;
   const Pattern* desired = pattern ? &pattern->pattern : nullptr;
-  if (args.by_rows) {
+  if (rows) {
     const std::size_t robots = options.robots ? options.robots : (desired ? desired->size() : 0);
     if (const std::string why = unique::row_count_unsupported(layout, robots); !why.empty())
-      throw InputError(fmt::format("--by-rows: {} (the search without --by-rows counts it)", why));
+      throw InputError(fmt::format("{}: {} (--method search counts it)", rows_flag, why));
   }
   std::optional<support::Shard> shard;
   const fs::path out_dir = args.out;
@@ -541,13 +550,16 @@ void add_unique_options(CLI::App& command, UniqueArgs& a) {
                   "Stop after this many seconds (0: no limit); a stopped search is reported as incomplete (exit 1)")
       ->check(finite_at_least(0))
       ->capture_default_str();
-  cmd->add_flag("--by-rows", args->by_rows,
-                "Count row by row (a transfer-matrix count, docs/unique.md) instead of visiting every arrangement: "
-                "the same exact count, faster when there are many arrangements (30 x on the 39 million of "
-                "--all-static -n 11); the "
-                "counter-examples shown are the search's first");
+  cmd->add_option("--method", args->method,
+                  "How to count: search (visit every arrangement), rows (count row by row, a transfer-matrix "
+                  "count, docs/unique.md: the same exact count, faster when there are many arrangements, 30 x on "
+                  "the 39 million of --all-static -n 11; the counter-examples shown are the search's first), or "
+                  "auto (rows where they apply and Knuth's estimate of the search is at least a million nodes)")
+      ->check(CLI::IsMember({"auto", "search", "rows"}))
+      ->capture_default_str();
+  cmd->add_flag("--by-rows", args->by_rows, "The same as --method rows");
   cmd->add_option("--split", args->split,
-                  "With --by-rows: count the arrangements at most this wide in strips of their width and the "
+                  "With --method rows (--by-rows): count the arrangements at most this wide in strips of their width and the "
                   "wider ones transposed, in strips of their height (0: each in the orientation of its shorter "
                   "side; N: no split)")
       ->check(whole_number(0))

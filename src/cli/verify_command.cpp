@@ -148,6 +148,7 @@ struct Uniqueness {
   bool up_to_turns = false;       // without North: count is of classes under rotation
   std::uint64_t fixed_count = 0;  // arrangements up to translation
   std::vector<std::string> counter_examples;  // ASCII art of the other all-static arrangements
+  std::string method;  // how they were counted: "search" or "rows" (docs/unique.md)
 };
 
 Uniqueness uniqueness_of(const RuleSet& rules, const Pattern& desired, const VerifyArgs& args) {
@@ -158,6 +159,10 @@ Uniqueness uniqueness_of(const RuleSet& rules, const Pattern& desired, const Ver
   options.threads = args.threads;
   options.progress = !args.quiet;
   options.max_seconds = args.unique_seconds;
+  // By rows where the search would be long (without a time limit); only the counter-examples
+  // drawn are kept (the desired pattern may be among the first ones found).
+  options.method = unique::CountMethod::automatic;
+  options.max_kept = static_cast<std::size_t>(std::max(0, examples)) + 1;
   const UniqueSearchResult r = check_uniqueness(rules, desired, options);
   u.available = true;
   u.complete = r.complete;
@@ -172,6 +177,7 @@ Uniqueness uniqueness_of(const RuleSet& rules, const Pattern& desired, const Ver
   else if (!r.complete)
     u.outcome = fmt::format("not decided: the search stopped after {:.1f} s with no other arrangement found", r.seconds);
   u.count = r.count;
+  u.method = r.by_rows ? "rows" : "search";
   u.desired_found = r.desired_found;
   u.up_to_turns = r.up_to_turns;
   u.fixed_count = r.fixed_count;
@@ -266,6 +272,7 @@ void run_verify(const VerifyArgs& args, CommandContext& context) {
                          {"outcome", u.outcome},
                          {"unique", u.unique},
                          {"count", u.count},
+                         {"method", u.method},
                          {"desired_found", u.desired_found},
                          {"up_to_turns", u.up_to_turns},
                          {"arrangements_up_to_translation", u.fixed_count},
@@ -323,7 +330,8 @@ void run_verify(const VerifyArgs& args, CommandContext& context) {
       fmt::print(" ({} all-static arrangements of {} robots up to rotation and translation, {} up to translation)",
                  u.count, pattern.pattern.size(), u.fixed_count);
     else if (u.available)
-      fmt::print(" ({} all-static arrangements of {} robots)", u.count, pattern.pattern.size());
+      fmt::print(" ({} all-static arrangements of {} robots{})", u.count, pattern.pattern.size(),
+                 u.method == "rows" ? ", counted by rows" : "");
     fmt::print("\n");
     for (std::size_t i = 0; i < u.counter_examples.size(); ++i)
       fmt::print("  counter-example {}:\n{}", i + 1, indent(u.counter_examples[i], "    "));

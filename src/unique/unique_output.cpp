@@ -121,7 +121,7 @@ std::string unique_report_text(const UniqueReport& r) {
                                         : "no counter-example found so far");
     if (res.desired_found && total_others > 0) out += fmt::format("              (at least: {})\n", to_string(res.outcome));
     if (r.layout && !res.up_to_turns && row_count_unsupported(*r.layout, r.robots).empty())
-      out += "              the exact count without visiting every arrangement: --by-rows (docs/unique.md)\n";
+      out += "              the exact count without visiting every arrangement: --method rows (docs/unique.md)\n";
   } else {
     out += fmt::format("outcome       {}\n", r.desired ? to_string(res.outcome) : "(no desired pattern given)");
   }
@@ -130,6 +130,10 @@ std::string unique_report_text(const UniqueReport& r) {
                        "first {} the search finds ({} nodes)\n",
                        res.row_seconds, res.row_states, r.threads, r.threads == 1 ? "" : "s", res.arrangements.size(),
                        res.nodes);
+    if (res.method_asked == CountMethod::automatic)
+      out += fmt::format("              (chosen by --method auto: Knuth's estimate of the search is {:.3g} nodes, "
+                         "{:.0f} or more; --method search visits every arrangement)\n",
+                         res.estimated_nodes, kRowsFromNodes);
     const auto narrow = std::accumulate(res.by_width.begin(), res.by_width.end(), std::uint64_t{0});
     const auto wide = std::accumulate(res.wide_by_height.begin(), res.wide_by_height.end(), std::uint64_t{0});
     if (res.row_shorter_side)
@@ -211,7 +215,10 @@ nlohmann::json unique_report_json(const UniqueReport& r) {
   j["counter_examples_listed"] = list.size();
   j["counter_examples"] = list;
   j["search"] = {{"seconds", res.seconds}, {"nodes", res.nodes}, {"threads", r.threads}};
-  if (res.up_to_turns) j["search"]["method"] = res.by_root_class ? "root class" : "leaf filter";
+  j["search"]["method"] = res.up_to_turns ? (res.by_root_class ? "root class" : "leaf filter") : "search";
+  j["search"]["method_asked"] = to_string(res.method_asked);
+  // --method auto: Knuth's estimate of the search's nodes that chose the method (null: none made).
+  j["search"]["estimated_nodes"] = res.estimated_nodes >= 0 ? json(res.estimated_nodes) : json();
   if (res.by_rows) {
     // The count by rows; the listed arrangements come from a search stopped once it had them.
     j["search"]["method"] = "rows";

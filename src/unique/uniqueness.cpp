@@ -34,6 +34,26 @@ const char* outcome_id(UniqueOutcome o) {
   return "?";
 }
 
+const char* to_string(CountMethod m) {
+  switch (m) {
+    case CountMethod::search: return "search";
+    case CountMethod::rows: return "rows";
+    case CountMethod::automatic: return "auto";
+  }
+  return "?";
+}
+
+MethodChoice choose_count_method(const Layout& layout, const StaticSet& statics, std::size_t robots,
+                                 const UniqueSearchOptions& options) {
+  MethodChoice choice;
+  if (options.up_to_turns || options.stop_at_counter_example || options.max_seconds > 0 || robots < 2 ||
+      !row_count_unsupported(layout, robots).empty())
+    return choice;
+  choice.estimated_nodes = estimate_arrangements(layout, statics, robots, kMethodProbes).nodes;
+  if (choice.estimated_nodes >= kRowsFromNodes) choice.method = CountMethod::rows;
+  return choice;
+}
+
 UniqueOutcome classify_outcome(std::uint64_t count, bool desired_found) {
   if (count == 0) return UniqueOutcome::no_pattern;
   if (!desired_found) return UniqueOutcome::only_undesired;
@@ -86,16 +106,8 @@ UniqueSearchResult count_by_rows(const Layout& layout, const StaticSet& statics,
   return result;
 }
 
-}  // namespace
-
-UniqueSearchResult check_uniqueness(const Layout& layout, const StaticSet& statics, const Pattern* desired,
-                                    const UniqueSearchOptions& options) {
-  std::size_t robots = options.robots;
-  if (robots == 0) {
-    if (!desired) throw InputError("unique: give the number of robots (-n N) when there is no desired pattern");
-    robots = desired->size();
-  }
-  if (options.count_by_rows) return count_by_rows(layout, statics, desired, robots, options);
+UniqueSearchResult search_all(const Layout& layout, const StaticSet& statics, const Pattern* desired,
+                              std::size_t robots, const UniqueSearchOptions& options) {
   ArrangementSearchOptions search;
   search.threads = options.threads;
   search.max_kept = options.max_kept;
@@ -106,6 +118,25 @@ UniqueSearchResult check_uniqueness(const Layout& layout, const StaticSet& stati
   search.turn_method = options.turn_method;
   search.closing_bound = options.closing_bound;
   return unique_result_of(search_arrangements(layout, statics, robots, desired, search), options.up_to_turns);
+}
+
+}  // namespace
+
+UniqueSearchResult check_uniqueness(const Layout& layout, const StaticSet& statics, const Pattern* desired,
+                                    const UniqueSearchOptions& options) {
+  std::size_t robots = options.robots;
+  if (robots == 0) {
+    if (!desired) throw InputError("unique: give the number of robots (-n N) when there is no desired pattern");
+    robots = desired->size();
+  }
+  MethodChoice choice{options.method, -1};
+  if (options.method == CountMethod::automatic) choice = choose_count_method(layout, statics, robots, options);
+  UniqueSearchResult result = choice.method == CountMethod::rows
+                                  ? count_by_rows(layout, statics, desired, robots, options)
+                                  : search_all(layout, statics, desired, robots, options);
+  result.method_asked = options.method;
+  result.estimated_nodes = choice.estimated_nodes;
+  return result;
 }
 
 UniqueSearchResult unique_result_of(ArrangementSearchResult found, bool up_to_turns) {

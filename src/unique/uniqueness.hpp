@@ -20,6 +20,13 @@ const char* to_string(UniqueOutcome);
 // A short identifier for JSON: "no_pattern", "only_undesired", ...
 const char* outcome_id(UniqueOutcome);
 
+// How the arrangements are counted (docs/unique.md, "Which method counts"): `search` visits
+// every one; `rows` counts them row by row (row_transfer_count.hpp: with North, the layouts
+// row_count_unsupported accepts, no stop before the end); `automatic` counts by rows where
+// that applies and the search is estimated large (choose_count_method), else searches.
+enum class CountMethod { search, rows, automatic };
+const char* to_string(CountMethod);  // "search", "rows", "auto"
+
 struct UniqueSearchOptions {
   std::size_t robots = 0;  // N (0: the desired pattern's size)
   int threads = 1;
@@ -33,10 +40,10 @@ struct UniqueSearchOptions {
   bool up_to_turns = false;
   TurnMethod turn_method = TurnMethod::automatic;  // up to turns (arrangement_search.hpp)
   bool closing_bound = true;  // arrangement_search.hpp; off only to measure it (bench_unique)
-  // Count by rows (row_transfer_count.hpp) instead of visiting every arrangement: the count is
-  // exact, the arrangements kept are the search's first max_kept (one thread). With North,
-  // layouts the row count takes (InputError otherwise).
-  bool count_by_rows = false;
+  // rows: count by rows (row_transfer_count.hpp) instead of visiting every arrangement: the
+  // count is exact, the arrangements kept are the search's first max_kept (one thread). With
+  // North, layouts the row count takes (InputError otherwise). automatic: choose_count_method.
+  CountMethod method = CountMethod::search;
   int row_split = 0;  // by rows: RowCountOptions::split_width (0: by the shorter side)
 };
 
@@ -57,6 +64,8 @@ struct UniqueSearchResult {
   // Counted by rows (count_by_rows): the row states the count went through; nodes and the
   // arrangements are then those of the short search that found the first ones.
   bool by_rows = false;
+  CountMethod method_asked = CountMethod::search;  // options.method
+  double estimated_nodes = -1;  // automatic: the estimate the choice was made on (-1: none made)
   std::uint64_t row_states = 0;
   double row_seconds = 0;
   // By rows (RowCountResult): the split, the arrangements by the width of their bounding box up
@@ -69,6 +78,20 @@ struct UniqueSearchResult {
 };
 
 UniqueOutcome classify_outcome(std::uint64_t count, bool desired_found);
+
+// What CountMethod::automatic does for these options: rows when the count by rows applies (with
+// North, no stop before the end, row_count_unsupported empty) and Knuth's estimate of the
+// search from kMethodProbes descents is at least kRowsFromNodes nodes; otherwise search. The
+// estimate is made only when rows apply (and reported, else -1). Measured in docs/unique.md:
+// below that size the search takes under a second and the count by rows saves nothing.
+struct MethodChoice {
+  CountMethod method = CountMethod::search;
+  double estimated_nodes = -1;
+};
+inline constexpr double kRowsFromNodes = 1e6;
+inline constexpr std::size_t kMethodProbes = 1000;
+MethodChoice choose_count_method(const core::Layout& layout, const StaticSet& statics, std::size_t robots,
+                                 const UniqueSearchOptions& options);
 
 // The uniqueness verdict of a finished search (a whole one, or subtrees joined): its counts,
 // arrangements, nodes and method, the outcome classified; seconds and complete as the search says.
