@@ -130,6 +130,11 @@ TEST(CliUnique, ByRowsGivesTheSearchsCountOutcomeAndFirstCounterExamples) {
     EXPECT_EQ(b["desired_found"], a["desired_found"]) << args;
     EXPECT_EQ(b["counter_examples_total"], a["counter_examples_total"]) << args;
     EXPECT_EQ(b["counter_examples"], a["counter_examples"]) << args;  // the search's first ones
+    // Found on several threads, the first ones are still the search's first (in its order).
+    const auto rows3 = run_cli("unique " + args + " --by-rows --threads 3 --format json --max-listed 40 -q");
+    const auto search40 = run_cli("unique " + args + " --method search --format json --max-listed 40 -q");
+    EXPECT_EQ(nlohmann::json::parse(rows3.out)["counter_examples"], nlohmann::json::parse(search40.out)["counter_examples"])
+        << args;
     EXPECT_EQ(b["search"]["method"], "rows") << args;
     EXPECT_GT(b["search"]["row_states"].get<std::uint64_t>(), 0u) << args;
     std::uint64_t parts = b["search"]["wide_and_tall"].get<std::uint64_t>();

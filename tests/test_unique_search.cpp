@@ -216,6 +216,30 @@ TEST(UniqueSearch, MaxKeptIsTheFirstOfTheWholeListForAnyThreads) {
   }
 }
 
+// stop_once_kept (the first arrangements for the count by rows): the search stops once the
+// subtrees before the first max_kept are done; the kept ones are the whole search's first, on
+// any number of threads, and for a small budget it visits fewer nodes than the whole search.
+TEST(UniqueSearch, StopOnceKeptGivesTheFirstOfTheWholeListForAnyThreads) {
+  const Layout moore = Layout::moore();
+  const auto all = search_arrangements(moore, StaticSet::all(moore), 7, nullptr, {});
+  for (std::size_t kept : {std::size_t{1}, std::size_t{7}, std::size_t{3000}, std::size_t{23592}}) {
+    for (int t : {1, 2, 3}) {
+      ArrangementSearchOptions o;
+      o.threads = t;
+      o.max_kept = kept;
+      o.stop_once_kept = true;
+      const auto r = search_arrangements(moore, StaticSet::all(moore), 7, nullptr, o);
+      ASSERT_EQ(r.arrangements.size(), kept) << kept << " kept, " << t << " threads";
+      EXPECT_TRUE(std::equal(r.arrangements.begin(), r.arrangements.end(), all.arrangements.begin()))
+          << kept << " kept, " << t << " threads";
+      EXPECT_EQ(r.complete, kept == 23592) << kept << " kept, " << t << " threads";  // all: nothing stopped
+      if (kept < 23592) {
+        EXPECT_LT(r.nodes, all.nodes) << kept << " kept, " << t << " threads";
+      }
+    }
+  }
+}
+
 TEST(UniqueSearch, RejectsTooFewRobots) {
   const Layout moore = Layout::moore();
   EXPECT_THROW(search_arrangements(moore, StaticSet::all(moore), 1, nullptr, {}), InputError);

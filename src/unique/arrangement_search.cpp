@@ -265,8 +265,9 @@ struct TaskResult {
 // holds about max_kept arrangements per worker instead of per task.
 class KeptBudget {
  public:
-  KeptBudget(std::vector<TaskResult>& results, std::size_t max_kept) : results_(results), max_kept_(max_kept),
-                                                                          done_(results.size(), 0) {}
+  // `stop` (may be null) is set once the first max_kept are known (stop_once_kept).
+  KeptBudget(std::vector<TaskResult>& results, std::size_t max_kept, std::atomic<bool>* stop = nullptr)
+      : results_(results), max_kept_(max_kept), done_(results.size(), 0), stop_(stop) {}
   std::size_t keep_for(std::size_t task) const {
     return task >= cutoff_.load(std::memory_order_acquire) ? 0 : max_kept_;
   }
@@ -276,6 +277,7 @@ class KeptBudget {
     while (prefix_ < done_.size() && done_[prefix_]) kept_ += results_[prefix_++].kept.size();
     if (cutoff_.load() == kNone && kept_ >= max_kept_) {
       cutoff_.store(prefix_, std::memory_order_release);
+      if (stop_ && prefix_ < done_.size()) *stop_ = true;  // the subtrees not done are past the cutoff
       for (std::size_t t = prefix_; t < done_.size(); ++t)
         if (done_[t]) drop(t);
     } else if (task >= cutoff_.load()) {
@@ -295,6 +297,7 @@ class KeptBudget {
   std::vector<char> done_;
   std::size_t prefix_ = 0, kept_ = 0;
   std::atomic<std::size_t> cutoff_{kNone};
+  std::atomic<bool>* stop_;
 };
 
 // Shared by the workers: the arrangements found and the nodes searched so far (for
@@ -1010,7 +1013,7 @@ ArrangementSearchResult search_arrangements(const Layout& layout, const StaticSe
     control.deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                    std::chrono::duration<double>(options.max_seconds));
   std::atomic<std::size_t> next{0};
-  KeptBudget budget(results, options.max_kept);
+  KeptBudget budget(results, options.max_kept, options.stop_once_kept ? &control.stop : nullptr);
   // The note's eta, in nodes against Knuth's estimate, is the fairer one. The estimate has its
   // own searcher and generator: the search is the same with or without it.
   progress.hide_count_eta();
@@ -1021,7 +1024,7 @@ ArrangementSearchResult search_arrangements(const Layout& layout, const StaticSe
   control.nodes = split_nodes;
   auto worker = [&] {
     Searcher searcher(plan, &control);
-    for (std::size_t t; (t = next.fetch_add(1)) < tasks.size();) {
+    for (std::size_t t; !control.stop.load() && (t = next.fetch_add(1)) < tasks.size();) {
       searcher.run(tasks[t], budget.keep_for(t), results[t]);
       budget.finished(t);
       if (searcher.stopped()) break;

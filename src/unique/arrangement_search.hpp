@@ -32,6 +32,10 @@ struct ArrangementSearchOptions {
   // > 0: stop once this many arrangements are found (with one thread: the first ones of the
   // search's order; with North only). The result is then incomplete.
   std::uint64_t stop_after_found = 0;
+  // Stop once the first max_kept arrangements of the search's order are known (on any number
+  // of threads: the subtrees before them are done, the later ones are abandoned). The result is
+  // then incomplete; its arrangements are the whole search's first max_kept.
+  bool stop_once_kept = false;
   // Without North (docs/method.md §10): count each class of arrangements under quarter turns
   // and translation once (the static set must be closed under turns).
   bool up_to_turns = false;

@@ -94,7 +94,8 @@ UniqueSearchResult count_by_rows(const Layout& layout, const StaticSet& statics,
   if (kept > 0) {
     ArrangementSearchOptions search;
     search.max_kept = kept;
-    search.stop_after_found = kept;
+    search.stop_once_kept = true;
+    search.threads = options.threads;
     const ArrangementSearchResult first = search_arrangements(layout, statics, robots, desired, search);
     result.arrangements = first.arrangements;
     result.orbit_sizes = first.orbit_sizes;
