@@ -190,13 +190,27 @@ TEST(CliUnique, AutoMethodCountsByRowsOnlyWhereTheSearchIsLarge) {
   // Where rows do not apply auto searches without estimating: a stop before the end, no
   // North, a layout reaching two cells, a run directory.
   const auto dir = temp_dir("unique-auto");
-  for (const std::string& args : {std::string("--all-static -n 9 --first"), std::string("--all-static -n 9 --time-limit 60"),
-                                  std::string("--all-static -n 6 --no-north"), std::string("--all-static -n 5 --layout moore:2"),
+  for (const std::string& args : {std::string("--all-static -n 9 --first"), std::string("--all-static -n 6 --no-north"), std::string("--all-static -n 5 --layout moore:2"),
                                   std::string("--all-static -n 9 --out " + (dir / "run").string())}) {
     const auto j = parse(args);
     EXPECT_NE(j["search"]["method"], "rows") << args;
     EXPECT_TRUE(j["search"]["estimated_nodes"].is_null()) << args;
   }
+  // A time limit covers the count by rows too: ample, it is whole; too short, it is stopped
+  // (exit 1 with a pattern), its count a lower bound that holds at least the first arrangements found.
+  const auto timed = parse("--all-static -n 9 --time-limit 60");
+  EXPECT_EQ(timed["search"]["method"], "rows");
+  EXPECT_EQ(timed["complete"], true);
+  EXPECT_EQ(timed["count"], 940982);
+  const auto cut = run_cli("unique triangle25 --variant alt3 --method rows --time-limit 1 --format json --max-listed 3 -q");
+  EXPECT_EQ(cut.exit_code, 1) << cut.err;
+  const auto c = nlohmann::json::parse(cut.out);
+  EXPECT_EQ(c["complete"], false);
+  EXPECT_TRUE(c["outcome"].is_null());
+  EXPECT_EQ(c["not_unique"], true);  // settled by the first counter-examples all the same
+  EXPECT_EQ(c["counter_examples"].size(), 3u);
+  EXPECT_GE(c["count"].get<std::uint64_t>(), 3u);
+  EXPECT_LT(c["count"].get<std::uint64_t>(), 42025648u);  // not all counted in 1 s (it takes over 10 s on one thread)
   // The text says when auto chose the rows, and how to have the search instead.
   const auto text = run_cli("unique --all-static -n 9 --show 0");
   EXPECT_NE(text.out.find("chosen by --method auto"), std::string::npos) << text.out;
@@ -216,7 +230,7 @@ TEST(CliUnique, ByRowsRefusesWhatItCannotCount) {
   const auto dir = temp_dir("unique-rows");
   for (const std::string& bad :
        {std::string("triangle9 --by-rows --layout moore:2"), std::string("triangle9 --by-rows --no-north"),
-        std::string("triangle9 --by-rows --first"), std::string("triangle9 --by-rows --time-limit 5"),
+        std::string("triangle9 --by-rows --first"),
         std::string("triangle9 --by-rows --estimate 100"), std::string("triangle9 --by-rows --out " + (dir / "r").string()),
         std::string("--all-static -n 29 --by-rows")}) {
     const auto r = run_cli("unique " + bad);

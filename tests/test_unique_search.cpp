@@ -216,23 +216,28 @@ TEST(UniqueSearch, MaxKeptIsTheFirstOfTheWholeListForAnyThreads) {
   }
 }
 
-// stop_once_kept (the first arrangements for the count by rows): the search stops once the
-// subtrees before the first max_kept are done; the kept ones are the whole search's first, on
-// any number of threads, and for a small budget it visits fewer nodes than the whole search.
+// stop_once_kept (the first arrangements for the count by rows): a subtree stops once it and
+// the ones before it hold max_kept, later subtrees are abandoned; the kept ones are the whole
+// search's first, on any number of threads, and for a small budget it visits fewer nodes than
+// the whole search.
 TEST(UniqueSearch, StopOnceKeptGivesTheFirstOfTheWholeListForAnyThreads) {
   const Layout moore = Layout::moore();
   const auto all = search_arrangements(moore, StaticSet::all(moore), 7, nullptr, {});
-  for (std::size_t kept : {std::size_t{1}, std::size_t{7}, std::size_t{3000}, std::size_t{23592}}) {
+  for (std::size_t kept : {std::size_t{1}, std::size_t{7}, std::size_t{3000}, std::size_t{23592}, std::size_t{30000}}) {
     for (int t : {1, 2, 3}) {
       ArrangementSearchOptions o;
       o.threads = t;
       o.max_kept = kept;
       o.stop_once_kept = true;
       const auto r = search_arrangements(moore, StaticSet::all(moore), 7, nullptr, o);
-      ASSERT_EQ(r.arrangements.size(), kept) << kept << " kept, " << t << " threads";
+      ASSERT_EQ(r.arrangements.size(), std::min<std::size_t>(kept, 23592)) << kept << " kept, " << t << " threads";
       EXPECT_TRUE(std::equal(r.arrangements.begin(), r.arrangements.end(), all.arrangements.begin()))
           << kept << " kept, " << t << " threads";
-      EXPECT_EQ(r.complete, kept == 23592) << kept << " kept, " << t << " threads";  // all: nothing stopped
+      // Asked for more than there are, it searched everything.
+      if (kept > 23592) {
+        EXPECT_TRUE(r.complete) << kept << " kept, " << t << " threads";
+        EXPECT_EQ(r.count, 23592u);
+      }
       if (kept < 23592) {
         EXPECT_LT(r.nodes, all.nodes) << kept << " kept, " << t << " threads";
       }

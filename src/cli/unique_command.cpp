@@ -215,7 +215,6 @@ void run_unique(const UniqueArgs& args, CommandContext& context, const CLI::App*
   }
   if (rows) {
     if (args.first) throw InputError(rows_flag + ": not with --first (the count by rows is always whole)");
-    if (args.time_limit > 0) throw InputError(rows_flag + ": not with --time-limit (the count by rows is always whole)");
     if (args.estimate > 0) throw InputError(rows_flag + ": not with --estimate");
     if (args.rules.no_north)
       throw InputError(rows_flag + ": not with --no-north (the classes under turns are counted by the search)");

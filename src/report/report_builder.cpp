@@ -62,6 +62,7 @@ ReportInput pattern_report_input(const RuleSet& rules, const Pattern& pattern, c
     uo.max_seconds = options.unique_seconds;
     uo.max_kept = options.max_counter_examples + 1;  // the desired pattern may be among them
     uo.up_to_turns = rules.no_north();
+    uo.method = unique::CountMethod::automatic;  // by rows where the search would be large (docs/unique.md)
     const UniqueSearchResult result = check_uniqueness(rules.layout(), statics, &pattern, uo);
     UniqueReport ur;
     ur.layout = &rules.layout();

@@ -271,6 +271,12 @@ class KeptBudget {
   std::size_t keep_for(std::size_t task) const {
     return task >= cutoff_.load(std::memory_order_acquire) ? 0 : max_kept_;
   }
+  // The arrangements kept by the tasks before `task` when every one of them is done (0 when
+  // some are not: a lower bound either way).
+  std::size_t kept_before(std::size_t task) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return prefix_ == task ? kept_ : 0;
+  }
   void finished(std::size_t task) {
     std::lock_guard<std::mutex> lock(mutex_);
     done_[task] = 1;
@@ -306,6 +312,14 @@ struct RunControl {
   std::atomic<std::uint64_t> found{0};
   std::atomic<std::uint64_t> nodes{0};  // the split's, every 65,536 of a worker's, each subtree's rest
   std::atomic<bool> stop{false};
+  // stop_once_kept: the last task still needed (the first max_kept lie in it and before it);
+  // the searchers of later tasks stop. No limit until a task holds enough.
+  bool stop_once_kept = false;
+  std::atomic<std::size_t> last_needed{std::numeric_limits<std::size_t>::max()};
+  void need_no_task_after(std::size_t task) {
+    for (std::size_t now = last_needed.load(); task < now && !last_needed.compare_exchange_weak(now, task);) {
+    }
+  }
   bool stop_at_counter_example = false;
   std::uint64_t stop_after_found = 0;  // > 0: stop once this many arrangements are found
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
@@ -341,8 +355,13 @@ class Searcher {
   // Nodes expanded by the last collect() or run().
   std::uint64_t nodes() const { return nodes_; }
 
-  void run(const std::vector<Decision>& prefix, std::size_t max_kept, TaskResult& out) {
+  // `task`, `kept_before`: the task's index and the arrangements kept before it (for
+  // stop_once_kept: the task stops once those and its own make max_kept).
+  void run(const std::vector<Decision>& prefix, std::size_t max_kept, TaskResult& out, std::size_t task = 0,
+           std::size_t kept_before = 0) {
     reset();
+    task_ = task;
+    kept_before_ = kept_before;
     if (p_.by_class && !prefix.empty())
       set_root_class(static_cast<std::size_t>(
           std::find(p_.root_states.begin(), p_.root_states.end(), prefix.front().state) - p_.root_states.begin()));
@@ -586,6 +605,7 @@ class Searcher {
     if (out.kept.size() < max_kept_) {
       out.kept.emplace_back(shown);
       out.orbit_sizes.push_back(orbit);
+      kept_one();
     }
     if (!desired && stopping) {
       control_->stop = true;
@@ -610,6 +630,7 @@ class Searcher {
       for (int i : placed_) cells.push_back(p_.cell_of(i));
       out.kept.emplace_back(std::move(cells));
       out.orbit_sizes.push_back(1);
+      kept_one();
     }
     if (control_ && ((!desired && control_->stop_at_counter_example) ||
                      (control_->stop_after_found > 0 && control_->found.load() >= control_->stop_after_found))) {
@@ -779,6 +800,10 @@ class Searcher {
  private:
   // Every 65536 nodes: progress, and the time limit.
   void tick() {
+    if (task_ > control_->last_needed.load(std::memory_order_relaxed)) {  // abandoned: not needed
+      stopped_ = true;
+      return;
+    }
     if (control_->stop.load(std::memory_order_relaxed) || std::chrono::steady_clock::now() >= control_->deadline) {
       control_->stop = true;
       stopped_ = true;
@@ -887,9 +912,18 @@ class Searcher {
   std::size_t collect_depth_ = 0;
   TaskResult* out_ = nullptr;
   std::size_t max_kept_ = 0;
+  std::size_t task_ = 0, kept_before_ = 0;
   std::uint64_t nodes_ = 0;
   RunControl* control_ = nullptr;
   bool stopped_ = false;
+  // stop_once_kept: this task and those before it hold the first max_kept, so no later task is
+  // needed and this one can stop.
+  void kept_one() {
+    if (control_ && control_->stop_once_kept && max_kept_ > 0 && kept_before_ + out_->kept.size() >= max_kept_) {
+      control_->need_no_task_after(task_);
+      stopped_ = true;
+    }
+  }
 };
 
 ArrangementEstimate estimate_plan(const SearchPlan& plan, std::size_t probes, std::uint64_t seed);
@@ -1009,6 +1043,7 @@ ArrangementSearchResult search_arrangements(const Layout& layout, const StaticSe
   control.progress = &progress;
   control.stop_at_counter_example = options.stop_at_counter_example;
   control.stop_after_found = options.stop_after_found;
+  control.stop_once_kept = options.stop_once_kept;
   if (options.max_seconds > 0)
     control.deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                    std::chrono::duration<double>(options.max_seconds));
@@ -1025,7 +1060,8 @@ ArrangementSearchResult search_arrangements(const Layout& layout, const StaticSe
   auto worker = [&] {
     Searcher searcher(plan, &control);
     for (std::size_t t; !control.stop.load() && (t = next.fetch_add(1)) < tasks.size();) {
-      searcher.run(tasks[t], budget.keep_for(t), results[t]);
+      if (t > control.last_needed.load()) break;  // stop_once_kept: the first ones lie before it
+      searcher.run(tasks[t], budget.keep_for(t), results[t], t, options.stop_once_kept ? budget.kept_before(t) : 0);
       budget.finished(t);
       if (searcher.stopped()) break;
       progress.advance(1, control.note());
@@ -1045,7 +1081,7 @@ ArrangementSearchResult search_arrangements(const Layout& layout, const StaticSe
   result.tasks = tasks.size();
   result.nodes = split_nodes;
   result.by_root_class = plan.by_class;
-  result.complete = !control.stop.load();
+  result.complete = !control.stop.load() && control.last_needed.load() == std::numeric_limits<std::size_t>::max();
   for (auto& r : results) {
     result.count += r.count;
     result.fixed_count += r.fixed;

@@ -312,9 +312,11 @@ class StripCount {
         cap_(cap),
         index_(RowKey{~std::uint64_t{0}, 0}) {}
 
-  // `layer_done(k, states)`, when given, is called after the states reached with k robots.
+  // `layer_done(k, states)`, when given, is called after the states reached with k robots; when
+  // it returns false the strip stops there (its arrangements are then not counted: they are
+  // all found at the last layer) and run returns 0.
   std::uint64_t run(std::uint64_t& states, std::uint64_t& largest,
-                    const std::function<void(int, std::size_t)>& layer_done = {}) {
+                    const std::function<bool(int, std::size_t)>& layer_done = {}) {
     std::vector<FlatMap<std::uint32_t, std::uint64_t, IdHash>> ways(
         static_cast<std::size_t>(robots_) + 1, FlatMap<std::uint32_t, std::uint64_t, IdHash>(~std::uint32_t{0}));
     bool fresh = false;
@@ -335,7 +337,10 @@ class StripCount {
           if (k + succ_cost_[e] <= robots_) ways[static_cast<std::size_t>(k + succ_weight_[e])].at(succ_[e], fresh) += w;
       });
       ways[static_cast<std::size_t>(k)].release();
-      if (layer_done) layer_done(k, nodes_.size());
+      if (layer_done && !layer_done(k, nodes_.size())) {
+        states += nodes_.size();
+        return 0;
+      }
     }
     states += nodes_.size();
     return found;
@@ -751,6 +756,11 @@ RowCountResult count_arrangements_by_rows(const core::Layout& layout, const Stat
   std::atomic<std::size_t> next{0};
   std::atomic<std::uint64_t> found{0};
   std::mutex mutex;
+  // A time limit stops every strip at its next layer; the strips done are counted (a lower bound).
+  const auto deadline = options.max_seconds > 0 ? start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                              std::chrono::duration<double>(options.max_seconds))
+                                                : std::chrono::steady_clock::time_point::max();
+  std::atomic<bool> stopped{false};
   // The strips are uneven (the wide ones take longest): progress says which strip is at which
   // robot count, not an eta from the strips done.
   support::Progress progress("unique: rows: strips", jobs.size(), !options.progress);
@@ -758,14 +768,17 @@ RowCountResult count_arrangements_by_rows(const core::Layout& layout, const Stat
   auto worker = [&] {
     std::uint64_t states = 0, largest = 0;
     std::vector<std::pair<Job, std::uint64_t>> counts;
-    for (std::size_t i; (i = next.fetch_add(1)) < jobs.size();) {
+    for (std::size_t i; !stopped.load() && (i = next.fetch_add(1)) < jobs.size();) {
       const Job job = jobs[i];
       StripCount strip(job.transposed ? transposed : tables, job.width, job.least_height, n, cap);
       const std::uint64_t c = strip.run(states, largest, [&](int k, std::size_t seen) {
         progress.advance(0, fmt::format("{} arrangements; {} {}: {} of {} robots, {} row states",
                                         found.load(), job.transposed ? "transposed strip" : "strip", job.width, k, n,
                                         seen));
+        if (std::chrono::steady_clock::now() >= deadline) stopped = true;
+        return !stopped.load();
       });
+      if (stopped.load()) break;  // this strip was cut short: not counted
       found += c;
       counts.emplace_back(job, c);
       progress.advance(1, fmt::format("{} arrangements", found.load()));
@@ -783,8 +796,13 @@ RowCountResult count_arrangements_by_rows(const core::Layout& layout, const Stat
   progress.finish();
   for (auto c : result.by_width) result.count += c;
   for (auto c : result.wide_by_height) result.count += c;
-  if (split < n && tall < n && robots >= 2) {
+  result.complete = !stopped.load();
+  if (split < n && tall < n && robots >= 2 && result.complete) {
     ArrangementSearchOptions search;
+    if (options.max_seconds > 0) {
+      const double left = std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
+      search.max_seconds = std::max(left, 1e-3);
+    }
     search.threads = threads;
     search.max_kept = 0;
     search.progress = options.progress;
@@ -792,6 +810,7 @@ RowCountResult count_arrangements_by_rows(const core::Layout& layout, const Stat
     search.least_height = tall + 1;
     const ArrangementSearchResult wide = search_arrangements(layout, statics, robots, nullptr, search);
     result.wide_and_tall = wide.fixed_count;
+    result.complete = wide.complete;
     result.search_nodes = wide.nodes;
     result.count += wide.fixed_count;
   }

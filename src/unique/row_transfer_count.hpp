@@ -36,6 +36,9 @@ struct RowCountOptions {
   // everything in strips of its width.
   int split_width = 0;
   int split_height = 0;
+  // > 0: stop after this many seconds (each strip at its next robot count); the result is then
+  // incomplete and counts only the strips finished, a lower bound.
+  double max_seconds = 0;
 };
 
 struct RowCountResult {
@@ -52,6 +55,7 @@ struct RowCountResult {
   std::uint64_t largest_layer = 0;        // most states reached with one robot count, in one strip
   std::uint64_t search_nodes = 0;         // the search's nodes, for the wide and tall ones
   double seconds = 0;
+  bool complete = true;                   // false: stopped by max_seconds, count is a lower bound
 };
 
 // Every connected arrangement of `robots` robots in which each robot's state lies in `statics`,

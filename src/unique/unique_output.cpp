@@ -120,7 +120,9 @@ std::string unique_report_text(const UniqueReport& r) {
                        total_others > 0 ? "but a counter-example was found, so the desired pattern is NOT unique"
                                         : "no counter-example found so far");
     if (res.desired_found && total_others > 0) out += fmt::format("              (at least: {})\n", to_string(res.outcome));
-    if (r.layout && !res.up_to_turns && row_count_unsupported(*r.layout, r.robots).empty())
+    if (res.by_rows)
+      out += "              the count by rows ran out of time: a longer --time-limit (or none) gives it exactly\n";
+    else if (r.layout && !res.up_to_turns && row_count_unsupported(*r.layout, r.robots).empty())
       out += "              the exact count without visiting every arrangement: --method rows (docs/unique.md)\n";
   } else {
     out += fmt::format("outcome       {}\n", r.desired ? to_string(res.outcome) : "(no desired pattern given)");

@@ -1,6 +1,7 @@
 #include "unique/uniqueness.hpp"
 
 #include <algorithm>
+#include <chrono>
 
 #include "support/input_error.hpp"
 #include "unique/arrangement_search.hpp"
@@ -46,7 +47,7 @@ const char* to_string(CountMethod m) {
 MethodChoice choose_count_method(const Layout& layout, const StaticSet& statics, std::size_t robots,
                                  const UniqueSearchOptions& options) {
   MethodChoice choice;
-  if (options.up_to_turns || options.stop_at_counter_example || options.max_seconds > 0 || robots < 2 ||
+  if (options.up_to_turns || options.stop_at_counter_example || robots < 2 ||
       !row_count_unsupported(layout, robots).empty())
     return choice;
   choice.estimated_nodes = estimate_arrangements(layout, statics, robots, kMethodProbes).nodes;
@@ -62,21 +63,43 @@ UniqueOutcome classify_outcome(std::uint64_t count, bool desired_found) {
 
 namespace {
 
-// The count by rows, the first arrangements by a search that stops once it has them, and
-// whether the desired pattern is one by its own states (it is when every one is static).
+// The first arrangements by a search that stops once it has them, the count by rows, and
+// whether the desired pattern is one by its own states (it is when every one is static). A time
+// limit covers both: the search first (it settles "not unique" when it finds another), the rows
+// in the time left; stopped, the count is the larger lower bound of the two.
 UniqueSearchResult count_by_rows(const Layout& layout, const StaticSet& statics, const Pattern* desired,
                                  std::size_t robots, const UniqueSearchOptions& options) {
   if (options.up_to_turns)
     throw InputError("counting by rows: not without North (the classes under turns are counted by the search)");
-  if (options.stop_at_counter_example || options.max_seconds > 0)
-    throw InputError("counting by rows: the count is always whole (no --first or --time-limit)");
+  if (options.stop_at_counter_example)
+    throw InputError("counting by rows: the count does not stop at a counter-example (no --first)");
+  const auto start = std::chrono::steady_clock::now();
+  const auto seconds_left = [&] {
+    const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return std::max(options.max_seconds - spent, 1e-3);
+  };
+  UniqueSearchResult result;
+  result.by_rows = true;
+  if (options.max_kept > 0) {
+    ArrangementSearchOptions search;
+    search.max_kept = options.max_kept;
+    search.stop_once_kept = true;
+    search.threads = options.threads;
+    search.max_seconds = options.max_seconds;
+    const ArrangementSearchResult first = search_arrangements(layout, statics, robots, desired, search);
+    result.arrangements = first.arrangements;
+    result.orbit_sizes = first.orbit_sizes;
+    result.nodes = first.nodes;
+    result.seconds = first.seconds;
+    result.count = first.arrangements.size();
+  }
   RowCountOptions rows;
   rows.threads = options.threads;
   rows.progress = options.progress;
   rows.split_width = options.row_split;  // 0: by the shorter side; else the wider ones all transposed
+  if (options.max_seconds > 0) rows.max_seconds = seconds_left();
   const RowCountResult counted = count_arrangements_by_rows(layout, statics, robots, rows);
-  UniqueSearchResult result;
-  result.by_rows = true;
+  result.complete = counted.complete;
   result.row_states = counted.states;
   result.row_seconds = counted.seconds;
   result.row_split_width = counted.split_width;
@@ -85,22 +108,14 @@ UniqueSearchResult count_by_rows(const Layout& layout, const StaticSet& statics,
   result.by_width = counted.by_width;
   result.wide_by_height = counted.wide_by_height;
   result.wide_and_tall = counted.wide_and_tall;
-  result.count = result.fixed_count = counted.count;
+  result.count = result.fixed_count = std::max<std::uint64_t>(result.count, counted.count);
+  if (counted.complete) {
+    // The count is exact: no more kept than there are (the search may have stopped on time).
+    result.count = result.fixed_count = counted.count;
+  }
   if (desired && desired->size() == robots && desired->is_connected(layout)) {
     const auto states = desired->states(layout);
     result.desired_found = std::all_of(states.begin(), states.end(), [&](State s) { return statics.contains(s); });
-  }
-  const std::size_t kept = static_cast<std::size_t>(std::min<std::uint64_t>(options.max_kept, counted.count));
-  if (kept > 0) {
-    ArrangementSearchOptions search;
-    search.max_kept = kept;
-    search.stop_once_kept = true;
-    search.threads = options.threads;
-    const ArrangementSearchResult first = search_arrangements(layout, statics, robots, desired, search);
-    result.arrangements = first.arrangements;
-    result.orbit_sizes = first.orbit_sizes;
-    result.nodes = first.nodes;
-    result.seconds = first.seconds;
   }
   result.seconds += counted.seconds;
   result.outcome = classify_outcome(result.count, result.desired_found);

@@ -22,7 +22,7 @@ const char* outcome_id(UniqueOutcome);
 
 // How the arrangements are counted (docs/unique.md, "Which method counts"): `search` visits
 // every one; `rows` counts them row by row (row_transfer_count.hpp: with North, the layouts
-// row_count_unsupported accepts, no stop before the end); `automatic` counts by rows where
+// row_count_unsupported accepts, no stop at the first counter-example); `automatic` counts by rows where
 // that applies and the search is estimated large (choose_count_method), else searches.
 enum class CountMethod { search, rows, automatic };
 const char* to_string(CountMethod);  // "search", "rows", "auto"
@@ -80,7 +80,7 @@ struct UniqueSearchResult {
 UniqueOutcome classify_outcome(std::uint64_t count, bool desired_found);
 
 // What CountMethod::automatic does for these options: rows when the count by rows applies (with
-// North, no stop before the end, row_count_unsupported empty) and Knuth's estimate of the
+// North, no stop at the first counter-example, row_count_unsupported empty) and Knuth's estimate of the
 // search from kMethodProbes descents is at least kRowsFromNodes nodes; otherwise search. The
 // estimate is made only when rows apply (and reported, else -1). Measured in docs/unique.md:
 // below that size the search takes under a second and the count by rows saves nothing.
