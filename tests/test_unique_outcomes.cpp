@@ -1,10 +1,16 @@
 // The four outcomes of the uniqueness check on static sets small enough to solve by hand,
 // and the match matrices (paper, section 5.1) on hand-checkable states.
+#include <algorithm>
+#include <limits>
+#include <string>
+#include <string_view>
+
 #include <gtest/gtest.h>
 
 #include "core/pattern_file.hpp"
 #include "rules/rule_set.hpp"
 #include "unique/match_matrices.hpp"
+#include "unique/unique_output.hpp"
 #include "unique/uniqueness.hpp"
 
 using namespace swarmform::core;
@@ -137,4 +143,43 @@ TEST(MatchMatrices, SymmetricLayoutGivesOppositeLinks) {
       }
     }
   EXPECT_GT(entries, 0u);
+}
+
+// The JSON written one counter-example at a time is the document unique_report_json gives,
+// byte for byte: with every counter-example, with some, with none, and up to turns.
+TEST(UniqueReportJson, WrittenInPiecesEqualsTheWholeDocument) {
+  const Layout moore = Layout::moore();
+  const StaticSet all = StaticSet::all(moore);
+  const Pattern line({{0, 0}, {1, 0}, {2, 0}, {3, 0}});
+  for (bool turns : {false, true}) {
+    UniqueSearchOptions o;
+    o.robots = 4;
+    o.up_to_turns = turns;
+    const UniqueSearchResult result = check_uniqueness(moore, all, &line, o);
+    ASSERT_GT(result.arrangements.size(), 10u);
+    UniqueReport report;
+    report.layout = &moore;
+    report.desired = &line;
+    report.pattern_source = "line";
+    report.static_source = "--all-static";
+    report.statics = &all;
+    report.robots = 4;
+    report.result = &result;
+    for (std::size_t listed : {std::numeric_limits<std::size_t>::max(), std::size_t{3}, std::size_t{1}, std::size_t{0}}) {
+      std::string pieces;
+      std::size_t calls = 0;
+      write_unique_report_json(report, listed, [&](std::string_view p) {
+        pieces += p;
+        ++calls;
+      });
+      const auto whole = unique_report_json(report, listed);
+      EXPECT_EQ(pieces, whole.dump(2)) << listed << (turns ? " up to turns" : "");
+      EXPECT_EQ(whole["counter_examples"].size(), std::min(listed, result.arrangements.size() - 1)) << listed;
+      EXPECT_EQ(whole["counter_examples_listed"], whole["counter_examples"].size()) << listed;
+      const std::size_t n = whole["counter_examples"].size();
+      if (n > 1) {
+        EXPECT_GT(calls, n) << listed;  // not one string: a piece per counter-example
+      }
+    }
+  }
 }

@@ -61,7 +61,6 @@ using unique::check_uniqueness;
 using unique::estimate_arrangements;
 using unique::match_matrices;
 using unique::parse_state_id_list;
-using unique::unique_report_json;
 using unique::unique_report_text;
 
 namespace {
@@ -475,25 +474,18 @@ void run_unique(const UniqueArgs& args, CommandContext& context, const CLI::App*
   report.result = &result;
   report.matrices = matrices ? &*matrices : nullptr;
   report.show = args.show;
+  // JSON one counter-example at a time (write_unique_report_json): 100,000 of them as one
+  // document took a gigabyte.
   if (args.format == "json") {
-    auto j = unique_report_json(report);
-    if (j["counter_examples"].size() > listed) {
-      j["counter_examples"].erase(j["counter_examples"].begin() + static_cast<std::ptrdiff_t>(listed),
-                                  j["counter_examples"].end());
-      j["counter_examples_listed"] = listed;
-    }
-    fmt::print("{}\n", j.dump(2));
+    unique::write_unique_report_json(report, listed, [](std::string_view piece) { std::fwrite(piece.data(), 1, piece.size(), stdout); });
+    std::fputc('\n', stdout);
   } else {
     fmt::print("{}", unique_report_text(report));
   }
   if (run_dir) {
-    auto j = unique_report_json(report);
-    if (j["counter_examples"].size() > listed) {
-      j["counter_examples"].erase(j["counter_examples"].begin() + static_cast<std::ptrdiff_t>(listed),
-                                  j["counter_examples"].end());
-      j["counter_examples_listed"] = listed;
-    }
-    support::write_file_atomic(out_dir / "unique.json", j.dump(2) + '\n');
+    std::string text;
+    unique::write_unique_report_json(report, listed, [&text](std::string_view piece) { text += piece; });
+    support::write_file_atomic(out_dir / "unique.json", text + '\n');
     support::write_file_atomic(out_dir / "unique.txt", unique_report_text(report));
     manifest["end_time"] = utc_now();
     support::write_file_atomic(out_dir / "manifest.json", manifest.dump(2) + '\n');

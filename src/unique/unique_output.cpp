@@ -179,8 +179,59 @@ std::string unique_report_text(const UniqueReport& r) {
   return out;
 }
 
-nlohmann::json unique_report_json(const UniqueReport& r) {
-  using nlohmann::json;
+namespace {
+
+// A counter-example as the report lists it.
+json counter_example_json(const UniqueSearchResult& res, const Pattern* p) {
+  auto pj = pattern_json(*p);
+  if (res.up_to_turns) pj["turns_in_class"] = orbit_of(res, p);
+  return pj;
+}
+
+// Stands for the list in the document that write_unique_report_json streams (a string that no
+// report holds: dump escapes the control characters).
+constexpr const char* kListPlaceholder = "\x01counter-examples\x01";
+
+// unique_report_json, with the first `listed` counter-examples; with `placeholder` the list is
+// kListPlaceholder instead (its items are written one by one).
+json report_json(const UniqueReport& r, std::size_t listed, bool placeholder);
+
+}  // namespace
+
+nlohmann::json unique_report_json(const UniqueReport& r, std::size_t listed) { return report_json(r, listed, false); }
+
+void write_unique_report_json(const UniqueReport& r, std::size_t listed, const std::function<void(std::string_view)>& write) {
+  const std::string head = report_json(r, listed, true).dump(2);
+  const std::string mark = json(kListPlaceholder).dump();
+  const std::size_t at = head.find(mark);
+  write(std::string_view(head).substr(0, at));
+  // As dump(2) writes an array of objects at the first level: each item's own dump(2) indented
+  // by four spaces, the closing bracket by two (tested against dump(2) of the whole document).
+  const auto list = counter_examples(r);
+  const std::size_t n = std::min(listed, list.size());
+  if (n == 0) {
+    write("[]");
+  } else {
+    write("[\n");
+    for (std::size_t i = 0; i < n; ++i) {
+      std::string item = counter_example_json(*r.result, list[i]).dump(2);
+      std::string out = "    ";
+      out.reserve(item.size() + item.size() / 8 + 8);
+      for (char c : item) {
+        out += c;
+        if (c == '\n') out += "    ";
+      }
+      out += i + 1 < n ? ",\n" : "\n";
+      write(out);
+    }
+    write("  ]");
+  }
+  write(std::string_view(head).substr(at + mark.size()));
+}
+
+namespace {
+
+json report_json(const UniqueReport& r, std::size_t listed, bool placeholder) {
   const auto& res = *r.result;
   json j;
   if (r.desired) {
@@ -207,15 +258,17 @@ nlohmann::json unique_report_json(const UniqueReport& r) {
     j["outcome"] = nullptr;
     j["outcome_id"] = nullptr;
   }
-  json list = json::array();
-  for (const Pattern* p : counter_examples(r)) {
-    auto pj = pattern_json(*p);
-    if (res.up_to_turns) pj["turns_in_class"] = orbit_of(res, p);
-    list.push_back(std::move(pj));
-  }
+  const auto others = counter_examples(r);
+  const std::size_t n = std::min(listed, others.size());
   j["counter_examples_total"] = res.count - (res.desired_found ? 1 : 0);
-  j["counter_examples_listed"] = list.size();
-  j["counter_examples"] = list;
+  j["counter_examples_listed"] = n;
+  if (placeholder) {
+    j["counter_examples"] = kListPlaceholder;
+  } else {
+    json list = json::array();
+    for (std::size_t i = 0; i < n; ++i) list.push_back(counter_example_json(res, others[i]));
+    j["counter_examples"] = std::move(list);
+  }
   j["search"] = {{"seconds", res.seconds}, {"nodes", res.nodes}, {"threads", r.threads}};
   j["search"]["method"] = res.up_to_turns ? (res.by_root_class ? "root class" : "leaf filter") : "search";
   j["search"]["method_asked"] = to_string(res.method_asked);
@@ -237,6 +290,8 @@ nlohmann::json unique_report_json(const UniqueReport& r) {
   if (r.matrices) j["matrices"] = matrices_json(*r.matrices);
   return j;
 }
+
+}  // namespace
 
 json subtree_result_json(std::size_t index, const SubtreeResult& r) {
   json arrangements = json::array();

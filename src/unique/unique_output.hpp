@@ -1,8 +1,12 @@
 #pragma once
 // What `swarmform unique` prints: a text summary with the first counter-examples drawn,
 // or JSON with all of them.
+#include <cstddef>
+#include <functional>
+#include <limits>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
@@ -32,7 +36,14 @@ struct UniqueReport {
 // The arrangements other than the desired pattern, in search order.
 std::vector<const core::Pattern*> counter_examples(const UniqueReport& report);
 std::string unique_report_text(const UniqueReport& report);
-nlohmann::json unique_report_json(const UniqueReport& report);
+// The report as JSON, with the first `listed` counter-examples (all by default).
+nlohmann::json unique_report_json(const UniqueReport& report,
+                                  std::size_t listed = std::numeric_limits<std::size_t>::max());
+// The same document as unique_report_json(report, listed).dump(2), handed to `write` in pieces,
+// one counter-example at a time: a report of 100,000 counter-examples as one JSON document took
+// a gigabyte (docs/unique.md).
+void write_unique_report_json(const UniqueReport& report, std::size_t listed,
+                              const std::function<void(std::string_view)>& write);
 // One subtree's result as a line of a run directory's subtrees.jsonl (docs/cluster.md), with
 // its index; the reader returns nullopt for anything else (a line cut short, another shape).
 nlohmann::json subtree_result_json(std::size_t index, const SubtreeResult& result);
