@@ -159,8 +159,8 @@ Uniqueness uniqueness_of(const RuleSet& rules, const Pattern& desired, const Ver
   options.threads = args.threads;
   options.progress = !args.quiet;
   options.max_seconds = args.unique_seconds;
-  // By rows where the search would be long (without a time limit); only the counter-examples
-  // drawn are kept (the desired pattern may be among the first ones found).
+  // By rows where the search would be long (--unique-seconds covers that too); only the
+  // counter-examples drawn are kept (the desired pattern may be among the first ones found).
   options.method = unique::CountMethod::automatic;
   options.max_kept = static_cast<std::size_t>(std::max(0, examples)) + 1;
   const UniqueSearchResult r = check_uniqueness(rules, desired, options);

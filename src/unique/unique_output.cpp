@@ -194,43 +194,6 @@ constexpr const char* kListPlaceholder = "\x01counter-examples\x01";
 
 // unique_report_json, with the first `listed` counter-examples; with `placeholder` the list is
 // kListPlaceholder instead (its items are written one by one).
-json report_json(const UniqueReport& r, std::size_t listed, bool placeholder);
-
-}  // namespace
-
-nlohmann::json unique_report_json(const UniqueReport& r, std::size_t listed) { return report_json(r, listed, false); }
-
-void write_unique_report_json(const UniqueReport& r, std::size_t listed, const std::function<void(std::string_view)>& write) {
-  const std::string head = report_json(r, listed, true).dump(2);
-  const std::string mark = json(kListPlaceholder).dump();
-  const std::size_t at = head.find(mark);
-  write(std::string_view(head).substr(0, at));
-  // As dump(2) writes an array of objects at the first level: each item's own dump(2) indented
-  // by four spaces, the closing bracket by two (tested against dump(2) of the whole document).
-  const auto list = counter_examples(r);
-  const std::size_t n = std::min(listed, list.size());
-  if (n == 0) {
-    write("[]");
-  } else {
-    write("[\n");
-    for (std::size_t i = 0; i < n; ++i) {
-      std::string item = counter_example_json(*r.result, list[i]).dump(2);
-      std::string out = "    ";
-      out.reserve(item.size() + item.size() / 8 + 8);
-      for (char c : item) {
-        out += c;
-        if (c == '\n') out += "    ";
-      }
-      out += i + 1 < n ? ",\n" : "\n";
-      write(out);
-    }
-    write("  ]");
-  }
-  write(std::string_view(head).substr(at + mark.size()));
-}
-
-namespace {
-
 json report_json(const UniqueReport& r, std::size_t listed, bool placeholder) {
   const auto& res = *r.result;
   json j;
@@ -292,6 +255,37 @@ json report_json(const UniqueReport& r, std::size_t listed, bool placeholder) {
 }
 
 }  // namespace
+
+nlohmann::json unique_report_json(const UniqueReport& r, std::size_t listed) { return report_json(r, listed, false); }
+
+void write_unique_report_json(const UniqueReport& r, std::size_t listed, const std::function<void(std::string_view)>& write) {
+  const std::string head = report_json(r, listed, true).dump(2);
+  const std::string mark = json(kListPlaceholder).dump();
+  const std::size_t at = head.find(mark);
+  write(std::string_view(head).substr(0, at));
+  // As dump(2) writes an array of objects at the first level: each item's own dump(2) indented
+  // by four spaces, the closing bracket by two (tested against dump(2) of the whole document).
+  const auto list = counter_examples(r);
+  const std::size_t n = std::min(listed, list.size());
+  if (n == 0) {
+    write("[]");
+  } else {
+    write("[\n");
+    for (std::size_t i = 0; i < n; ++i) {
+      std::string item = counter_example_json(*r.result, list[i]).dump(2);
+      std::string out = "    ";
+      out.reserve(item.size() + item.size() / 8 + 8);
+      for (char c : item) {
+        out += c;
+        if (c == '\n') out += "    ";
+      }
+      out += i + 1 < n ? ",\n" : "\n";
+      write(out);
+    }
+    write("  ]");
+  }
+  write(std::string_view(head).substr(at + mark.size()));
+}
 
 json subtree_result_json(std::size_t index, const SubtreeResult& r) {
   json arrangements = json::array();

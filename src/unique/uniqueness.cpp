@@ -108,11 +108,9 @@ UniqueSearchResult count_by_rows(const Layout& layout, const StaticSet& statics,
   result.by_width = counted.by_width;
   result.wide_by_height = counted.wide_by_height;
   result.wide_and_tall = counted.wide_and_tall;
-  result.count = result.fixed_count = std::max<std::uint64_t>(result.count, counted.count);
-  if (counted.complete) {
-    // The count is exact: no more kept than there are (the search may have stopped on time).
-    result.count = result.fixed_count = counted.count;
-  }
+  // Whole, the count by rows is exact; stopped, both are lower bounds.
+  result.count = result.fixed_count =
+      counted.complete ? counted.count : std::max<std::uint64_t>(result.count, counted.count);
   if (desired && desired->size() == robots && desired->is_connected(layout)) {
     const auto states = desired->states(layout);
     result.desired_found = std::all_of(states.begin(), states.end(), [&](State s) { return statics.contains(s); });
