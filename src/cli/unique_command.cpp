@@ -213,7 +213,7 @@ void run_unique(const UniqueArgs& args, CommandContext& context, const CLI::App*
     if (rows) throw InputError(fmt::format("{}: not with {} (the count by rows is one piece)", rows_flag, where));
   }
   if (rows) {
-    if (args.first) throw InputError(rows_flag + ": not with --first (the count by rows is always whole)");
+    if (args.first) throw InputError(rows_flag + ": not with --first (the count by rows does not stop at a counter-example)");
     if (args.estimate > 0) throw InputError(rows_flag + ": not with --estimate");
     if (args.rules.no_north)
       throw InputError(rows_flag + ": not with --no-north (the classes under turns are counted by the search)");

@@ -1038,7 +1038,9 @@ ArrangementSearchResult search_arrangements(const Layout& layout, const StaticSe
   const std::vector<std::vector<Decision>> tasks = split_tasks(plan, split_nodes);
 
   std::vector<TaskResult> results(tasks.size());
-  Progress progress("unique: subtrees", tasks.size(), !options.progress);
+  // Stopping once it holds the first ones, the search's end is not the tree's: no eta then.
+  Progress progress(options.stop_once_kept ? "unique: listing the first arrangements: subtrees" : "unique: subtrees",
+                    tasks.size(), !options.progress);
   RunControl control;
   control.progress = &progress;
   control.stop_at_counter_example = options.stop_at_counter_example;
@@ -1053,8 +1055,9 @@ ArrangementSearchResult search_arrangements(const Layout& layout, const StaticSe
   // own searcher and generator: the search is the same with or without it.
   progress.hide_count_eta();
   SearchProgressNote progress_note(
-      options.progress ? std::function<double()>([&] { return estimate_plan(plan, kProgressEstimateProbes, 1).nodes; })
-                       : nullptr);
+      options.progress && !options.stop_once_kept
+          ? std::function<double()>([&] { return estimate_plan(plan, kProgressEstimateProbes, 1).nodes; })
+          : nullptr);
   control.progress_note = &progress_note;
   control.nodes = split_nodes;
   auto worker = [&] {

@@ -86,6 +86,7 @@ UniqueSearchResult count_by_rows(const Layout& layout, const StaticSet& statics,
     search.stop_once_kept = true;
     search.threads = options.threads;
     search.max_seconds = options.max_seconds;
+    search.progress = options.progress;  // listing 100,000 can take seconds too
     const ArrangementSearchResult first = search_arrangements(layout, statics, robots, desired, search);
     result.arrangements = first.arrangements;
     result.orbit_sizes = first.orbit_sizes;
