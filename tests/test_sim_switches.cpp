@@ -1,6 +1,7 @@
 // The continuous simulator's mechanism switches and profiles (docs/sim.md, "Profiles and
 // switches"): each switch changes what it says and nothing else, on small hand-built scenes;
 // the separation forensics and the positional formed check.
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -221,6 +222,66 @@ TEST(SimSwitches, SlotTimersNeverLetARobotStartOutsideItsWindow) {
     }
   }
   EXPECT_GT(starts, 20);  // the check is not vacuous
+}
+
+TEST(SimSwitches, SlotBackoffHoldsTheCounterAtARandomValueBelowTheReset) {
+  // Each stretch of seen motion freezes the counter at one value in (reset - backoff, reset],
+  // drawn when the stretch starts; the values differ between stretches and robots, and a
+  // robot still never starts outside its window. Without the back-off: exactly the reset.
+  SimConfig c;
+  c.action_timing = "slots";
+  c.slot_backoff = 1.5;
+  auto rules = sim_rules(bundled("triangle4"), c);
+  std::vector<double> frozen;
+  int starts = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    PatternController ctl(rules, c);
+    ctl.init(seed, 0);
+    ControlEvent e;
+    double stretch_value = -1;
+    for (double t = 0; t < 60; t += 1.0 / 30) {
+      const bool motion = std::fmod(t, 17.0) < 0.5;
+      ctl.control_step(east_reading(t, {}, motion), &e);
+      if (e == ControlEvent::action_started) {
+        ++starts;
+        EXPECT_LT(ctl.slot_counter(t), c.slot_window) << "seed " << seed << " t " << t;
+      }
+      if (!motion) {
+        stretch_value = -1;
+        continue;
+      }
+      const double v = ctl.slot_counter(t);
+      EXPECT_GT(v, c.slot_reset - c.slot_backoff - 1e-9);
+      EXPECT_LE(v, c.slot_reset + 1e-9);
+      if (stretch_value < 0) {
+        stretch_value = v;
+        frozen.push_back(v);
+      }
+      EXPECT_NEAR(v, stretch_value, 1e-9) << "the counter stays frozen while motion is seen";
+    }
+  }
+  EXPECT_GT(starts, 20);
+  ASSERT_GE(frozen.size(), 60u);  // 20 robots, 4 stretches each
+  std::sort(frozen.begin(), frozen.end());
+  EXPECT_LT(frozen.front(), c.slot_reset - 0.5 * c.slot_backoff);  // spread over the range
+  EXPECT_GT(frozen.back(), c.slot_reset - 0.5 * c.slot_backoff);
+  EXPECT_EQ(std::adjacent_find(frozen.begin(), frozen.end()), frozen.end());  // all distinct
+
+  // Off: while motion is seen the counter is the reset exactly.
+  SimConfig plain;
+  plain.action_timing = "slots";
+  PatternController a(rules, plain);
+  a.init(3, 0);
+  ControlEvent e;
+  for (double t = 0; t < 20; t += 1.0 / 30) {
+    const bool motion = std::fmod(t, 7.0) < 0.3;
+    a.control_step(east_reading(t, {}, motion), &e);
+    if (motion) EXPECT_EQ(a.slot_counter(t), plain.slot_reset);
+  }
+  // A back-off that could land in the window is refused.
+  SimConfig bad = c;
+  bad.slot_backoff = c.slot_reset - c.slot_window + 0.1;
+  EXPECT_THROW(bad.validate("test"), InputError);
 }
 
 TEST(SimSwitches, APushIsATimedCommandWithoutATarget) {

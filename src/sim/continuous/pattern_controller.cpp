@@ -29,6 +29,7 @@ PatternController::PatternController(std::shared_ptr<const RuleSet> rules, const
       slot_period_(c.slot_period),
       slot_window_(c.slot_window),
       slot_reset_(c.slot_reset),
+      slot_backoff_(c.slot_backoff),
       push_gain_(c.push_gain),
       push_duration_(c.push_duration),
       link_guard_(c.link_guard),
@@ -53,6 +54,7 @@ void PatternController::reset() {
   // that the paper-timing controller's random choices are unchanged).
   slot_time_ = init_time_;
   slot_value_ = slots_ ? rng_.uniform(0, slot_period_) : 0;
+  motion_before_ = false;
 }
 
 double PatternController::slot_counter(double t) const {
@@ -118,10 +120,14 @@ ActuatorCommand PatternController::control_step(const SensorReading& r, ControlE
   if (motion) {
     quiet_since_ = t;
     if (slots_) {
-      slot_value_ = slot_reset_;
+      // The back-off is drawn once per stretch of seen motion (only when on, so that the
+      // controller's other draws are unchanged without it).
+      if (slot_backoff_ <= 0) slot_value_ = slot_reset_;
+      else if (!motion_before_) slot_value_ = slot_reset_ - slot_backoff_ * rng_.uniform01();
       slot_time_ = t;
     }
   }
+  motion_before_ = motion;
 
   if (phase_ == Phase::acting) {
     bool done;

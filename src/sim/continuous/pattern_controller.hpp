@@ -8,7 +8,9 @@
 //    active and (with action_clearance) every neighbour is farther than rho_safe, and
 //      - action_timing "paper": no motion was seen for t_adj1;
 //      - action_timing "slots": its private counter (period slot_period, random phase) is
-//        below slot_window. Seeing motion sets the counter to slot_reset and holds it there.
+//        below slot_window. Seeing motion sets the counter to slot_reset and holds it there
+//        (with slot_backoff, slot_reset minus a uniform draw in [0, slot_backoff), drawn
+//        when the robot starts seeing motion).
 //    It then picks a uniformly random action of actions_of(state), or with a policy
 //    (docs/optimise.md) one drawn by the policy's probabilities for the sensed state.
 //  - acting:
@@ -70,7 +72,7 @@ class PatternController final : public Controller {
   AlignmentLaw law_;
   double rho_des_, rho_safe_, t_adj1_, t_adj2_, v_action_, tolerance_;
   bool slots_, push_, state_motion_, overflow_, clearance_;
-  double slot_period_, slot_window_, slot_reset_, push_gain_, push_duration_, link_guard_, keep_links_;
+  double slot_period_, slot_window_, slot_reset_, slot_backoff_, push_gain_, push_duration_, link_guard_, keep_links_;
   std::vector<Vec2> kept_;
   std::uint64_t seed_ = 0;
   double init_time_ = 0;
@@ -84,6 +86,7 @@ class PatternController final : public Controller {
   // Slot counter: its value was slot_value_ at slot_time_ (it then runs with time, modulo
   // the period).
   double slot_value_ = 0, slot_time_ = 0;
+  bool motion_before_ = false;  // motion was seen at the previous tick (slot_backoff)
 };
 
 }  // namespace swarmform::sim::continuous

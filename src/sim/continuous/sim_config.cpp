@@ -124,6 +124,7 @@ json SimConfig::to_json() const {
           {"slot_period", slot_period},
           {"slot_window", slot_window},
           {"slot_reset", slot_reset},
+          {"slot_backoff", slot_backoff},
           {"action_kind", action_kind},
           {"push_gain", push_gain},
           {"push_duration", push_duration},
@@ -173,6 +174,7 @@ SimConfig SimConfig::from_json(const json& j, const std::string& where, SimConfi
     else if (key == "slot_period") num(c.slot_period);
     else if (key == "slot_window") num(c.slot_window);
     else if (key == "slot_reset") num(c.slot_reset);
+    else if (key == "slot_backoff") num(c.slot_backoff);
     else if (key == "action_kind") word(c.action_kind);
     else if (key == "push_gain") num(c.push_gain);
     else if (key == "push_duration") num(c.push_duration);
@@ -346,6 +348,8 @@ void SimConfig::validate(const std::string& where) const {
   positive(slot_period, "slot_period");
   require(slot_window > 0 && slot_window <= slot_period, where, "slot_window", "must be in (0, slot_period]");
   require(slot_reset >= 0 && slot_reset < slot_period, where, "slot_reset", "must be in [0, slot_period)");
+  require(slot_backoff >= 0 && slot_reset - slot_backoff >= slot_window, where, "slot_backoff",
+          "must be in [0, slot_reset - slot_window] (a back-off never lands in the window)");
   positive(push_gain, "push_gain");
   require(rho_align_far >= 0 && rho_align_far < rho_sensor, where, "rho_align_far", "must be in [0, rho_sensor) (0: off)");
   require(link_guard >= 0 && link_guard < rho_sensor, where, "link_guard", "must be in [0, rho_sensor) (0: off)");
@@ -436,6 +440,7 @@ const std::vector<std::pair<std::string, std::string>>& sim_config_documentation
       {"slot_period", "s, period of the slot counter (slots)"},
       {"slot_window", "s, actions only while the counter is below this (slots)"},
       {"slot_reset", "s, the counter is set to this (and frozen) while motion is seen (slots)"},
+      {"slot_backoff", "s, random back-off: on first seeing motion the counter is set to slot_reset minus U(0, this) (slots; 0 off)"},
       {"action_kind", "target (move to the next lattice point at v_action) or push (push_gain x direction per axis, timed)"},
       {"push_gain", "m/s per unit of the move direction (push)"},
       {"push_duration", "s, longest push; with slots a push also ends when the window closes (push)"},

@@ -98,6 +98,10 @@ struct SimConfig {
   double slot_period = 7.2333;       // s (217 updates at 30 Hz)
   double slot_window = 1.7667;       // s (53 updates at 30 Hz)
   double slot_reset = 3.6;           // s
+  // A random back-off (a safeguard beyond the paper, docs/sim.md): when a robot starts seeing
+  // motion, its counter is set to slot_reset minus a uniform draw in [0, slot_backoff), so
+  // that robots held by the same mover do not all open their windows together. 0: off.
+  double slot_backoff = 0;           // s
   // What an action is: "target" (move at v_action to the lattice point one step away;
   // complete there) or "push" (command push_gain times the move direction, per axis,
   // bounded by the saturation, for push_duration or until the slot window closes; no target).
