@@ -276,7 +276,9 @@ TEST(SimSwitches, SlotBackoffHoldsTheCounterAtARandomValueBelowTheReset) {
   for (double t = 0; t < 20; t += 1.0 / 30) {
     const bool motion = std::fmod(t, 7.0) < 0.3;
     a.control_step(east_reading(t, {}, motion), &e);
-    if (motion) EXPECT_EQ(a.slot_counter(t), plain.slot_reset);
+    if (motion) {
+      EXPECT_EQ(a.slot_counter(t), plain.slot_reset);
+    }
   }
   // A back-off that could land in the window is refused.
   SimConfig bad = c;

@@ -8,7 +8,6 @@
 #include <functional>
 #include <memory>
 #include <optional>
-#include <queue>
 #include <string>
 #include <vector>
 
@@ -20,6 +19,7 @@
 #include "sim/continuous/sensor.hpp"
 #include "sim/continuous/sensor_noise.hpp"
 #include "sim/continuous/sim_config.hpp"
+#include "sim/continuous/tick_queue.hpp"
 #include "sim/continuous/world.hpp"
 
 namespace swarmform::sim::continuous {
@@ -101,11 +101,6 @@ class Simulation {
   SimFrame frame() const;
 
  private:
-  struct Tick {
-    double time;
-    std::uint32_t robot;
-    bool operator>(const Tick& o) const { return time != o.time ? time > o.time : robot > o.robot; }
-  };
   void world_step(double t);
   void controller_tick(std::uint32_t robot, double t);
   double next_period(std::uint32_t robot);
@@ -125,42 +120,6 @@ class Simulation {
   std::vector<Rng> clock_rng_;     // each robot's clock jitter
   SensorNoise noise_;              // the sensing errors of the configuration
   std::vector<Rng> noise_rng_;     // each robot's sensing errors (empty without noise)
-  // A binary min-heap of the next ticks (one per robot), with replace_top so that a tick
-  // is rescheduled by one sift-down instead of a pop and a push. Keys (time, robot) are
-  // unique, so any correct heap yields the same order.
-  class TickQueue {
-   public:
-    void push(Tick t) {
-      std::size_t k = heap_.size();
-      heap_.push_back(t);
-      while (k > 0) {
-        const std::size_t up = (k - 1) / 2;
-        if (!(heap_[up] > t)) break;
-        heap_[k] = heap_[up];
-        k = up;
-      }
-      heap_[k] = t;
-    }
-    const Tick& top() const { return heap_[0]; }
-    // The smaller child is picked without a branch (which of two children is smaller is a
-    // coin toss the processor cannot predict); the same heap as with one.
-    void replace_top(Tick t) {
-      const std::size_t n = heap_.size();
-      std::size_t k = 0;
-      while (true) {
-        std::size_t c = 2 * k + 1;
-        if (c >= n) break;
-        if (c + 1 < n) c += static_cast<std::size_t>(heap_[c] > heap_[c + 1]);
-        if (!(t > heap_[c])) break;
-        heap_[k] = heap_[c];
-        k = c;
-      }
-      heap_[k] = t;
-    }
-
-   private:
-    std::vector<Tick> heap_;
-  };
   TickQueue ticks_;
   std::uint64_t step_index_ = 0;   // world steps done: next step at (step_index_ + 1) dt
   double now_ = 0;
