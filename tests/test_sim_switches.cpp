@@ -199,67 +199,65 @@ SensorReading east_reading(double t, Vec2 self = {}, bool acting = false) {
 
 }  // namespace
 
-TEST(SimSwitches, SlotTimersNeverLetARobotStartOutsideItsWindow) {
-  SimConfig c;
-  c.action_timing = "slots";
-  auto rules = sim_rules(bundled("triangle4"), c);
+namespace {
+
+// Drives 20 slot-timed controllers (seeds 1-20) for 60 s at 30 Hz with motion seen for 0.5 s
+// every 17 s; checks that no robot starts outside its window and calls on_motion(seed, t,
+// counter, stretch_start) at every tick that sees motion. Returns the number of starts.
+template <class F>
+int drive_slots(const SimConfig& c, const std::shared_ptr<const RuleSet>& rules, F&& on_motion) {
   int starts = 0;
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     PatternController ctl(rules, c);
     ctl.init(seed, 0);
     ControlEvent e;
+    bool before = false;
     for (double t = 0; t < 60; t += 1.0 / 30) {
-      // Motion seen now and then resets the counter.
       const bool motion = std::fmod(t, 17.0) < 0.5;
       ctl.control_step(east_reading(t, {}, motion), &e);
       if (e == ControlEvent::action_started) {
         ++starts;
         EXPECT_LT(ctl.slot_counter(t), c.slot_window) << "seed " << seed << " t " << t;
       }
-      if (motion) {
-        EXPECT_NEAR(ctl.slot_counter(t), c.slot_reset, 1e-9);
-      }
+      if (motion) on_motion(seed, t, ctl.slot_counter(t), !before);
+      before = motion;
     }
   }
+  return starts;
+}
+
+}  // namespace
+
+TEST(SimSwitches, SlotTimersNeverLetARobotStartOutsideItsWindow) {
+  SimConfig c;
+  c.action_timing = "slots";
+  auto rules = sim_rules(bundled("triangle4"), c);
+  // Motion seen now and then resets the counter.
+  const int starts = drive_slots(c, rules, [&](std::uint64_t, double, double counter, bool) {
+    EXPECT_NEAR(counter, c.slot_reset, 1e-9);
+  });
   EXPECT_GT(starts, 20);  // the check is not vacuous
 }
 
 TEST(SimSwitches, SlotBackoffHoldsTheCounterAtARandomValueBelowTheReset) {
   // Each stretch of seen motion freezes the counter at one value in (reset - backoff, reset],
   // drawn when the stretch starts; the values differ between stretches and robots, and a
-  // robot still never starts outside its window. Without the back-off: exactly the reset.
+  // robot still never starts outside its window (without it: the test above).
   SimConfig c;
   c.action_timing = "slots";
   c.slot_backoff = 1.5;
   auto rules = sim_rules(bundled("triangle4"), c);
   std::vector<double> frozen;
-  int starts = 0;
-  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
-    PatternController ctl(rules, c);
-    ctl.init(seed, 0);
-    ControlEvent e;
-    double stretch_value = -1;
-    for (double t = 0; t < 60; t += 1.0 / 30) {
-      const bool motion = std::fmod(t, 17.0) < 0.5;
-      ctl.control_step(east_reading(t, {}, motion), &e);
-      if (e == ControlEvent::action_started) {
-        ++starts;
-        EXPECT_LT(ctl.slot_counter(t), c.slot_window) << "seed " << seed << " t " << t;
-      }
-      if (!motion) {
-        stretch_value = -1;
-        continue;
-      }
-      const double v = ctl.slot_counter(t);
-      EXPECT_GT(v, c.slot_reset - c.slot_backoff - 1e-9);
-      EXPECT_LE(v, c.slot_reset + 1e-9);
-      if (stretch_value < 0) {
-        stretch_value = v;
-        frozen.push_back(v);
-      }
-      EXPECT_NEAR(v, stretch_value, 1e-9) << "the counter stays frozen while motion is seen";
+  double stretch_value = -1;
+  const int starts = drive_slots(c, rules, [&](std::uint64_t, double, double v, bool stretch_start) {
+    EXPECT_GT(v, c.slot_reset - c.slot_backoff - 1e-9);
+    EXPECT_LE(v, c.slot_reset + 1e-9);
+    if (stretch_start) {
+      stretch_value = v;
+      frozen.push_back(v);
     }
-  }
+    EXPECT_NEAR(v, stretch_value, 1e-9) << "the counter stays frozen while motion is seen";
+  });
   EXPECT_GT(starts, 20);
   ASSERT_GE(frozen.size(), 60u);  // 20 robots, 4 stretches each
   std::sort(frozen.begin(), frozen.end());
@@ -267,19 +265,6 @@ TEST(SimSwitches, SlotBackoffHoldsTheCounterAtARandomValueBelowTheReset) {
   EXPECT_GT(frozen.back(), c.slot_reset - 0.5 * c.slot_backoff);
   EXPECT_EQ(std::adjacent_find(frozen.begin(), frozen.end()), frozen.end());  // all distinct
 
-  // Off: while motion is seen the counter is the reset exactly.
-  SimConfig plain;
-  plain.action_timing = "slots";
-  PatternController a(rules, plain);
-  a.init(3, 0);
-  ControlEvent e;
-  for (double t = 0; t < 20; t += 1.0 / 30) {
-    const bool motion = std::fmod(t, 7.0) < 0.3;
-    a.control_step(east_reading(t, {}, motion), &e);
-    if (motion) {
-      EXPECT_EQ(a.slot_counter(t), plain.slot_reset);
-    }
-  }
   // A back-off that could land in the window is refused.
   SimConfig bad = c;
   bad.slot_backoff = c.slot_reset - c.slot_window + 0.1;
