@@ -62,3 +62,8 @@ if(SWARMFORM_SANITIZE AND SWARMFORM_MPIRUN)
   set_tests_properties(cluster.work-pool-back-to-back cluster.mpi-same cluster.mpi-kill cluster.unique-kill
                        cluster.optimise-mpi PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endif()
+
+# scripts/bench-against.py (the side-by-side speed table of docs/benchmarks.md) on fake programs.
+add_test(NAME scripts.bench-against
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/bench_against_test.py ${CMAKE_SOURCE_DIR}/scripts/bench-against.py)
+set_tests_properties(scripts.bench-against PROPERTIES TIMEOUT 60)
