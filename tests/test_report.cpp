@@ -294,6 +294,19 @@ TEST(ReportCli, WritesThePageAndRejectsBadInput) {
   std::filesystem::remove_all(dir);
 }
 
+// A report whose uniqueness count takes seconds (triangle25 under alt3: the count by rows, about
+// 12 s on one thread) says so on stderr, as `unique` does; -q silences it.
+TEST(ReportCli, ShowsTheUniquenessCountsProgressUnlessQuiet) {
+  const auto dir = temp_dir("report-progress");
+  const auto out = (dir / "r.html").string();
+  auto r = run_cli("report triangle25 --variant alt3 --skip proof --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("unique: rows: strips:"), std::string::npos) << r.err;
+  r = run_cli("report triangle9 --variant alt4 --skip proof -q --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+}
+
 TEST(ReportPage, ProofTableHoldsEveryConditionOfTheProofChecker) {
   const Layout moore = Layout::moore();
   auto file = load_pattern_file(source_path("patterns/triangle9.txt"), moore);

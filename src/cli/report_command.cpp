@@ -56,6 +56,7 @@ struct ReportArgs {
   double unique_time_limit = 60;
   std::size_t max_counter_examples = 1000;
   int threads = 1;
+  bool quiet = false;
   std::string policy;
 };
 
@@ -80,6 +81,7 @@ void run_report(const ReportArgs& args, CommandContext& context) {
     options.unique_seconds = args.unique_time_limit;
     options.max_counter_examples = args.max_counter_examples;
     options.threads = args.threads;
+    options.progress = !args.quiet;
     for (const auto& part : args.skip) {
       if (part == "proof")
         options.run_proof = false;
@@ -178,6 +180,7 @@ void register_report_command(CLI::App& app, CommandContext& context) {
       ->check(whole_number(0))
       ->capture_default_str();
   add_threads_option(*cmd, args->threads, "Threads for the uniqueness search");
+  cmd->add_flag("-q,--quiet", args->quiet, "No progress on stderr");
   cmd->callback([args, cmd, &context] {
     args->variant_given = cmd->get_option("--variant")->count() > 0;
     run_report(*args, context);

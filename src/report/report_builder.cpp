@@ -59,6 +59,7 @@ ReportInput pattern_report_input(const RuleSet& rules, const Pattern& pattern, c
     const StaticSet statics = StaticSet::from_rules(rules);
     UniqueSearchOptions uo;
     uo.threads = options.threads;
+    uo.progress = options.progress;
     uo.max_seconds = options.unique_seconds;
     uo.max_kept = options.max_counter_examples + 1;  // the desired pattern may be among them
     uo.up_to_turns = rules.no_north();

@@ -22,6 +22,7 @@ struct PatternReportOptions {
   std::size_t max_counter_examples = 1000;
   int threads = 1;
   bool run_proof = true, run_unique = true;
+  bool progress = false;  // the uniqueness count's progress on stderr (it can take seconds)
   // States whose neighbourhood in G1 + G2 + G3 is drawn; empty: the desired states.
   std::vector<core::State> around;
 };

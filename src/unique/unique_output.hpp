@@ -1,6 +1,6 @@
 #pragma once
 // What `swarmform unique` prints: a text summary with the first counter-examples drawn,
-// or JSON with all of them.
+// or JSON with the first --max-listed of them.
 #include <cstddef>
 #include <functional>
 #include <limits>
