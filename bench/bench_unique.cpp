@@ -107,6 +107,19 @@ BENCHMARK_CAPTURE(BM_Unique, triangle16_alt2_no_north, "triangle16", "alt2", tru
 BENCHMARK_CAPTURE(BM_Unique, triangle16_alt3_no_north, "triangle16", "alt3", true)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(BM_Unique, triangle16_alt4_no_north, "triangle16", "alt4", true)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(BM_Unique, triangle25_alt2_no_north, "triangle25", "alt2", true)->Unit(benchmark::kMillisecond);
+// The classes by rows (Burnside, docs/unique.md "Without North, by rows"), next to the searches
+// above and to the counts by rows with North.
+BENCHMARK_CAPTURE(BM_Unique, triangle16_alt3_no_north_by_rows, "triangle16", "alt3", true, TurnMethod::automatic, true,
+                  true)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
+BENCHMARK_CAPTURE(BM_Unique, triangle16_alt4_no_north_by_rows, "triangle16", "alt4", true, TurnMethod::automatic, true,
+                  true)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
+BENCHMARK_CAPTURE(BM_Unique, triangle25_alt2_no_north_by_rows, "triangle25", "alt2", true, TurnMethod::automatic, true,
+                  true)
+    ->Unit(benchmark::kMillisecond);
 // The two methods up to turns, forced (docs/unique.md "Without North"; automatic picks one).
 BENCHMARK_CAPTURE(BM_Unique, triangle16_alt3_no_north_root_class, "triangle16", "alt3", true, TurnMethod::root_class)
     ->Unit(benchmark::kMillisecond)->Iterations(1);

@@ -187,10 +187,14 @@ TEST(CliUnique, AutoMethodCountsByRowsOnlyWhereTheSearchIsLarge) {
   EXPECT_EQ(small["count"], 147941);  // A006770(8)
   EXPECT_EQ(small["search"]["method"], "search");
   EXPECT_LT(small["search"]["estimated_nodes"].get<double>(), 1e6);
-  // Where rows do not apply auto searches without estimating: a stop before the end, no
-  // North, a layout reaching two cells, a run directory.
+  // Without North the same choice (the classes by rows: tests/test_no_north_rows.cpp).
+  const auto no_north_small = parse("--all-static -n 6 --no-north");
+  EXPECT_NE(no_north_small["search"]["method"], "rows");
+  EXPECT_LT(no_north_small["search"]["estimated_nodes"].get<double>(), 1e6);
+  // Where rows do not apply auto searches without estimating: a stop before the end, a layout
+  // reaching two cells, a run directory.
   const auto dir = temp_dir("unique-auto");
-  for (const std::string& args : {std::string("--all-static -n 9 --first"), std::string("--all-static -n 6 --no-north"), std::string("--all-static -n 5 --layout moore:2"),
+  for (const std::string& args : {std::string("--all-static -n 9 --first"), std::string("--all-static -n 5 --layout moore:2"),
                                   std::string("--all-static -n 9 --out " + (dir / "run").string())}) {
     const auto j = parse(args);
     EXPECT_NE(j["search"]["method"], "rows") << args;
@@ -229,7 +233,7 @@ TEST(CliUnique, AutoMethodCountsByRowsOnlyWhereTheSearchIsLarge) {
 TEST(CliUnique, ByRowsRefusesWhatItCannotCount) {
   const auto dir = temp_dir("unique-rows");
   for (const std::string& bad :
-       {std::string("triangle9 --by-rows --layout moore:2"), std::string("triangle9 --by-rows --no-north"),
+       {std::string("triangle9 --by-rows --layout moore:2"), std::string("triangle9 --by-rows --no-north --first"),
         std::string("triangle9 --by-rows --first"),
         std::string("triangle9 --by-rows --estimate 100"), std::string("triangle9 --by-rows --out " + (dir / "r").string()),
         std::string("--all-static -n 29 --by-rows")}) {

@@ -215,8 +215,6 @@ void run_unique(const UniqueArgs& args, CommandContext& context, const CLI::App*
   if (rows) {
     if (args.first) throw InputError(rows_flag + ": not with --first (the count by rows does not stop at a counter-example)");
     if (args.estimate > 0) throw InputError(rows_flag + ": not with --estimate");
-    if (args.rules.no_north)
-      throw InputError(rows_flag + ": not with --no-north (the classes under turns are counted by the search)");
   } else if (args.split != 0) {
     throw InputError("--split: only with --by-rows or --method rows (it splits the count by rows)");
   }
@@ -544,7 +542,8 @@ void add_unique_options(CLI::App& command, UniqueArgs& a) {
   cmd->add_option("--method", args->method,
                   "How to count: search (visit every arrangement), rows (count row by row, a transfer-matrix "
                   "count, docs/unique.md: the same exact count, faster when there are many arrangements, 30 x on "
-                  "the 39 million of --all-static -n 11; the counter-examples shown are the search's first), or "
+                  "the 39 million of --all-static -n 11; with --no-north the classes by Burnside's lemma; the "
+                  "counter-examples shown are the search's first), or "
                   "auto (rows where they apply and Knuth's estimate of the search is at least a million nodes)")
       ->check(CLI::IsMember({"auto", "search", "rows"}))
       ->capture_default_str();

@@ -12,6 +12,7 @@
 
 #include <fmt/format.h>
 
+#include "core/rotation.hpp"
 #include "support/input_error.hpp"
 #include "support/progress.hpp"
 #include "unique/arrangement_search.hpp"
@@ -304,19 +305,26 @@ class StripCount {
  public:
   // Arrangements of at least `least_height` rows only (1: all).
   // cap: the fewest robots that close off one robot (smallest_cap, cap_bound.hpp).
-  StripCount(const WindowTables& tables, int width, int least_height, int robots, int cap)
+  // half_turns: also count the arrangements that a half turn maps onto themselves (run's
+  // `half_turn_found`); the static set must then be closed under half turns.
+  StripCount(const WindowTables& tables, int width, int least_height, int robots, int cap, bool half_turns = false)
       : t_(tables),
         width_(width),
         least_height_(least_height),
         robots_(robots),
         cap_(cap),
+        half_turns_(half_turns),
         index_(RowKey{~std::uint64_t{0}, 0}) {}
 
   // `layer_done(k, states)`, when given, is called after the states reached with k robots; when
   // it returns false the strip stops there (its arrangements are then not counted: they are
   // all found at the last layer) and run returns 0.
+  // With half_turns, `half_turn_found` gets the arrangements of the strip that a half turn maps
+  // onto themselves (0 too when the strip stops).
   std::uint64_t run(std::uint64_t& states, std::uint64_t& largest,
-                    const std::function<bool(int, std::size_t)>& layer_done = {}) {
+                    const std::function<bool(int, std::size_t)>& layer_done = {},
+                    std::uint64_t* half_turn_found = nullptr) {
+    std::uint64_t half_turn = 0;
     std::vector<FlatMap<std::uint32_t, std::uint64_t, IdHash>> ways(
         static_cast<std::size_t>(robots_) + 1, FlatMap<std::uint32_t, std::uint64_t, IdHash>(~std::uint32_t{0}));
     bool fresh = false;
@@ -326,6 +334,7 @@ class StripCount {
       largest = std::max<std::uint64_t>(largest, ways[static_cast<std::size_t>(k)].size());
       ways[static_cast<std::size_t>(k)].for_each([&](std::uint32_t id, std::uint64_t w) {
         if (nodes_[id].first_succ == kNotExpanded) expand(id, k);
+        if (half_turns_) half_turn += half_turn_ways(nodes_[id], k, w);
         if (k == robots_) {
           if (nodes_[id].can_end) found += w;
           return;
@@ -339,10 +348,12 @@ class StripCount {
       ways[static_cast<std::size_t>(k)].release();
       if (layer_done && !layer_done(k, nodes_.size())) {
         states += nodes_.size();
+        if (half_turn_found) *half_turn_found = 0;
         return 0;
       }
     }
     states += nodes_.size();
+    if (half_turn_found) *half_turn_found = half_turn;
     return found;
   }
 
@@ -352,7 +363,11 @@ class StripCount {
     RowKey key;
     std::uint32_t first_succ = kNotExpanded, end_succ = 0;
     bool can_end = false;    // the arrangement may end with this state's last row
+    // half_turns: the kinds of middle this state can be (kMiddleRow, kMiddleBetween) and the
+    // robots of its last row.
+    std::uint8_t middles = 0, last_robots = 0;
   };
+  static constexpr std::uint8_t kMiddleRow = 1, kMiddleBetween = 2;
   // A state's id and the robots still needed below it, at least (robots_still_needed), kept in
   // the index: an edge's cost is known without loading its state.
   struct Indexed {
@@ -415,6 +430,94 @@ class StripCount {
     node.first_succ = first;
     node.end_succ = static_cast<std::uint32_t>(succ_.size());
     node.can_end = can_end_;
+    if (half_turns_) {
+      node.middles = half_turn_middles(k);
+      node.last_robots = static_cast<std::uint8_t>(std::popcount(last_));
+    }
+  }
+
+  // Half turns (docs/unique.md, "Without North, by rows"). An arrangement that a half turn
+  // maps onto itself turns about the centre of its bounding box, the strip's centre: column c
+  // goes to width - 1 - c and the rows are taken in reverse order. Its rows down to the middle
+  // are a path of row states like any other (the bounds only drop what no arrangement of N
+  // robots completes), and the rest is that path turned. The middle is a row (an odd number of
+  // rows: this state's last row, its own turn, with the turn of the row before it below it)
+  // or between two rows (an even number: below this state's last row comes that row turned).
+  // The ways to reach such a state with k robots are arrangements of 2k - m robots (m in the
+  // middle row) or 2k robots.
+  std::uint64_t half_turn_ways(const Node& node, int k, std::uint64_t ways) const {
+    std::uint64_t found = 0;
+    if ((node.middles & kMiddleRow) && 2 * k - node.last_robots == robots_) found += ways;
+    if ((node.middles & kMiddleBetween) && 2 * k == robots_) found += ways;
+    return found;
+  }
+
+  // The middles this state (being expanded: prev_, last_, runs_, reach_) can be: the robots of
+  // the middle rows static, the whole arrangement one piece (each piece of the rows so far meets
+  // the last row; the turned rows' pieces are those turned), its bounding box the strip (the
+  // rows so far touch a wall: the turned rows touch the other one) and at least the least height.
+  std::uint8_t half_turn_middles(const RowKey& k) const {
+    if (top_ || walls_ == 0) return 0;
+    std::array<int, kMaxRuns> run_label{};
+    std::array<int, kRowBits> run_at{};  // the run of the last row at each of its robots' columns
+    for (int i = 0; i < runs_.n; ++i) {
+      run_label[i] = static_cast<int>((k.labels >> (4 * i)) & 15u);
+      for (int c = runs_.first[i]; c <= runs_.last[i]; ++c) run_at[c] = i;
+    }
+    // Union-find over the pieces of the rows so far (0 .. labels_ - 1) and their turns (labels_ + l).
+    std::array<int, 2 * kMaxRuns> parent;
+    const auto find = [&](int a) {
+      while (parent[a] != a) a = parent[a] = parent[parent[a]];
+      return a;
+    };
+    const auto one_piece = [&](auto&& join) {
+      for (int i = 0; i < 2 * labels_; ++i) parent[i] = i;
+      join([&](int a, int b) { parent[find(a)] = find(b); });
+      for (int i = 1; i < 2 * labels_; ++i)
+        if (find(i) != find(0)) return false;
+      return true;
+    };
+    const bool tall = height_ >= least_height_;  // the rows so far alone reach the least height
+    std::uint8_t kinds = 0;
+    // The middle row: it is its own turn; each run is in a piece of the rows above and, turned,
+    // in the turn of the piece its turned run is in.
+    if ((tall || 2 * height_ - 1 >= least_height_) && reverse_columns(last_) == last_) {
+      const std::uint64_t below = reverse_columns(prev_);
+      bool ok = true;
+      for (std::uint64_t r = last_; r && ok; r &= r - 1)
+        ok = t_.is_static[around_last(std::countr_zero(r)) | window3(below, std::countr_zero(r)) << 5];
+      if (ok && one_piece([&](auto&& unite) {
+            for (int i = 0; i < runs_.n; ++i)
+              unite(run_label[i], labels_ + run_label[runs_.n - 1 - i]);
+          }))
+        kinds |= kMiddleRow;
+    }
+    // Between rows: below the last row comes its turn, whose robot at column c is the turn of the
+    // last row's robot at width - 1 - c.
+    if (tall || 2 * height_ >= least_height_) {
+      const std::uint64_t below = reverse_columns(last_);
+      bool ok = true;
+      for (std::uint64_t r = last_; r && ok; r &= r - 1)
+        ok = t_.is_static[around_last(std::countr_zero(r)) | window3(below, std::countr_zero(r)) << 5];
+      if (ok && one_piece([&](auto&& unite) {
+            for (int l = 0; l < labels_; ++l)
+              for (std::uint64_t hits = below & reach_[l]; hits; hits &= hits - 1)
+                unite(l, labels_ + run_label[run_at[width_ - 1 - std::countr_zero(hits)]]);
+          }))
+        kinds |= kMiddleBetween;
+    }
+    return kinds;
+  }
+
+  // The strip's columns in reverse order (rows < 2^32).
+  std::uint64_t reverse_columns(std::uint64_t r) const {
+    auto v = static_cast<std::uint32_t>(r);
+    v = (v >> 1 & 0x55555555u) | (v & 0x55555555u) << 1;
+    v = (v >> 2 & 0x33333333u) | (v & 0x33333333u) << 2;
+    v = (v >> 4 & 0x0f0f0f0fu) | (v & 0x0f0f0f0fu) << 4;
+    v = (v >> 8 & 0x00ff00ffu) | (v & 0x00ff00ffu) << 8;
+    v = v >> 16 | v << 16;
+    return std::uint64_t{v} >> (32 - width_);
   }
 
   // The fewest robots of the row below the next row that make the next row's robots decided so
@@ -619,15 +722,7 @@ class StripCount {
   // in their new order of first appearance, the walls swapped).
   RowKey mirrored(std::uint64_t prev, std::uint64_t last, unsigned walls, int height, const Runs& runs,
                   const std::array<int, kMaxRuns>& label) const {
-    auto reverse = [&](std::uint64_t r) {  // the strip's columns in reverse order (rows < 2^32)
-      auto v = static_cast<std::uint32_t>(r);
-      v = (v >> 1 & 0x55555555u) | (v & 0x55555555u) << 1;
-      v = (v >> 2 & 0x33333333u) | (v & 0x33333333u) << 2;
-      v = (v >> 4 & 0x0f0f0f0fu) | (v & 0x0f0f0f0fu) << 4;
-      v = (v >> 8 & 0x00ff00ffu) | (v & 0x00ff00ffu) << 8;
-      v = v >> 16 | v << 16;
-      return std::uint64_t{v} >> (32 - width_);
-    };
+    const auto reverse = [&](std::uint64_t r) { return reverse_columns(r); };
     std::array<int, kMaxRuns> renamed;
     renamed.fill(-1);
     std::uint64_t labels = 0;
@@ -678,6 +773,7 @@ class StripCount {
 
   const WindowTables& t_;
   int width_, least_height_, robots_, cap_;
+  bool half_turns_ = false;
   FlatMap<RowKey, Indexed, RowKeyHash> index_;
   std::vector<Node> nodes_;
   std::vector<std::uint32_t> succ_;
@@ -732,6 +828,21 @@ RowCountResult count_arrangements_by_rows(const core::Layout& layout, const Stat
     throw support::InputError(fmt::format("counting by rows: layout {} does not link North-South neighbours, so "
                                           "its arrangements cannot be counted transposed",
                                           layout.name()));
+  if (options.half_turns) {
+    for (const core::Offset o : layout.offsets())
+      if (!layout.contains(-o))
+        throw support::InputError(fmt::format("counting by rows: half turns need a layout closed under them ({} has "
+                                              "({},{}) but not ({},{}))",
+                                              layout.name(), o.x, o.y, -o.x, -o.y));
+    for (const core::State s : statics.list())
+      if (!statics.contains(core::turn_state(layout, s, 2)))
+        throw support::InputError(fmt::format("counting by rows: half turns need a static set closed under them "
+                                              "({} is static, its half turn {} is not)",
+                                              s, core::turn_state(layout, s, 2)));
+  }
+  if (options.half_turns && split < n && tall < n)
+    throw support::InputError("counting by rows: half turns are not counted in a split that leaves the wide and tall "
+                              "arrangements to the search (split_height below N)");
   const WindowTables tables = window_tables(layout, statics, false);
   const int cap = smallest_cap(layout, statics, 5);
   const WindowTables transposed = tall > 0 ? window_tables(layout, statics, true) : WindowTables{};
@@ -754,7 +865,7 @@ RowCountResult count_arrangements_by_rows(const core::Layout& layout, const Stat
   // triangle25 alt3 with the least height 1): hand them out first.
   std::stable_sort(jobs.begin(), jobs.end(), [](const Job& a, const Job& b) { return a.width > b.width; });
   std::atomic<std::size_t> next{0};
-  std::atomic<std::uint64_t> found{0};
+  std::atomic<std::uint64_t> found{0}, half_turn_found{0};
   std::mutex mutex;
   // A time limit stops every strip at its next layer; the strips done are counted (a lower bound).
   const auto deadline = options.max_seconds > 0 ? start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
@@ -770,16 +881,18 @@ RowCountResult count_arrangements_by_rows(const core::Layout& layout, const Stat
     std::vector<std::pair<Job, std::uint64_t>> counts;
     for (std::size_t i; !stopped.load() && (i = next.fetch_add(1)) < jobs.size();) {
       const Job job = jobs[i];
-      StripCount strip(job.transposed ? transposed : tables, job.width, job.least_height, n, cap);
+      StripCount strip(job.transposed ? transposed : tables, job.width, job.least_height, n, cap, options.half_turns);
+      std::uint64_t symmetric = 0;
       const std::uint64_t c = strip.run(states, largest, [&](int k, std::size_t seen) {
         progress.advance(0, fmt::format("{} arrangements; {} {}: {} of {} robots, {} row states",
                                         found.load(), job.transposed ? "transposed strip" : "strip", job.width, k, n,
                                         seen));
         if (std::chrono::steady_clock::now() >= deadline) stopped = true;
         return !stopped.load();
-      });
+      }, &symmetric);
       if (stopped.load()) break;  // this strip was cut short: not counted
       found += c;
+      half_turn_found += symmetric;
       counts.emplace_back(job, c);
       progress.advance(1, fmt::format("{} arrangements", found.load()));
     }
@@ -797,6 +910,7 @@ RowCountResult count_arrangements_by_rows(const core::Layout& layout, const Stat
   for (auto c : result.by_width) result.count += c;
   for (auto c : result.wide_by_height) result.count += c;
   result.complete = !stopped.load();
+  result.half_turn_symmetric = half_turn_found.load();
   if (split < n && tall < n && robots >= 2 && result.complete) {
     ArrangementSearchOptions search;
     if (options.max_seconds > 0) {

@@ -39,6 +39,11 @@ struct RowCountOptions {
   // > 0: stop after this many seconds (each strip at its next robot count); the result is then
   // incomplete and counts only the strips finished, a lower bound.
   double max_seconds = 0;
+  // Also count the arrangements that a half turn maps onto themselves (RowCountResult::
+  // half_turn_symmetric), for the classes under turns (docs/unique.md, "Without North, by
+  // rows"). The layout and the static set must be closed under half turns (InputError).
+  // Not with a split that leaves arrangements to the search (split_width S, split_height < N).
+  bool half_turns = false;
 };
 
 struct RowCountResult {
@@ -54,6 +59,8 @@ struct RowCountResult {
   std::uint64_t states = 0;               // row states found, over every strip
   std::uint64_t largest_layer = 0;        // most states reached with one robot count, in one strip
   std::uint64_t search_nodes = 0;         // the search's nodes, for the wide and tall ones
+  // half_turns: those of `count` that a half turn maps onto themselves (up to translation).
+  std::uint64_t half_turn_symmetric = 0;
   double seconds = 0;
   bool complete = true;                   // false: stopped by max_seconds, count is a lower bound
 };

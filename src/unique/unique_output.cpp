@@ -122,7 +122,7 @@ std::string unique_report_text(const UniqueReport& r) {
     if (res.desired_found && total_others > 0) out += fmt::format("              (at least: {})\n", to_string(res.outcome));
     if (res.by_rows)
       out += "              the count by rows ran out of time: a longer --time-limit (or none) gives it exactly\n";
-    else if (r.layout && !res.up_to_turns && row_count_unsupported(*r.layout, r.robots).empty())
+    else if (r.layout && row_count_unsupported(*r.layout, r.robots).empty())
       out += "              the exact count without visiting every arrangement: --method rows (docs/unique.md)\n";
   } else {
     out += fmt::format("outcome       {}\n", r.desired ? to_string(res.outcome) : "(no desired pattern given)");
@@ -132,6 +132,10 @@ std::string unique_report_text(const UniqueReport& r) {
                        "first {} the search finds ({} nodes)\n",
                        res.row_seconds, res.row_states, r.threads, r.threads == 1 ? "" : "s", res.arrangements.size(),
                        res.nodes);
+    if (res.up_to_turns && res.complete)
+      out += fmt::format("              classes by Burnside's lemma: ({} + {} that a half turn keeps + 2 x {} that a "
+                         "quarter turn keeps) / 4 = {}\n",
+                         res.fixed_count, res.half_turn_symmetric, res.quarter_turn_symmetric, res.count);
     if (res.method_asked == CountMethod::automatic)
       out += fmt::format("              (chosen by --method auto: Knuth's estimate of the search is {:.3g} nodes, "
                          "{:.0f} or more; --method search visits every arrangement)\n",
@@ -249,6 +253,11 @@ json report_json(const UniqueReport& r, std::size_t listed, bool placeholder) {
     // [h], h <= split_height: those wider than split_width, h rows tall (counted transposed)
     j["search"]["wide_by_height"] = res.wide_by_height;
     j["search"]["wide_and_tall"] = res.wide_and_tall;  // wider and taller than the split: by the search
+    if (res.up_to_turns) {
+      // The classes by Burnside's lemma: count = (arrangements_up_to_translation + half + 2 quarter) / 4.
+      j["search"]["half_turn_symmetric"] = res.half_turn_symmetric;
+      j["search"]["quarter_turn_symmetric"] = res.quarter_turn_symmetric;
+    }
   }
   if (r.matrices) j["matrices"] = matrices_json(*r.matrices);
   return j;

@@ -2,9 +2,13 @@
 
 #include <algorithm>
 #include <chrono>
+#include <stdexcept>
+
+#include <fmt/format.h>
 
 #include "support/input_error.hpp"
 #include "unique/arrangement_search.hpp"
+#include "unique/quarter_turn_count.hpp"
 #include "unique/row_transfer_count.hpp"
 
 namespace swarmform::unique {
@@ -47,7 +51,7 @@ const char* to_string(CountMethod m) {
 MethodChoice choose_count_method(const Layout& layout, const StaticSet& statics, std::size_t robots,
                                  const UniqueSearchOptions& options) {
   MethodChoice choice;
-  if (options.up_to_turns || options.stop_at_counter_example || robots < 2 ||
+  if (options.stop_at_counter_example || robots < 2 ||
       !row_count_unsupported(layout, robots).empty())
     return choice;
   choice.estimated_nodes = estimate_arrangements(layout, statics, robots, kMethodProbes).nodes;
@@ -66,11 +70,12 @@ namespace {
 // The first arrangements by a search that stops once it has them, the count by rows, and
 // whether the desired pattern is one by its own states (it is when every one is static). A time
 // limit covers both: the search first (it settles "not unique" when it finds another), the rows
-// in the time left; stopped, the count is the larger lower bound of the two.
+// in the time left; stopped, the count is the larger lower bound of the two. Up to turns the
+// classes follow from Burnside's lemma (docs/unique.md, "Without North, by rows"): each class
+// of arrangements up to translation is counted once by (F0 + F180 + 2 F90) / 4, F0 the
+// arrangements, F180 and F90 those that a half turn and a quarter turn map onto themselves.
 UniqueSearchResult count_by_rows(const Layout& layout, const StaticSet& statics, const Pattern* desired,
                                  std::size_t robots, const UniqueSearchOptions& options) {
-  if (options.up_to_turns)
-    throw InputError("counting by rows: not without North (the classes under turns are counted by the search)");
   if (options.stop_at_counter_example)
     throw InputError("counting by rows: the count does not stop at a counter-example (no --first)");
   const auto start = std::chrono::steady_clock::now();
@@ -80,6 +85,7 @@ UniqueSearchResult count_by_rows(const Layout& layout, const StaticSet& statics,
   };
   UniqueSearchResult result;
   result.by_rows = true;
+  result.up_to_turns = options.up_to_turns;
   if (options.max_kept > 0) {
     ArrangementSearchOptions search;
     search.max_kept = options.max_kept;
@@ -87,17 +93,23 @@ UniqueSearchResult count_by_rows(const Layout& layout, const StaticSet& statics,
     search.threads = options.threads;
     search.max_seconds = options.max_seconds;
     search.progress = options.progress;  // listing 100,000 can take seconds too
+    search.up_to_turns = options.up_to_turns;
+    // Up to turns the leaf filter unless asked otherwise: the first classes are found at once, and
+    // choosing the smaller tree (two estimates, one table per class of states) would cost more.
+    search.turn_method = options.turn_method == TurnMethod::automatic ? TurnMethod::leaf_filter : options.turn_method;
     const ArrangementSearchResult first = search_arrangements(layout, statics, robots, desired, search);
     result.arrangements = first.arrangements;
     result.orbit_sizes = first.orbit_sizes;
     result.nodes = first.nodes;
     result.seconds = first.seconds;
+    result.by_root_class = first.by_root_class;
     result.count = first.arrangements.size();
   }
   RowCountOptions rows;
   rows.threads = options.threads;
   rows.progress = options.progress;
   rows.split_width = options.row_split;  // 0: by the shorter side; else the wider ones all transposed
+  rows.half_turns = options.up_to_turns;
   if (options.max_seconds > 0) rows.max_seconds = seconds_left();
   const RowCountResult counted = count_arrangements_by_rows(layout, statics, robots, rows);
   result.complete = counted.complete;
@@ -110,13 +122,32 @@ UniqueSearchResult count_by_rows(const Layout& layout, const StaticSet& statics,
   result.wide_by_height = counted.wide_by_height;
   result.wide_and_tall = counted.wide_and_tall;
   // Whole, the count by rows is exact; stopped, both are lower bounds.
-  result.count = result.fixed_count =
-      counted.complete ? counted.count : std::max<std::uint64_t>(result.count, counted.count);
+  if (!options.up_to_turns) {
+    result.count = result.fixed_count =
+        counted.complete ? counted.count : std::max<std::uint64_t>(result.count, counted.count);
+  } else if (counted.complete) {
+    const QuarterTurnCount quarter = count_quarter_turn_symmetric(layout, statics, robots);
+    result.half_turn_symmetric = counted.half_turn_symmetric;
+    result.quarter_turn_symmetric = quarter.count;
+    result.row_seconds += quarter.seconds;
+    const std::uint64_t turned = counted.count + counted.half_turn_symmetric + 2 * quarter.count;
+    if (turned % 4 != 0)
+      throw std::logic_error(fmt::format("classes by rows: {} + {} + 2 x {} is not a multiple of 4", counted.count,
+                                         counted.half_turn_symmetric, quarter.count));
+    result.count = turned / 4;
+    result.fixed_count = counted.count;
+  } else {
+    // Stopped: a class holds at most four arrangements up to translation.
+    std::uint64_t listed_fixed = 0;
+    for (int k : result.orbit_sizes) listed_fixed += static_cast<std::uint64_t>(k);
+    result.fixed_count = std::max(listed_fixed, counted.count);
+    result.count = std::max<std::uint64_t>(result.count, (counted.count + 3) / 4);
+  }
   if (desired && desired->size() == robots && desired->is_connected(layout)) {
     const auto states = desired->states(layout);
     result.desired_found = std::all_of(states.begin(), states.end(), [&](State s) { return statics.contains(s); });
   }
-  result.seconds += counted.seconds;
+  result.seconds += result.row_seconds;  // the rows and, up to turns, the quarter turns
   result.outcome = classify_outcome(result.count, result.desired_found);
   return result;
 }

@@ -21,8 +21,9 @@ const char* to_string(UniqueOutcome);
 const char* outcome_id(UniqueOutcome);
 
 // How the arrangements are counted (docs/unique.md, "Which method counts"): `search` visits
-// every one; `rows` counts them row by row (row_transfer_count.hpp: with North, the layouts
-// row_count_unsupported accepts, no stop at the first counter-example); `automatic` counts by rows where
+// every one; `rows` counts them row by row (row_transfer_count.hpp: the layouts
+// row_count_unsupported accepts, no stop at the first counter-example; without North the classes
+// by Burnside's lemma, quarter_turn_count.hpp); `automatic` counts by rows where
 // that applies and the search is estimated large (choose_count_method), else searches.
 enum class CountMethod { search, rows, automatic };
 const char* to_string(CountMethod);  // "search", "rows", "auto"
@@ -41,8 +42,9 @@ struct UniqueSearchOptions {
   TurnMethod turn_method = TurnMethod::automatic;  // up to turns (arrangement_search.hpp)
   bool closing_bound = true;  // arrangement_search.hpp; off only to measure it (bench_unique)
   // rows: count by rows (row_transfer_count.hpp) instead of visiting every arrangement: the
-  // count is exact, the arrangements kept are the search's first max_kept (one thread). With
-  // North, layouts the row count takes (InputError otherwise). automatic: choose_count_method.
+  // count is exact, the arrangements kept are the search's first max_kept (one thread). Layouts
+  // the row count takes (InputError otherwise); up to turns the classes by Burnside's lemma.
+  // automatic: choose_count_method.
   CountMethod method = CountMethod::search;
   int row_split = 0;  // by rows: RowCountOptions::split_width (0: by the shorter side)
 };
@@ -75,12 +77,15 @@ struct UniqueSearchResult {
   std::vector<std::uint64_t> by_width;
   std::vector<std::uint64_t> wide_by_height;
   std::uint64_t wide_and_tall = 0;
+  // By rows up to turns: the arrangements up to translation that a half turn (a quarter turn)
+  // maps onto themselves; count = (fixed_count + half + 2 quarter) / 4 (Burnside).
+  std::uint64_t half_turn_symmetric = 0, quarter_turn_symmetric = 0;
 };
 
 UniqueOutcome classify_outcome(std::uint64_t count, bool desired_found);
 
-// What CountMethod::automatic does for these options: rows when the count by rows applies (with
-// North, no stop at the first counter-example, row_count_unsupported empty) and Knuth's estimate of the
+// What CountMethod::automatic does for these options: rows when the count by rows applies (no
+// stop at the first counter-example, row_count_unsupported empty) and Knuth's estimate of the
 // search from kMethodProbes descents is at least kRowsFromNodes nodes; otherwise search. The
 // estimate is made only when rows apply (and reported, else -1). Measured in docs/unique.md:
 // below that size the search takes under a second and the count by rows saves nothing.
