@@ -120,6 +120,41 @@ TEST(NoNorthRows, SymmetricArrangementsAgreeWithTheBruteForce) {
     }
 }
 
+TEST(NoNorthRows, QuarterTurnsCountTheWideOnesFromTheTallOnes) {
+  // A static set that quarter turns keep: the transposed strips are not run, their parts are
+  // the turns of the tall ones. The same count, parts and half-turn count as running them.
+  const Layout& m = Layout::moore();
+  std::vector<std::pair<StaticSet, std::size_t>> cases{{StaticSet::all(m), 9}, {StaticSet::all(m), 10}};
+  for (const std::string v : {"alt2", "alt3", "alt4"}) cases.push_back({StaticSet::from_rules(no_north_rules(bundled("triangle16"), v)), 16});
+  for (unsigned seed = 1; seed <= 4; ++seed) {
+    const auto all = swarmform::testing::all_polyplets(m, 7);
+    cases.push_back({closed(m, swarmform::testing::random_static_subset(m, all, 0.6, seed)), 7});
+  }
+  for (const auto& [statics, n] : cases) {
+    RowCountOptions on, off;
+    on.half_turns = off.half_turns = true;
+    off.turn_symmetry = false;
+    const RowCountResult a = count_arrangements_by_rows(m, statics, n, on), b = count_arrangements_by_rows(m, statics, n, off);
+    EXPECT_EQ(a.count, b.count) << n;
+    EXPECT_EQ(a.by_width, b.by_width) << n;
+    EXPECT_EQ(a.wide_by_height, b.wide_by_height) << n;
+    EXPECT_EQ(a.half_turn_symmetric, b.half_turn_symmetric) << n;
+    EXPECT_TRUE(a.shorter_side && b.shorter_side);
+    if (a.count > 1000) {
+      EXPECT_LT(a.states, b.states) << n;  // the transposed strips' states saved
+    }
+  }
+  // A static set that turns do not keep (triangle9 under alt1, with North) is counted as before.
+  const StaticSet north = StaticSet::from_rules(RuleSet(m, ActionSpace::moore(), bundled("triangle9").desired_states(m),
+                                                        Behaviour::from_preset("alt1")));
+  RowCountOptions on, off;
+  off.turn_symmetry = false;
+  const RowCountResult a = count_arrangements_by_rows(m, north, 9, on), b = count_arrangements_by_rows(m, north, 9, off);
+  EXPECT_EQ(a.count, b.count);
+  EXPECT_EQ(a.states, b.states);
+  EXPECT_EQ(a.wide_by_height, b.wide_by_height);
+}
+
 TEST(NoNorthRows, SymmetricShapesByHand) {
   // Hand-checkable cases: of the 2 x 2 block, the plus and the ring of 8, each the only
   // arrangement of its static set, each kept by every turn.

@@ -306,25 +306,33 @@ class StripCount {
   // Arrangements of at least `least_height` rows only (1: all).
   // cap: the fewest robots that close off one robot (smallest_cap, cap_bound.hpp).
   // half_turns: also count the arrangements that a half turn maps onto themselves (run's
-  // `half_turn_found`); the static set must then be closed under half turns.
-  StripCount(const WindowTables& tables, int width, int least_height, int robots, int cap, bool half_turns = false)
+  // `half_turn_found`); the static set must then be closed under half turns. squares: also
+  // count those exactly least_height tall (run's `squares_found`; the rows so far are then
+  // kept up to least_height + 1).
+  StripCount(const WindowTables& tables, int width, int least_height, int robots, int cap, bool half_turns = false,
+             bool squares = false)
       : t_(tables),
         width_(width),
         least_height_(least_height),
+        height_cap_(squares ? least_height + 1 : least_height),
         robots_(robots),
         cap_(cap),
         half_turns_(half_turns),
         index_(RowKey{~std::uint64_t{0}, 0}) {}
 
+  // What a run found besides its count (run's `extra`): with half_turns, the arrangements a half
+  // turn keeps; with squares, those exactly least_height tall, and the half-turn ones among them.
+  struct Extra {
+    std::uint64_t half_turn = 0, squares = 0, half_turn_squares = 0;
+  };
+
   // `layer_done(k, states)`, when given, is called after the states reached with k robots; when
   // it returns false the strip stops there (its arrangements are then not counted: they are
   // all found at the last layer) and run returns 0.
-  // With half_turns, `half_turn_found` gets the arrangements of the strip that a half turn maps
-  // onto themselves (0 too when the strip stops).
+  // `extra`, when given, gets the Extra counts (zeros when the strip stops).
   std::uint64_t run(std::uint64_t& states, std::uint64_t& largest,
-                    const std::function<bool(int, std::size_t)>& layer_done = {},
-                    std::uint64_t* half_turn_found = nullptr) {
-    std::uint64_t half_turn = 0;
+                    const std::function<bool(int, std::size_t)>& layer_done = {}, Extra* extra = nullptr) {
+    Extra more;
     std::vector<FlatMap<std::uint32_t, std::uint64_t, IdHash>> ways(
         static_cast<std::size_t>(robots_) + 1, FlatMap<std::uint32_t, std::uint64_t, IdHash>(~std::uint32_t{0}));
     bool fresh = false;
@@ -334,9 +342,12 @@ class StripCount {
       largest = std::max<std::uint64_t>(largest, ways[static_cast<std::size_t>(k)].size());
       ways[static_cast<std::size_t>(k)].for_each([&](std::uint32_t id, std::uint64_t w) {
         if (nodes_[id].first_succ == kNotExpanded) expand(id, k);
-        if (half_turns_) half_turn += half_turn_ways(nodes_[id], k, w);
+        if (half_turns_) half_turn_ways(nodes_[id], k, w, more);
         if (k == robots_) {
-          if (nodes_[id].can_end) found += w;
+          if (nodes_[id].can_end) {
+            found += w;
+            if (height_cap_ > least_height_ && height_of(nodes_[id].key) == least_height_) more.squares += w;
+          }
           return;
         }
         const Node& node = nodes_[id];
@@ -348,12 +359,12 @@ class StripCount {
       ways[static_cast<std::size_t>(k)].release();
       if (layer_done && !layer_done(k, nodes_.size())) {
         states += nodes_.size();
-        if (half_turn_found) *half_turn_found = 0;
+        if (extra) *extra = Extra{};
         return 0;
       }
     }
     states += nodes_.size();
-    if (half_turn_found) *half_turn_found = half_turn;
+    if (extra) *extra = more;
     return found;
   }
 
@@ -363,11 +374,12 @@ class StripCount {
     RowKey key;
     std::uint32_t first_succ = kNotExpanded, end_succ = 0;
     bool can_end = false;    // the arrangement may end with this state's last row
-    // half_turns: the kinds of middle this state can be (kMiddleRow, kMiddleBetween) and the
-    // robots of its last row.
+    // half_turns: the kinds of middle this state can be (kMiddleRow, kMiddleBetween, and the
+    // same when the arrangement is then exactly least_height tall) and the robots of its last row.
     std::uint8_t middles = 0, last_robots = 0;
   };
-  static constexpr std::uint8_t kMiddleRow = 1, kMiddleBetween = 2;
+  static constexpr std::uint8_t kMiddleRow = 1, kMiddleBetween = 2, kSquareRow = 4, kSquareBetween = 8;
+  static int height_of(const RowKey& k) { return static_cast<int>(k.rows >> kHeightShift); }
   // A state's id and the robots still needed below it, at least (robots_still_needed), kept in
   // the index: an edge's cost is known without loading its state.
   struct Indexed {
@@ -445,11 +457,15 @@ class StripCount {
   // or between two rows (an even number: below this state's last row comes that row turned).
   // The ways to reach such a state with k robots are arrangements of 2k - m robots (m in the
   // middle row) or 2k robots.
-  std::uint64_t half_turn_ways(const Node& node, int k, std::uint64_t ways) const {
-    std::uint64_t found = 0;
-    if ((node.middles & kMiddleRow) && 2 * k - node.last_robots == robots_) found += ways;
-    if ((node.middles & kMiddleBetween) && 2 * k == robots_) found += ways;
-    return found;
+  void half_turn_ways(const Node& node, int k, std::uint64_t ways, Extra& more) const {
+    if ((node.middles & kMiddleRow) && 2 * k - node.last_robots == robots_) {
+      more.half_turn += ways;
+      if (node.middles & kSquareRow) more.half_turn_squares += ways;
+    }
+    if ((node.middles & kMiddleBetween) && 2 * k == robots_) {
+      more.half_turn += ways;
+      if (node.middles & kSquareBetween) more.half_turn_squares += ways;
+    }
   }
 
   // The middles this state (being expanded: prev_, last_, runs_, reach_) can be: the robots of
@@ -478,6 +494,9 @@ class StripCount {
       return true;
     };
     const bool tall = height_ >= least_height_;  // the rows so far alone reach the least height
+    // Exactly least_height tall in all (counted with squares only; the rows so far are then
+    // exact up to least_height).
+    const bool squares = height_cap_ > least_height_;
     std::uint8_t kinds = 0;
     // The middle row: it is its own turn; each run is in a piece of the rows above and, turned,
     // in the turn of the piece its turned run is in.
@@ -490,7 +509,7 @@ class StripCount {
             for (int i = 0; i < runs_.n; ++i)
               unite(run_label[i], labels_ + run_label[runs_.n - 1 - i]);
           }))
-        kinds |= kMiddleRow;
+        kinds |= kMiddleRow | (squares && 2 * height_ - 1 == least_height_ ? kSquareRow : 0);
     }
     // Between rows: below the last row comes its turn, whose robot at column c is the turn of the
     // last row's robot at width - 1 - c.
@@ -504,7 +523,7 @@ class StripCount {
               for (std::uint64_t hits = below & reach_[l]; hits; hits &= hits - 1)
                 unite(l, labels_ + run_label[run_at[width_ - 1 - std::countr_zero(hits)]]);
           }))
-        kinds |= kMiddleBetween;
+        kinds |= kMiddleBetween | (squares && 2 * height_ == least_height_ ? kSquareBetween : 0);
     }
     return kinds;
   }
@@ -670,7 +689,7 @@ class StripCount {
       label[i] = renamed[root];
     }
     const unsigned walls = walls_ | static_cast<unsigned>(x & 1u) | static_cast<unsigned>((x >> (width_ - 1)) & 1u) << 1;
-    const int height = std::min(height_ + 1, least_height_);
+    const int height = std::min(height_ + 1, height_cap_);
     // rows_after_ rows still to come below x, one robot each, on top of the next row's robots
     // (below) or the next two rows' (further): bound (d).
     const int need = std::max({robots_still_needed(xr, label, next, walls, below), rows_after_, arms(x, open),
@@ -772,7 +791,7 @@ class StripCount {
   }
 
   const WindowTables& t_;
-  int width_, least_height_, robots_, cap_;
+  int width_, least_height_, height_cap_, robots_, cap_;
   bool half_turns_ = false;
   FlatMap<RowKey, Indexed, RowKeyHash> index_;
   std::vector<Node> nodes_;
@@ -794,6 +813,15 @@ class StripCount {
   std::array<std::uint64_t, kMaxRuns> reach_{};  // by label: the next row's cells its robots link
   std::array<std::array<int, 4>, kRowBits + 1> rest_of_row_{};
 };
+
+// The layout and the static set are the same turned by a quarter turn.
+bool closed_under_quarter_turns(const core::Layout& layout, const StaticSet& statics) {
+  if (!core::quarter_turn_problem(layout.offsets(), layout.name()).empty()) return false;
+  if (statics.is_all()) return true;
+  for (const core::State s : statics.list())
+    if (!statics.contains(core::turn_state(layout, s, 1))) return false;
+  return true;
+}
 
 }  // namespace
 
@@ -858,9 +886,15 @@ RowCountResult count_arrangements_by_rows(const core::Layout& layout, const Stat
     int least_height;  // rows, at least
   };
   std::vector<Job> jobs;
+  // By the shorter side with a static set that quarter turns keep: a quarter turn maps the
+  // arrangements h tall and wider than h one to one onto those h wide and taller than h, so
+  // the transposed strips need not run: strip w counts those w wide at least w tall and, apart,
+  // those exactly w tall (docs/unique.md, "By the shorter side").
+  const bool by_turns = shorter && options.turn_symmetry && closed_under_quarter_turns(layout, statics);
   for (int w = 1; w <= split; ++w) jobs.push_back({false, w, shorter ? w : 1});
   // Transposed, the strip's width is the arrangement's height and its rows are columns.
-  for (int h = 1; h <= tall; ++h) jobs.push_back({true, h, shorter ? h + 1 : split + 1});
+  if (!by_turns)
+    for (int h = 1; h <= tall; ++h) jobs.push_back({true, h, shorter ? h + 1 : split + 1});
   // The wide strips take longest (a strip costs about twice the one a column narrower on
   // triangle25 alt3 with the least height 1): hand them out first.
   std::stable_sort(jobs.begin(), jobs.end(), [](const Job& a, const Job& b) { return a.width > b.width; });
@@ -878,26 +912,41 @@ RowCountResult count_arrangements_by_rows(const core::Layout& layout, const Stat
   progress.hide_count_eta();
   auto worker = [&] {
     std::uint64_t states = 0, largest = 0;
-    std::vector<std::pair<Job, std::uint64_t>> counts;
+    struct Counted {
+      Job job;
+      std::uint64_t count;
+      StripCount::Extra extra;
+    };
+    std::vector<Counted> counts;
     for (std::size_t i; !stopped.load() && (i = next.fetch_add(1)) < jobs.size();) {
       const Job job = jobs[i];
-      StripCount strip(job.transposed ? transposed : tables, job.width, job.least_height, n, cap, options.half_turns);
-      std::uint64_t symmetric = 0;
+      StripCount strip(job.transposed ? transposed : tables, job.width, job.least_height, n, cap, options.half_turns,
+                       by_turns);
+      StripCount::Extra extra;
       const std::uint64_t c = strip.run(states, largest, [&](int k, std::size_t seen) {
         progress.advance(0, fmt::format("{} arrangements; {} {}: {} of {} robots, {} row states",
                                         found.load(), job.transposed ? "transposed strip" : "strip", job.width, k, n,
                                         seen));
         if (std::chrono::steady_clock::now() >= deadline) stopped = true;
         return !stopped.load();
-      }, &symmetric);
+      }, &extra);
       if (stopped.load()) break;  // this strip was cut short: not counted
       found += c;
-      half_turn_found += symmetric;
-      counts.emplace_back(job, c);
+      half_turn_found += extra.half_turn;
+      counts.push_back({job, c, extra});
+      if (by_turns) {
+        // The turned ones: h = width tall and wider (the strip's own less the squares).
+        found += c - extra.squares;
+        half_turn_found += extra.half_turn - extra.half_turn_squares;
+      }
       progress.advance(1, fmt::format("{} arrangements", found.load()));
     }
     std::lock_guard lock(mutex);
-    for (auto [job, c] : counts) (job.transposed ? result.wide_by_height : result.by_width)[static_cast<std::size_t>(job.width)] = c;
+    for (const Counted& c : counts) {
+      const auto w = static_cast<std::size_t>(c.job.width);
+      (c.job.transposed ? result.wide_by_height : result.by_width)[w] = c.count;
+      if (by_turns) result.wide_by_height[w] = c.count - c.extra.squares;
+    }
     result.states += states;
     result.largest_layer = std::max(result.largest_layer, largest);
   };

@@ -44,6 +44,10 @@ struct RowCountOptions {
   // rows"). The layout and the static set must be closed under half turns (InputError).
   // Not with a split that leaves arrangements to the search (split_width S, split_height < N).
   bool half_turns = false;
+  // By the shorter side, when the layout and the static set are closed under quarter turns: the
+  // arrangements wider than tall are counted as the turns of those taller than wide (the same
+  // numbers, the transposed strips not run). False only to compare (tests, benchmarks).
+  bool turn_symmetry = true;
 };
 
 struct RowCountResult {
