@@ -161,7 +161,7 @@ TEST(CliUnique, ByRowsGivesTheSearchsCountOutcomeAndFirstCounterExamples) {
 }
 
 // --method auto (the default) counts by rows where they apply and the search is estimated at a
-// million nodes or more, and searches otherwise; the count is the same either way.
+// 100,000 nodes or more (unique::kRowsFromNodes), and searches otherwise; the count is the same either way.
 TEST(CliUnique, AutoMethodCountsByRowsOnlyWhereTheSearchIsLarge) {
   const auto parse = [](const std::string& args) {
     const auto r = run_cli("unique " + args + " --format json --max-listed 3 -q");
@@ -175,22 +175,26 @@ TEST(CliUnique, AutoMethodCountsByRowsOnlyWhereTheSearchIsLarge) {
   EXPECT_EQ(search["count"], automatic["count"]);
   EXPECT_EQ(automatic["search"]["method"], "rows");
   EXPECT_EQ(automatic["search"]["method_asked"], "auto");
-  EXPECT_GE(automatic["search"]["estimated_nodes"].get<double>(), 1e6);
+  EXPECT_GE(automatic["search"]["estimated_nodes"].get<double>(), 1e5);
   EXPECT_EQ(search["search"]["method"], "search");
   EXPECT_EQ(search["search"]["method_asked"], "search");
   EXPECT_TRUE(search["search"]["estimated_nodes"].is_null());  // no estimate when not asked
   EXPECT_EQ(automatic["counter_examples"], search["counter_examples"]);  // the search's first three
   // The search's own nodes exceed the estimate's threshold too: it was worth skipping.
   EXPECT_GE(search["search"]["nodes"].get<double>(), 1e6);
-  // N = 8: estimated below a million, so auto searches (and says what it estimated).
-  const auto small = parse("--all-static -n 8");
-  EXPECT_EQ(small["count"], 147941);  // A006770(8)
+  // N = 8 (estimated at about 274,000 nodes) by rows too; N = 7 (about 41,000) is searched, and
+  // the output says what it estimated.
+  const auto eight = parse("--all-static -n 8");
+  EXPECT_EQ(eight["count"], 147941);  // A006770(8)
+  EXPECT_EQ(eight["search"]["method"], "rows");
+  const auto small = parse("--all-static -n 7");
+  EXPECT_EQ(small["count"], 23592);  // A006770(7)
   EXPECT_EQ(small["search"]["method"], "search");
-  EXPECT_LT(small["search"]["estimated_nodes"].get<double>(), 1e6);
+  EXPECT_LT(small["search"]["estimated_nodes"].get<double>(), 1e5);
   // Without North the same choice (the classes by rows: tests/test_no_north_rows.cpp).
   const auto no_north_small = parse("--all-static -n 6 --no-north");
   EXPECT_NE(no_north_small["search"]["method"], "rows");
-  EXPECT_LT(no_north_small["search"]["estimated_nodes"].get<double>(), 1e6);
+  EXPECT_LT(no_north_small["search"]["estimated_nodes"].get<double>(), 1e5);
   // Where rows do not apply auto searches without estimating: a stop before the end, a layout
   // reaching two cells, a run directory.
   const auto dir = temp_dir("unique-auto");
@@ -219,7 +223,7 @@ TEST(CliUnique, AutoMethodCountsByRowsOnlyWhereTheSearchIsLarge) {
   const auto text = run_cli("unique --all-static -n 9 --show 0");
   EXPECT_NE(text.out.find("chosen by --method auto"), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("--method search"), std::string::npos) << text.out;
-  EXPECT_EQ(run_cli("unique --all-static -n 8 --show 0").out.find("chosen by --method auto"), std::string::npos);
+  EXPECT_EQ(run_cli("unique --all-static -n 7 --show 0").out.find("chosen by --method auto"), std::string::npos);
   // Bad choices are input errors naming the option.
   for (const std::string& bad : {std::string("triangle9 --method fast"), std::string("triangle9 --by-rows --method search"),
                                  std::string("triangle9 --method rows --first")}) {

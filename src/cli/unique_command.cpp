@@ -544,7 +544,7 @@ void add_unique_options(CLI::App& command, UniqueArgs& a) {
                   "count, docs/unique.md: the same exact count, faster when there are many arrangements, 30 x on "
                   "the 39 million of --all-static -n 11; with --no-north the classes by Burnside's lemma; the "
                   "counter-examples shown are the search's first), or "
-                  "auto (rows where they apply and Knuth's estimate of the search is at least a million nodes)")
+                  "auto (rows where they apply and Knuth's estimate of the search is at least 100,000 nodes)")
       ->check(CLI::IsMember({"auto", "search", "rows"}))
       ->capture_default_str();
   cmd->add_flag("--by-rows", args->by_rows, "The same as --method rows");

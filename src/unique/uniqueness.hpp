@@ -93,7 +93,7 @@ struct MethodChoice {
   CountMethod method = CountMethod::search;
   double estimated_nodes = -1;
 };
-inline constexpr double kRowsFromNodes = 1e6;
+inline constexpr double kRowsFromNodes = 1e5;
 inline constexpr std::size_t kMethodProbes = 1000;
 MethodChoice choose_count_method(const core::Layout& layout, const StaticSet& statics, std::size_t robots,
                                  const UniqueSearchOptions& options);
