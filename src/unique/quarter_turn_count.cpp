@@ -58,10 +58,19 @@ class OrbitGraph {
       std::sort(joined_[a].begin(), joined_[a].end());
     }
     occupied_.assign(orbit_of_.size(), 0);
+    // The orbit at each link of each orbit's first cell (-1: outside the region).
+    around_.resize(orbits_.size());
+    for (std::size_t a = 0; a < orbits_.size(); ++a)
+      for (int k = 0; k < layout.size(); ++k) {
+        const Cell q = orbits_[a].front() + layout.offset(k);
+        around_[a].push_back(inside(q) ? orbit_of_[index(q)] : -1);
+      }
   }
 
   std::size_t size() const { return orbits_.size(); }
   const std::vector<int>& joined(int orbit) const { return joined_[static_cast<std::size_t>(orbit)]; }
+  int links() const { return layout_.size(); }
+  const std::vector<int>& around(int orbit) const { return around_[static_cast<std::size_t>(orbit)]; }
   // The orbit of the centre cell (-1 about a corner).
   int centre_orbit() const { return centre_.corner ? -1 : 0; }
 
@@ -117,55 +126,112 @@ class OrbitGraph {
   int lo_ = 0, hi_ = 0, margin_ = 0, stride_ = 0;
   std::vector<int> orbit_of_;
   std::vector<std::vector<Cell>> orbits_;
-  std::vector<std::vector<int>> joined_;
+  std::vector<std::vector<int>> joined_, around_;
   std::vector<std::uint8_t> occupied_;  // 1: a robot; 2: a robot reached (connected)
   std::vector<Cell> cells_;
 };
 
 // Every set of `size` orbits joined in the orbit graph whose first orbit (by index) is `root`,
-// each once (Redelmeier's method: an orbit leaves the untried list for good once tried).
+// each once (Redelmeier's method: an orbit leaves the untried list for good once tried). A
+// branch ends early when some chosen orbit's cell can no longer be static: no static state lies
+// between its neighbours chosen so far and those still possible (chosen, or not yet excluded:
+// an orbit tried in this branch and left out, before the root, or outside the region never
+// comes). The orbits' cells are turns of each other, so one cell per orbit is checked.
 class JoinedSets {
  public:
-  JoinedSets(const OrbitGraph& graph, int size) : graph_(graph), size_(size), marked_(graph.size(), 0) {}
+  // `feasible` (empty: no early end): the bits [lo * 2^L + hi], L links, set when a static state
+  // s has lo within s within hi.
+  JoinedSets(const OrbitGraph& graph, int size, const std::vector<bool>& feasible)
+      : graph_(graph), size_(size), feasible_(feasible), status_(graph.size(), kFree) {}
   // `barred`: an orbit never taken (-1: none).
   template <class Leaf>
   void from(int root, int barred, Leaf&& leaf) {
-    std::fill(marked_.begin(), marked_.end(), 0);
-    if (barred >= 0) marked_[static_cast<std::size_t>(barred)] = 1;
+    std::fill(status_.begin(), status_.end(), kFree);
+    for (int v = 0; v < root; ++v) status_[static_cast<std::size_t>(v)] = kOut;
+    if (barred >= 0) status_[static_cast<std::size_t>(barred)] = kOut;
     root_ = root;
-    marked_[static_cast<std::size_t>(root)] = 1;
+    status_[static_cast<std::size_t>(root)] = kPending;
     extend({root}, leaf);
   }
 
  private:
+  enum : std::uint8_t { kFree, kPending, kChosen, kOut };
+
   template <class Leaf>
   void extend(std::vector<int> untried, Leaf& leaf) {
+    const std::vector<int> entry = untried;
     while (!untried.empty()) {
       const int u = untried.back();
       untried.pop_back();
       chosen_.push_back(u);
+      status_[static_cast<std::size_t>(u)] = kChosen;
       if (static_cast<int>(chosen_.size()) == size_) {
         leaf(chosen_);
-      } else {
+      } else if (can_be_static()) {
         std::vector<int> next = untried;
         const std::size_t first_added = next.size();
         for (int v : graph_.joined(u))
-          if (v > root_ && !marked_[static_cast<std::size_t>(v)]) {
-            marked_[static_cast<std::size_t>(v)] = 1;
+          if (status_[static_cast<std::size_t>(v)] == kFree) {
+            status_[static_cast<std::size_t>(v)] = kPending;
             next.push_back(v);
           }
         std::vector<int> added(next.begin() + static_cast<std::ptrdiff_t>(first_added), next.end());
         extend(std::move(next), leaf);
-        for (int v : added) marked_[static_cast<std::size_t>(v)] = 0;
+        for (int v : added) status_[static_cast<std::size_t>(v)] = kFree;
       }
       chosen_.pop_back();
+      status_[static_cast<std::size_t>(u)] = kOut;  // left out of the rest of this branch
     }
+    for (int v : entry) status_[static_cast<std::size_t>(v)] = kPending;  // the caller's list again
   }
+
+  bool can_be_static() const {
+    if (feasible_.empty()) return true;
+    const int links = graph_.links();
+    for (int a : chosen_) {
+      unsigned lo = 0, hi = 0;
+      const std::vector<int>& around = graph_.around(a);
+      for (int k = 0; k < links; ++k) {
+        const int b = around[static_cast<std::size_t>(k)];
+        if (b < 0) continue;  // outside the region: never a robot
+        const std::uint8_t st = status_[static_cast<std::size_t>(b)];
+        const unsigned bit = 1u << (links - 1 - k);  // Layout::bit(k)
+        if (st == kChosen) lo |= bit;
+        if (st != kOut) hi |= bit;
+      }
+      if (!feasible_[(static_cast<std::size_t>(lo) << links) | hi]) return false;
+    }
+    return true;
+  }
+
   const OrbitGraph& graph_;
   int size_ = 0, root_ = 0;
-  std::vector<std::uint8_t> marked_;
+  const std::vector<bool>& feasible_;
+  std::vector<std::uint8_t> status_;
   std::vector<int> chosen_;
 };
+
+// The bits [lo * 2^L + hi]: some static state s with lo within s within hi (layouts of at most 8
+// links; empty otherwise, and then no branch ends early).
+std::vector<bool> between_table(const core::Layout& layout, const StaticSet& statics) {
+  const int links = layout.size();
+  if (links > 8) return {};
+  std::vector<bool> t(std::size_t{1} << (2 * links), false);
+  const unsigned full = (1u << links) - 1;
+  for (unsigned s = 1; s <= full; ++s) {
+    if (!statics.contains(s)) continue;
+    // Every lo within s, every hi containing s.
+    for (unsigned lo = s;; lo = (lo - 1) & s) {
+      const unsigned rest = full & ~s;
+      for (unsigned add = rest;; add = (add - 1) & rest) {
+        t[(static_cast<std::size_t>(lo) << links) | (s | add)] = true;
+        if (add == 0) break;
+      }
+      if (lo == 0) break;
+    }
+  }
+  return t;
+}
 
 }  // namespace
 
@@ -185,6 +251,7 @@ QuarterTurnCount count_quarter_turn_symmetric(const core::Layout& layout, const 
     // A connected arrangement of n robots spans at most (n - 1) reach + 1 columns, and the turn is
     // about the centre of its bounding box: every cell is within half of that of the centre.
     const int half = (n - 1) * layout.reach() / 2 + 1;
+    const std::vector<bool> feasible = between_table(layout, statics);
     for (const bool corner : {false, true}) {
       if (corner && n % 4 != 0) continue;  // about a corner every orbit has four cells
       OrbitGraph graph(layout, Centre{corner}, half);
@@ -194,9 +261,9 @@ QuarterTurnCount count_quarter_turn_symmetric(const core::Layout& layout, const 
       };
       if (n % 4 == 1) {
         // The centre cell is a robot: the sets of orbits that hold it.
-        JoinedSets(graph, 1 + n / 4).from(graph.centre_orbit(), -1, leaf);
+        JoinedSets(graph, 1 + n / 4, feasible).from(graph.centre_orbit(), -1, leaf);
       } else {
-        JoinedSets sets(graph, n / 4);
+        JoinedSets sets(graph, n / 4, feasible);
         for (int root = 0; root < static_cast<int>(graph.size()); ++root)
           if (root != graph.centre_orbit()) sets.from(root, graph.centre_orbit(), leaf);
       }
