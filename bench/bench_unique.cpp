@@ -46,7 +46,7 @@ void BM_Unique(benchmark::State& state, const char* pattern_name, const char* pr
   }
 }
 
-void all_static(benchmark::State& state, bool by_rows) {
+void all_static(benchmark::State& state, bool by_rows, bool no_north = false) {
   const Layout moore = Layout::moore();
   const StaticSet all = StaticSet::all(moore);
   UniqueSearchOptions options;
@@ -54,6 +54,7 @@ void all_static(benchmark::State& state, bool by_rows) {
   options.threads = static_cast<int>(state.range(1));
   options.max_kept = 0;
   options.method = by_rows ? CountMethod::rows : CountMethod::search;
+  options.up_to_turns = no_north;  // the classes under turns (by rows: Burnside's lemma)
   UniqueSearchResult r;
   for (auto _ : state) {
     r = check_uniqueness(moore, all, nullptr, options);
@@ -65,6 +66,7 @@ void all_static(benchmark::State& state, bool by_rows) {
 }
 void BM_AllStatic(benchmark::State& state) { all_static(state, false); }
 void BM_AllStaticByRows(benchmark::State& state) { all_static(state, true); }
+void BM_AllStaticByRowsNoNorth(benchmark::State& state) { all_static(state, true, true); }
 
 }  // namespace
 
@@ -135,4 +137,7 @@ BENCHMARK(BM_AllStatic)->Args({8, 1})->Args({10, 1})->Args({11, 1})->Args({11, 2
     ->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 // The same counts by rows (docs/unique.md, "Counting by rows").
 BENCHMARK(BM_AllStaticByRows)->Args({10, 1})->Args({11, 1})->Args({12, 2})
+    ->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+// The classes of the same polyplets under turns, by rows (docs/unique.md, "Without North, by rows").
+BENCHMARK(BM_AllStaticByRowsNoNorth)->Args({10, 1})->Args({11, 1})->Args({12, 2})
     ->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
