@@ -305,10 +305,9 @@ class StripCount {
  public:
   // Arrangements of at least `least_height` rows only (1: all).
   // cap: the fewest robots that close off one robot (smallest_cap, cap_bound.hpp).
-  // half_turns: also count the arrangements that a half turn maps onto themselves (run's
-  // `half_turn_found`); the static set must then be closed under half turns. squares: also
-  // count those exactly least_height tall (run's `squares_found`; the rows so far are then
-  // kept up to least_height + 1).
+  // half_turns: also count the arrangements that a half turn maps onto themselves (Extra); the
+  // static set must then be closed under half turns. squares: also count those exactly
+  // least_height tall (Extra; the rows so far are then kept up to least_height + 1).
   StripCount(const WindowTables& tables, int width, int least_height, int robots, int cap, bool half_turns = false,
              bool squares = false)
       : t_(tables),
