@@ -180,6 +180,12 @@ TEST(NoNorthRows, SymmetricShapesByHand) {
   EXPECT_EQ(r.count, 5u);
   EXPECT_EQ(r.half_turn_symmetric, 5u);
   EXPECT_EQ(count_quarter_turn_symmetric(v, s, 4).count, 1u);
+  // A time limit stops the sets of orbits (every polyplet of 24: about a second whole).
+  const QuarterTurnCount whole = count_quarter_turn_symmetric(m, StaticSet::all(m), 16);
+  const QuarterTurnCount cut = count_quarter_turn_symmetric(m, StaticSet::all(m), 24, 1e-6);
+  EXPECT_TRUE(whole.complete);
+  EXPECT_FALSE(cut.complete);
+  EXPECT_LT(cut.candidates, 831169u);  // all of them when whole (docs/unique.md)
   // Robots that no turn keeps together: 3 robots (never 4k or 4k + 1).
   EXPECT_EQ(count_quarter_turn_symmetric(m, StaticSet::all(m), 3).count, 0u);
   EXPECT_EQ(count_quarter_turn_symmetric(m, StaticSet::all(m), 6).count, 0u);

@@ -141,8 +141,9 @@ class JoinedSets {
  public:
   // `feasible` (empty: no early end): the bits [lo * 2^L + hi], L links, set when a static state
   // s has lo within s within hi.
-  JoinedSets(const OrbitGraph& graph, int size, const std::vector<bool>& feasible)
-      : graph_(graph), size_(size), feasible_(feasible), status_(graph.size(), kFree) {}
+  // `stop`: once true (set by the leaf), every branch ends.
+  JoinedSets(const OrbitGraph& graph, int size, const std::vector<bool>& feasible, const bool& stop)
+      : graph_(graph), size_(size), feasible_(feasible), stop_(stop), status_(graph.size(), kFree) {}
   // `barred`: an orbit never taken (-1: none).
   template <class Leaf>
   void from(int root, int barred, Leaf&& leaf) {
@@ -160,7 +161,7 @@ class JoinedSets {
   template <class Leaf>
   void extend(std::vector<int> untried, Leaf& leaf) {
     const std::vector<int> entry = untried;
-    while (!untried.empty()) {
+    while (!untried.empty() && !stop_) {
       const int u = untried.back();
       untried.pop_back();
       chosen_.push_back(u);
@@ -207,6 +208,7 @@ class JoinedSets {
   const OrbitGraph& graph_;
   int size_ = 0, root_ = 0;
   const std::vector<bool>& feasible_;
+  const bool& stop_;
   std::vector<std::uint8_t> status_;
   std::vector<int> chosen_;
 };
@@ -236,7 +238,7 @@ std::vector<bool> between_table(const core::Layout& layout, const StaticSet& sta
 }  // namespace
 
 QuarterTurnCount count_quarter_turn_symmetric(const core::Layout& layout, const StaticSet& statics,
-                                              std::size_t robots) {
+                                              std::size_t robots, double max_seconds) {
   const auto start = std::chrono::steady_clock::now();
   if (const std::string why = core::quarter_turn_problem(layout.offsets(), "layout " + layout.name()); !why.empty())
     throw support::InputError("quarter turns: " + why);
@@ -247,6 +249,7 @@ QuarterTurnCount count_quarter_turn_symmetric(const core::Layout& layout, const 
                                             s, core::turn_state(layout, s, 1)));
   QuarterTurnCount result;
   const int n = static_cast<int>(robots);
+  bool stopped = false;  // by max_seconds
   if (n >= 2 && n % 4 <= 1) {
     // A connected arrangement of n robots spans at most (n - 1) reach + 1 columns, and the turn is
     // about the centre of its bounding box: every cell is within half of that of the centre.
@@ -254,21 +257,26 @@ QuarterTurnCount count_quarter_turn_symmetric(const core::Layout& layout, const 
     const std::vector<bool> feasible = between_table(layout, statics);
     for (const bool corner : {false, true}) {
       if (corner && n % 4 != 0) continue;  // about a corner every orbit has four cells
+      if (stopped) break;
       OrbitGraph graph(layout, Centre{corner}, half);
       const auto leaf = [&](const std::vector<int>& chosen) {
         ++result.candidates;
         if (graph.all_static_and_connected(chosen, statics)) ++result.count;
+        if (max_seconds > 0 && (result.candidates & 4095u) == 0 &&
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >= max_seconds)
+          stopped = true;
       };
       if (n % 4 == 1) {
         // The centre cell is a robot: the sets of orbits that hold it.
-        JoinedSets(graph, 1 + n / 4, feasible).from(graph.centre_orbit(), -1, leaf);
+        JoinedSets(graph, 1 + n / 4, feasible, stopped).from(graph.centre_orbit(), -1, leaf);
       } else {
-        JoinedSets sets(graph, n / 4, feasible);
-        for (int root = 0; root < static_cast<int>(graph.size()); ++root)
+        JoinedSets sets(graph, n / 4, feasible, stopped);
+        for (int root = 0; root < static_cast<int>(graph.size()) && !stopped; ++root)
           if (root != graph.centre_orbit()) sets.from(root, graph.centre_orbit(), leaf);
       }
     }
   }
+  result.complete = !stopped;
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

@@ -17,10 +17,12 @@ struct QuarterTurnCount {
   std::uint64_t count = 0;       // connected, all static, a quarter turn maps it onto itself
   std::uint64_t candidates = 0;  // sets of orbits checked
   double seconds = 0;
+  bool complete = true;  // false: stopped by max_seconds, count is a lower bound
 };
 
-// InputError when the layout or the static set is not closed under quarter turns.
+// InputError when the layout or the static set is not closed under quarter turns. max_seconds
+// > 0: stop after about that long (checked every 4,096 sets).
 QuarterTurnCount count_quarter_turn_symmetric(const core::Layout& layout, const StaticSet& statics,
-                                              std::size_t robots);
+                                              std::size_t robots, double max_seconds = 0);
 
 }  // namespace swarmform::unique

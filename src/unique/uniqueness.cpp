@@ -125,23 +125,30 @@ UniqueSearchResult count_by_rows(const Layout& layout, const StaticSet& statics,
   if (!options.up_to_turns) {
     result.count = result.fixed_count =
         counted.complete ? counted.count : std::max<std::uint64_t>(result.count, counted.count);
-  } else if (counted.complete) {
-    const QuarterTurnCount quarter = count_quarter_turn_symmetric(layout, statics, robots);
-    result.half_turn_symmetric = counted.half_turn_symmetric;
-    result.quarter_turn_symmetric = quarter.count;
-    result.row_seconds += quarter.seconds;
-    const std::uint64_t turned = counted.count + counted.half_turn_symmetric + 2 * quarter.count;
-    if (turned % 4 != 0)
-      throw std::logic_error(fmt::format("classes by rows: {} + {} + 2 x {} is not a multiple of 4", counted.count,
-                                         counted.half_turn_symmetric, quarter.count));
-    result.count = turned / 4;
-    result.fixed_count = counted.count;
   } else {
-    // Stopped: a class holds at most four arrangements up to translation.
-    std::uint64_t listed_fixed = 0;
-    for (int k : result.orbit_sizes) listed_fixed += static_cast<std::uint64_t>(k);
-    result.fixed_count = std::max(listed_fixed, counted.count);
-    result.count = std::max<std::uint64_t>(result.count, (counted.count + 3) / 4);
+    // Up to turns the quarter turns too, in the time left.
+    const QuarterTurnCount quarter =
+        counted.complete ? count_quarter_turn_symmetric(layout, statics, robots,
+                                                        options.max_seconds > 0 ? seconds_left() : 0)
+                         : QuarterTurnCount{};
+    result.row_seconds += quarter.seconds;
+    if (counted.complete && quarter.complete) {
+      result.half_turn_symmetric = counted.half_turn_symmetric;
+      result.quarter_turn_symmetric = quarter.count;
+      const std::uint64_t turned = counted.count + counted.half_turn_symmetric + 2 * quarter.count;
+      if (turned % 4 != 0)
+        throw std::logic_error(fmt::format("classes by rows: {} + {} + 2 x {} is not a multiple of 4", counted.count,
+                                           counted.half_turn_symmetric, quarter.count));
+      result.count = turned / 4;
+      result.fixed_count = counted.count;
+    } else {
+      // Stopped: a class holds at most four arrangements up to translation.
+      result.complete = false;
+      std::uint64_t listed_fixed = 0;
+      for (int k : result.orbit_sizes) listed_fixed += static_cast<std::uint64_t>(k);
+      result.fixed_count = std::max(listed_fixed, counted.count);
+      result.count = std::max<std::uint64_t>(result.count, (counted.count + 3) / 4);
+    }
   }
   if (desired && desired->size() == robots && desired->is_connected(layout)) {
     const auto states = desired->states(layout);
