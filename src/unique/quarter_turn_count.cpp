@@ -74,7 +74,8 @@ class OrbitGraph {
   // The orbit of the centre cell (-1 about a corner).
   int centre_orbit() const { return centre_.corner ? -1 : 0; }
 
-  // The cells of these orbits: connected, and every robot's state static.
+  // The cells of these orbits: connected, and every robot's state static. (Pattern::states and
+  // is_connected say the same, but build and sort a pattern: this runs for millions of sets.)
   bool all_static_and_connected(const std::vector<int>& chosen, const StaticSet& statics) {
     cells_.clear();
     for (int a : chosen)
@@ -242,11 +243,10 @@ QuarterTurnCount count_quarter_turn_symmetric(const core::Layout& layout, const 
   const auto start = std::chrono::steady_clock::now();
   if (const std::string why = core::quarter_turn_problem(layout.offsets(), "layout " + layout.name()); !why.empty())
     throw support::InputError("quarter turns: " + why);
-  for (const core::State s : statics.is_all() ? std::vector<core::State>{} : statics.list())
-    if (!statics.contains(core::turn_state(layout, s, 1)))
-      throw support::InputError(fmt::format("quarter turns: the static set must be closed under them ({} is static, "
-                                            "its turn {} is not)",
-                                            s, core::turn_state(layout, s, 1)));
+  if (const core::State s = first_unturned(layout, statics, 1))
+    throw support::InputError(fmt::format("quarter turns: the static set must be closed under them ({} is static, "
+                                          "its turn {} is not)",
+                                          s, core::turn_state(layout, s, 1)));
   QuarterTurnCount result;
   const int n = static_cast<int>(robots);
   bool stopped = false;  // by max_seconds

@@ -815,11 +815,8 @@ class StripCount {
 
 // The layout and the static set are the same turned by a quarter turn.
 bool closed_under_quarter_turns(const core::Layout& layout, const StaticSet& statics) {
-  if (!core::quarter_turn_problem(layout.offsets(), layout.name()).empty()) return false;
-  if (statics.is_all()) return true;
-  for (const core::State s : statics.list())
-    if (!statics.contains(core::turn_state(layout, s, 1))) return false;
-  return true;
+  return core::quarter_turn_problem(layout.offsets(), layout.name()).empty() &&
+         first_unturned(layout, statics, 1) == 0;
 }
 
 }  // namespace
@@ -861,11 +858,10 @@ RowCountResult count_arrangements_by_rows(const core::Layout& layout, const Stat
         throw support::InputError(fmt::format("counting by rows: half turns need a layout closed under them ({} has "
                                               "({},{}) but not ({},{}))",
                                               layout.name(), o.x, o.y, -o.x, -o.y));
-    for (const core::State s : statics.list())
-      if (!statics.contains(core::turn_state(layout, s, 2)))
-        throw support::InputError(fmt::format("counting by rows: half turns need a static set closed under them "
-                                              "({} is static, its half turn {} is not)",
-                                              s, core::turn_state(layout, s, 2)));
+    if (const core::State s = first_unturned(layout, statics, 2))
+      throw support::InputError(fmt::format("counting by rows: half turns need a static set closed under them "
+                                            "({} is static, its half turn {} is not)",
+                                            s, core::turn_state(layout, s, 2)));
   }
   if (options.half_turns && split < n && tall < n)
     throw support::InputError("counting by rows: half turns are not counted in a split that leaves the wide and tall "

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "core/rotation.hpp"
 #include "support/input_error.hpp"
 
 namespace swarmform::unique {
@@ -106,6 +107,13 @@ std::vector<State> parse_state_id_list(const std::string& text, const std::strin
   }
   if (ids.empty()) throw InputError(fmt::format("{}: no state ids", source));
   return ids;
+}
+
+core::State first_unturned(const core::Layout& layout, const StaticSet& statics, int quarter_turns) {
+  if (statics.is_all()) return 0;
+  for (const core::State s : statics.list())
+    if (!statics.contains(core::turn_state(layout, s, quarter_turns))) return s;
+  return 0;
 }
 
 }  // namespace swarmform::unique

@@ -44,4 +44,8 @@ class StaticSet {
 // that runs to the end of the line. `source` names the text in errors.
 std::vector<core::State> parse_state_id_list(const std::string& text, const std::string& source);
 
+// A static state whose turn by `quarter_turns` (core::turn_state) is not static, or 0 when the
+// set is closed under that turn. The layout must be closed under it.
+core::State first_unturned(const core::Layout& layout, const StaticSet& statics, int quarter_turns);
+
 }  // namespace swarmform::unique
